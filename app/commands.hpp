@@ -1,0 +1,28 @@
+// The subcommands of `mrtsltp`. Each add_* function registers one subcommand (or a family) on the
+// root application; its callback does the work and reports failure by throwing:
+//   UsageError  -> exit status 2 (bad input or usage; the message names file, line and field),
+//   CheckFailed -> exit status 1 (a threshold or check failed).
+// The exit-status contract is in shared/DESIGN.md ("Command-line contract").
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace mrtsltp::app {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct CheckFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void add_plan_command(CLI::App& root);
+void add_kinematics_commands(CLI::App& root);  // fk, ik (app/kinematics_commands.cpp)
+
+}  // namespace mrtsltp::app

@@ -1,0 +1,38 @@
+// mrtsltp: plan, simulate and check multi-axis look-ahead trajectories (see README.md).
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App root{
+      "mrtsltp: the MSLTP/MRTSLTP multi-axis real-time synchronous look-ahead trajectory planner\n"
+      "and its simulation harness. Exit status: 0 success, 1 a threshold or check failed,\n"
+      "2 bad input or usage."};
+  root.require_subcommand(1);
+  mrtsltp::app::add_plan_command(root);
+  mrtsltp::app::add_kinematics_commands(root);
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::ParseError& e) {
+    root.exit(e);
+    return 2;
+  } catch (const mrtsltp::app::UsageError& e) {
+    std::cerr << "mrtsltp: error: " << e.what() << "\n";
+    return 2;
+  } catch (const mrtsltp::app::CheckFailed& e) {
+    std::cerr << "mrtsltp: check failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    // Anything else is a defect of ours, not of the input; still never a crash.
+    std::cerr << "mrtsltp: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

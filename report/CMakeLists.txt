@@ -1,0 +1,9 @@
+# Results of a run: CSV, JSON, JUnit XML, off-screen (OSMesa) rendered plots and frames, HTML.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+file(GLOB MRTSLTP_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(mrtsltp_report STATIC ${MRTSLTP_REPORT_SOURCES})
+add_library(mrtsltp::report ALIAS mrtsltp_report)
+target_include_directories(mrtsltp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrtsltp_report PUBLIC mrtsltp::sim PkgConfig::OSMESA PNG::PNG)
