@@ -1,0 +1,22 @@
+// Per-axis kinematic limits of the paper's problem statement (section 2.1): V_max^j and A_max^j.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace mrtsltp {
+
+struct AxisLimits {
+  Eigen::VectorXd max_velocity;      // V_max^j, joint units per second (rad/s), > 0
+  Eigen::VectorXd max_acceleration;  // A_max^j, joint units per second^2 (rad/s^2), > 0
+
+  int axes() const { return static_cast<int>(max_velocity.size()); }
+};
+
+// The largest number of axes the planner accepts (DESIGN.md: N from 1 to 32).
+constexpr int kMaxAxes = 32;
+
+// Throws std::invalid_argument naming the axis and the value when the limits are not usable:
+// sizes differ, no axis or more than kMaxAxes, a value that is not finite or not > 0.
+void validate(const AxisLimits& limits);
+
+}  // namespace mrtsltp

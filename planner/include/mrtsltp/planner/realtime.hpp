@@ -1,0 +1,133 @@
+// MRTSLTP, the paper's Algorithm 2 (section 4.2): the streaming planner.
+//
+// Positions arrive one by one (buffer 1 -> buffer 2 of the paper's Fig. 28) and are kept in a
+// window of at most k segments ahead of the one being executed, so memory is bounded by k, not by
+// the stream. Each time the robot finishes a block (the straight part of the front segment and the
+// transition at its end), the front segment is dropped and MSLTP (lookahead.hpp) re-plans the
+// window from the committed transition speed; only its first block is executed. The window ends at
+// rest at the last known position, so the plan is always safe to execute with what is known; when
+// the window had room and more positions arrive, the straight part being executed is re-planned
+// from the current position and speed (the transition being executed is never changed).
+//
+// The caller drives it one sample per interpolation period (Ruckig-style): next_sample() returns
+// the position at t = i T for i = 0, 1, 2, ... The first sample is the first position; once the
+// stream is finished and the end reached, samples are exactly the last position and the status
+// becomes Finished on the second of them, so a recorded trajectory ends with a sample at rest.
+// next_sample() does not allocate and does not throw.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "mrtsltp/planner/duration_stats.hpp"
+#include "mrtsltp/planner/limits.hpp"
+#include "mrtsltp/planner/lookahead.hpp"
+#include "mrtsltp/planner/segment.hpp"
+#include "mrtsltp/planner/straight_profile.hpp"
+#include "mrtsltp/planner/transition.hpp"
+
+namespace mrtsltp {
+
+struct PlannerOptions {
+  int lookahead = 100;    // k, segments in the window including the one being executed (>= 1)
+  double period = 0.001;  // interpolation period T, seconds (> 0)
+  // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
+  // paper's bound L_s <= min(L_i, L_{i+1}) / 2 applies.
+  double max_corner_deviation = std::numeric_limits<double>::infinity();
+  bool measure_replan_time = false;  // record the wall time of every window re-plan
+};
+
+// Throws std::invalid_argument naming the option when it is out of range.
+void validate(const PlannerOptions& options);
+
+enum class PlannerStatus {
+  Working,   // moving, or at rest at the end before the final sample
+  Starved,   // at rest at the last known position, waiting for more positions
+  Finished,  // at rest at the last position of a finished stream; every later sample is the same
+};
+
+class RealtimePlanner {
+ public:
+  // Points closer than this (joint-space norm, relative to 1 + max |q_j|) to the previous kept
+  // point are repeated points: a zero-length segment has no direction cosines (eq. 1).
+  static constexpr double kRepeatTolerance = 1e-12;
+
+  RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
+                  const Eigen::Ref<const Eigen::VectorXd>& start);
+
+  int axes() const { return static_cast<int>(last_point_.size()); }
+  const PlannerOptions& options() const { return options_; }
+
+  // True when append() can take another position (the window is not full).
+  bool can_append() const;
+  // Appends the next position and the feed velocity V_F (generalized, > 0, infinity = none) of the
+  // segment that ends at it. A repeated point is merged. Throws std::invalid_argument for a wrong
+  // size or a value that is not finite, std::logic_error when full or after finish().
+  void append(const Eigen::Ref<const Eigen::VectorXd>& position,
+              double feed = std::numeric_limits<double>::infinity());
+  // No more positions: the last one appended is the end of the trajectory.
+  void finish();
+
+  // Writes the position at the next sample time into `out` (size axes()).
+  PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out);
+
+  // Time of the sample the next call to next_sample() returns.
+  double next_sample_time() const { return static_cast<double>(sample_index_) * options_.period; }
+  std::int64_t segments_appended() const { return segments_appended_; }
+  std::int64_t segments_completed() const { return segments_completed_; }
+  const DurationStats& replan_stats() const { return replan_stats_; }
+
+ private:
+  struct Slot {
+    Eigen::VectorXd start;  // position at the segment's start
+    Segment geometry;
+    double feed = 0;        // V_F
+    Corner end_corner;      // the corner with the next segment (valid if there is one)
+  };
+  enum class Phase { Idle, Straight, Transition, Done };
+
+  Slot& slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
+  const Slot& slot(int i) const {
+    return slots_[static_cast<std::size_t>((front_ + i) % capacity())];
+  }
+  int capacity() const { return static_cast<int>(slots_.size()); }
+  double speed_cap(const Slot& s) const;
+  const Eigen::VectorXd& end_point(int i) const;
+
+  // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
+  void plan_block(double start_speed_sq, double start_offset);
+  // Drops the finished front segment and starts the next block, or stops (Idle / Done).
+  void advance_block();
+  void write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out);
+
+  AxisLimits limits_;
+  PlannerOptions options_;
+  std::vector<Slot> slots_;      // ring of capacity k + 1: the front segment and k ahead
+  int front_ = 0;
+  int count_ = 0;                // segments in the ring
+  Eigen::VectorXd last_point_;   // end of the last appended segment (the start before any)
+  bool finished_ = false;
+
+  std::vector<WindowSegment> window_;  // scratch for MSLTP, size k
+  std::vector<double> bounds_;         // scratch for the reverse pass, size k
+
+  // The block being executed.
+  Phase phase_ = Phase::Idle;
+  double block_start_time_ = 0;
+  double start_offset_ = 0;         // distance along the front segment where the straight part starts
+  StraightProfile straight_;
+  double corner_speed_ = 0;         // v_t at the front segment's end corner
+  double transition_time_ = 0;      // t_m of that transition (0: none)
+  bool window_was_short_ = false;   // planned with fewer than k segments known
+  bool grew_since_plan_ = false;
+
+  std::int64_t sample_index_ = 0;
+  int end_samples_ = 0;
+  std::int64_t segments_appended_ = 0;
+  std::int64_t segments_completed_ = 0;
+  DurationStats replan_stats_;
+};
+
+}  // namespace mrtsltp

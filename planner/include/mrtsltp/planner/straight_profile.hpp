@@ -1,0 +1,37 @@
+// The velocity profile of the straight part of a segment, between the end of the previous
+// transition (speed v_s) and the start of the next (speed v_t): section 2.5 of the paper.
+//
+// The paper's cases (Figs. 4-7) are all one trapezoid: accelerate at A_max,i from v_s to the
+// critical velocity v_c = sqrt((v_s^2 + v_t^2 + 2 A_max L_c) / 2) (eq. 14, 15), capped at the feed
+// V_F (then cruise at V_F), and decelerate to v_t; a phase of zero length is simply absent.
+// Acceleration and deceleration both happen along the segment's direction, so each axis sees
+// |a R_ij| <= A_max^j (eq. 3).
+#pragma once
+
+namespace mrtsltp {
+
+struct StraightProfile {
+  double length = 0;       // L_c, generalized length of the straight part
+  double start_speed = 0;  // v_s
+  double peak_speed = 0;   // v_c or V_F
+  double end_speed = 0;    // v_t
+  double accel = 0;        // rate of the accelerating phase (A_max,i)
+  double decel = 0;        // rate of the decelerating phase (A_max,i)
+  double accel_time = 0;
+  double cruise_time = 0;
+  double decel_time = 0;
+
+  double duration() const { return accel_time + cruise_time + decel_time; }
+  // Distance travelled after time t (t clamped to [0, duration()]).
+  double distance_at(double t) const;
+  // Generalized speed at time t (t clamped to [0, duration()]).
+  double speed_at(double t) const;
+};
+
+// The time-optimal trapezoid over `length` from start_speed_sq to end_speed_sq under `accel` and
+// the speed cap. The look-ahead guarantees |end^2 - start^2| <= 2 accel length; when rounding makes
+// it fail by a few ulps, the phase's rate is stretched to fit exactly (never the distance).
+StraightProfile plan_straight(double length, double start_speed_sq, double end_speed_sq,
+                              double speed_cap, double accel);
+
+}  // namespace mrtsltp

@@ -1,0 +1,191 @@
+#include "mrtsltp/planner/realtime.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mrtsltp {
+
+namespace {
+constexpr int kMaxLookahead = 1 << 20;
+}
+
+void validate(const PlannerOptions& options) {
+  if (options.lookahead < 1 || options.lookahead > kMaxLookahead) {
+    throw std::invalid_argument("lookahead must be between 1 and " + std::to_string(kMaxLookahead) +
+                                " segments, got " + std::to_string(options.lookahead));
+  }
+  if (!std::isfinite(options.period) || !(options.period > 0)) {
+    throw std::invalid_argument("period must be a finite number of seconds > 0, got " +
+                                std::to_string(options.period));
+  }
+  if (!(options.max_corner_deviation > 0)) {
+    throw std::invalid_argument("max corner deviation must be > 0 (or infinity), got " +
+                                std::to_string(options.max_corner_deviation));
+  }
+}
+
+RealtimePlanner::RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
+                                 const Eigen::Ref<const Eigen::VectorXd>& start)
+    : limits_(limits), options_(options), last_point_(start) {
+  validate(limits_);
+  validate(options_);
+  if (start.size() != limits_.axes()) {
+    throw std::invalid_argument("the start position has " + std::to_string(start.size()) +
+                                " axes but the limits have " + std::to_string(limits_.axes()));
+  }
+  if (!start.allFinite()) throw std::invalid_argument("the start position is not finite");
+  const int n = limits_.axes();
+  slots_.resize(static_cast<std::size_t>(options_.lookahead) + 1);
+  for (Slot& s : slots_) {
+    s.start.resize(n);
+    s.geometry.direction.resize(n);
+    s.end_corner.accel_direction.resize(n);
+  }
+  window_.resize(static_cast<std::size_t>(options_.lookahead));
+  bounds_.resize(static_cast<std::size_t>(options_.lookahead));
+}
+
+bool RealtimePlanner::can_append() const { return !finished_ && count_ < capacity(); }
+
+void RealtimePlanner::append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed) {
+  if (finished_) throw std::logic_error("append() after finish()");
+  if (count_ == capacity()) throw std::logic_error("append() on a full window; check can_append()");
+  if (position.size() != axes()) {
+    throw std::invalid_argument("position has " + std::to_string(position.size()) +
+                                " axes, expected " + std::to_string(axes()));
+  }
+  if (!position.allFinite()) throw std::invalid_argument("position is not finite");
+  if (std::isnan(feed) || !(feed > 0)) {
+    throw std::invalid_argument("feed velocity must be > 0, got " + std::to_string(feed));
+  }
+  const double length = (position - last_point_).norm();
+  if (!std::isfinite(length)) throw std::invalid_argument("segment length overflows");
+  const double scale = 1 + std::max(position.cwiseAbs().maxCoeff(), last_point_.cwiseAbs().maxCoeff());
+  if (length <= kRepeatTolerance * scale) return;  // repeated point: merged
+
+  Slot& added = slot(count_);
+  added.start = last_point_;
+  describe_segment(last_point_, position, limits_, added.geometry);
+  added.feed = feed;
+  if (count_ > 0) {
+    Slot& before = slot(count_ - 1);
+    describe_corner(before.geometry, added.geometry, limits_, options_.max_corner_deviation,
+                    before.end_corner);
+  }
+  last_point_ = position;
+  ++count_;
+  ++segments_appended_;
+  grew_since_plan_ = true;
+}
+
+void RealtimePlanner::finish() { finished_ = true; }
+
+double RealtimePlanner::speed_cap(const Slot& s) const {
+  return std::min(s.feed, s.geometry.max_velocity);  // V_F capped by V_max,i (eq. 3)
+}
+
+const Eigen::VectorXd& RealtimePlanner::end_point(int i) const {
+  return i + 1 < count_ ? slot(i + 1).start : last_point_;
+}
+
+void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
+  const auto clock_start = options_.measure_replan_time ? std::chrono::steady_clock::now()
+                                                        : std::chrono::steady_clock::time_point{};
+  const int k = std::min(count_, options_.lookahead);
+  for (int j = 0; j < k; ++j) {
+    const Slot& s = slot(j);
+    WindowSegment& w = window_[static_cast<std::size_t>(j)];
+    w.length = s.geometry.length;
+    w.accel = s.geometry.max_acceleration;
+    if (j + 1 < k) {
+      const double cap = std::min(speed_cap(s), speed_cap(slot(j + 1)));  // 2.3, both segments
+      w.end_radius_per_speed_sq = s.end_corner.radius_per_speed_sq;
+      w.end_speed_sq_cap = std::min(s.end_corner.geometric_speed_sq_cap, cap * cap);
+    } else {
+      w.end_radius_per_speed_sq = 0;
+      w.end_speed_sq_cap = 0;  // the window ends at rest
+    }
+  }
+  reverse_pass(window_.data(), k, bounds_.data());
+  const double end_speed_sq = forward_bound(window_[0], start_speed_sq, start_offset, bounds_[0]);
+
+  const Slot& front = slot(0);
+  const double end_radius = window_[0].end_radius_per_speed_sq * end_speed_sq;
+  straight_ = plan_straight(front.geometry.length - start_offset - end_radius, start_speed_sq,
+                            end_speed_sq, speed_cap(front), front.geometry.max_acceleration);
+  corner_speed_ = std::sqrt(end_speed_sq);
+  transition_time_ = k > 1 ? transition_duration(front.end_corner, corner_speed_) : 0.0;
+  start_offset_ = start_offset;
+  phase_ = Phase::Straight;
+  window_was_short_ = k < options_.lookahead && !finished_;
+  grew_since_plan_ = false;
+  if (options_.measure_replan_time) {
+    replan_stats_.add(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count());
+  }
+}
+
+void RealtimePlanner::advance_block() {
+  const double duration = straight_.duration() + transition_time_;
+  const double end_speed = corner_speed_;
+  const double end_radius = end_speed > 0 ? transition_radius(slot(0).end_corner, end_speed) : 0.0;
+  front_ = (front_ + 1) % capacity();
+  --count_;
+  ++segments_completed_;
+  if (count_ == 0) {
+    phase_ = finished_ ? Phase::Done : Phase::Idle;
+    return;
+  }
+  block_start_time_ += duration;
+  plan_block(end_speed * end_speed, end_radius);
+}
+
+void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
+  const Slot& front = slot(0);
+  if (phase_ == Phase::Straight) {
+    const double s = start_offset_ + straight_.distance_at(local_time);
+    out = front.start + front.geometry.direction * s;
+  } else {
+    const double tau = std::min(local_time - straight_.duration(), transition_time_);
+    transition_position(end_point(0), front.geometry, front.end_corner, corner_speed_, tau, out);
+  }
+}
+
+PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
+  const double t = next_sample_time();
+  ++sample_index_;
+  if (phase_ == Phase::Idle && count_ == 0 && finished_) phase_ = Phase::Done;
+  if (phase_ == Phase::Idle && count_ > 0) {
+    block_start_time_ = t;  // start from rest now, not when the previous block ended
+    plan_block(0, 0);
+  }
+  if (phase_ == Phase::Straight && grew_since_plan_ && window_was_short_ &&
+      t - block_start_time_ < straight_.duration()) {
+    // More of the path is known than when this straight part was planned: re-plan it from the
+    // current position and speed, so the robot need not slow down for a window end that moved.
+    const double local = t - block_start_time_;
+    const double offset = start_offset_ + straight_.distance_at(local);
+    const double speed = straight_.speed_at(local);
+    block_start_time_ = t;
+    plan_block(speed * speed, offset);
+  }
+  while (phase_ == Phase::Straight || phase_ == Phase::Transition) {
+    const double local = t - block_start_time_;
+    if (phase_ == Phase::Straight && local >= straight_.duration()) phase_ = Phase::Transition;
+    if (phase_ == Phase::Transition && local >= straight_.duration() + transition_time_) {
+      advance_block();
+      continue;
+    }
+    write_position(local, out);
+    return PlannerStatus::Working;
+  }
+  out = last_point_;
+  if (phase_ == Phase::Idle) return PlannerStatus::Starved;
+  ++end_samples_;
+  return end_samples_ >= 2 ? PlannerStatus::Finished : PlannerStatus::Working;
+}
+
+}  // namespace mrtsltp

@@ -1,0 +1,40 @@
+#include "mrtsltp/planner/transition.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mrtsltp {
+
+void describe_corner(const Segment& in, const Segment& out_segment, const AxisLimits& limits,
+                     double max_deviation, Corner& out) {
+  out.accel_direction = out_segment.direction - in.direction;  // dR
+  out.dr_norm = out.accel_direction.norm();
+  if (out.dr_norm == 0) {
+    // Special situation of 2.3: same direction cosines, no transition zone, L_s = 0.
+    out.accel_direction.setZero();
+    out.accel = std::numeric_limits<double>::infinity();
+    out.radius_per_speed_sq = 0;
+    out.geometric_speed_sq_cap = std::numeric_limits<double>::infinity();
+    return;
+  }
+  out.accel_direction /= out.dr_norm;  // dDR
+  out.accel = largest_scale_within(out.accel_direction, limits.max_acceleration);  // A_p
+  out.radius_per_speed_sq = out.dr_norm / (2 * out.accel);
+  // L_s <= min(L_i, L_{i+1}) / 2  <=>  v_t^2 <= min(L_i, L_{i+1}) / (2 c)   (eq. 9 with 2.3's L_s)
+  double cap = std::min(in.length, out_segment.length) / (2 * out.radius_per_speed_sq);
+  if (std::isfinite(max_deviation)) {
+    // L_s ||dR|| / 4 <= max_deviation  <=>  v_t^2 <= 4 max_deviation / (||dR|| c)
+    cap = std::min(cap, 4 * max_deviation / (out.dr_norm * out.radius_per_speed_sq));
+  }
+  out.geometric_speed_sq_cap = cap;
+}
+
+void transition_position(const Eigen::Ref<const Eigen::VectorXd>& corner_point,
+                         const Segment& in, const Corner& corner, double speed, double tau,
+                         Eigen::Ref<Eigen::VectorXd> out) {
+  const double radius = transition_radius(corner, speed);
+  const double half_a_tau_sq = 0.5 * corner.accel * tau * tau;
+  out = corner_point + in.direction * (speed * tau - radius) + corner.accel_direction * half_a_tau_sq;
+}
+
+}  // namespace mrtsltp
