@@ -1,0 +1,181 @@
+// `mrtsltp plan INPUT.csv -o OUTPUT.csv --vmax V --amax A [options]` (shared/DESIGN.md): plans the
+// input positions with the streaming planner, no simulation, and writes the sampled trajectory.
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "commands.hpp"
+#include "mrtsltp/planner/realtime.hpp"
+#include "mrtsltp/planner/s_filter.hpp"
+#include "position_csv.hpp"
+
+namespace mrtsltp::app {
+
+namespace {
+
+struct PlanArguments {
+  std::string input, output;
+  std::string vmax, amax;
+  int lookahead = 100;
+  double period = 0.001;
+  int filter_taps = 0;
+  double corner_tolerance = std::numeric_limits<double>::infinity();
+  long long max_samples = 20'000'000;
+  bool json = false;
+};
+
+// "V" or "V1,V2,...,VN" -> one value per axis.
+Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& text, int axes) {
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    double v = 0;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || error != std::errc() || end != item.data() + item.size() || !std::isfinite(v) || !(v > 0)) {
+      throw UsageError(option + ": '" + item + "' is not a finite number > 0");
+    }
+    values.push_back(v);
+  }
+  if (values.size() == 1) return Eigen::VectorXd::Constant(axes, values[0]);
+  if (static_cast<int>(values.size()) != axes) {
+    throw UsageError(option + ": give one value or one per axis (" + std::to_string(axes) + "), got " +
+                     std::to_string(values.size()));
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), axes);
+}
+
+void write_number(std::ostream& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);  // shortest round trip
+  out.write(buffer, result.ptr - buffer);
+}
+
+void write_row(std::ostream& out, double t, const Eigen::VectorXd& q) {
+  write_number(out, t);
+  for (Eigen::Index j = 0; j < q.size(); ++j) {
+    out.put(',');
+    write_number(out, q[j]);
+  }
+  out.put('\n');
+}
+
+void run_plan(const PlanArguments& args) {
+  const PositionTable table = read_position_csv(args.input);
+  AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
+                    parse_per_axis("--amax", args.amax, table.axes)};
+  PlannerOptions options;
+  options.lookahead = args.lookahead;
+  options.period = args.period;
+  options.max_corner_deviation = args.corner_tolerance;
+  options.measure_replan_time = true;
+  if (args.filter_taps < 0) throw UsageError("--filter-taps: must be >= 0, got " + std::to_string(args.filter_taps));
+
+  std::unique_ptr<RealtimePlanner> planner;
+  try {
+    planner = std::make_unique<RealtimePlanner>(limits, options, table.positions[0]);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  std::unique_ptr<SFilter> filter;
+  if (args.filter_taps > 0) filter = std::make_unique<SFilter>(args.filter_taps, table.positions[0]);
+
+  AtomicFile file(args.output);
+  std::ostream& out = file.stream();
+  out << "t";
+  for (int j = 1; j <= table.axes; ++j) out << ",q" << j;
+  out << "\n";
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::size_t next_row = 1;
+  Eigen::VectorXd planned(table.axes), sample(table.axes), previous(table.axes);
+  long long samples = 0, rest_run = 0;
+  double rest_since = 0;
+  while (true) {
+    // Buffer 1 -> buffer 2: keep the window full.
+    while (next_row < table.positions.size() && planner->can_append()) {
+      try {
+        planner->append(table.positions[next_row], feed_of_segment_ending_at(table, next_row));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(args.input + ":" + std::to_string(table.lines[next_row]) + ": " + e.what());
+      }
+      if (++next_row == table.positions.size()) planner->finish();
+    }
+    const double t = planner->next_sample_time();
+    const PlannerStatus status = planner->next_sample(planned);
+    if (filter) {
+      filter->push(planned, sample);
+    } else {
+      sample = planned;
+    }
+    write_row(out, t, sample);
+    if (samples > 0 && sample == previous) {
+      if (rest_run++ == 0) rest_since = t - options.period;
+    } else {
+      rest_run = 0;
+    }
+    previous = sample;
+    ++samples;
+    const bool filter_done = !filter || filter->settled();
+    if (status == PlannerStatus::Finished && filter_done && rest_run >= 1) break;
+    if (samples >= args.max_samples) {
+      throw UsageError("the trajectory needs more than " + std::to_string(args.max_samples) +
+                       " samples (--max-samples); are the limits or the period far too small?");
+    }
+  }
+  file.commit();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  if (args.json) {
+    const DurationStats& stats = planner->replan_stats();
+    std::cout << "{\"duration_s\":" << rest_since << ",\"segments\":" << planner->segments_appended()
+              << ",\"points\":" << table.positions.size() << ",\"samples\":" << samples
+              << ",\"axes\":" << table.axes << ",\"lookahead\":" << options.lookahead
+              << ",\"period_s\":" << options.period << ",\"filter_taps\":" << args.filter_taps
+              << ",\"replans\":" << stats.count()
+              << ",\"plan_us_median\":" << stats.quantile_seconds(0.5) * 1e6
+              << ",\"plan_us_max\":" << stats.max_seconds() * 1e6
+              << ",\"plan_us_mean\":" << (stats.count() ? stats.total_seconds() / stats.count() * 1e6 : 0.0)
+              << ",\"wall_s\":" << wall << "}\n";
+  }
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& root) {
+  auto args = std::make_shared<PlanArguments>();
+  CLI::App* cmd = root.add_subcommand(
+      "plan",
+      "Plan joint positions with the streaming look-ahead planner (no simulation) and write the\n"
+      "trajectory sampled every period: header t,q1..qN, first row the first position, last rows\n"
+      "the last position at rest.");
+  cmd->add_option("input", args->input,
+                  "CSV with header q1..qN (N = 1..32), optional t (times, s: feed of segment i is\n"
+                  "L_i/(t_{i+1}-t_i)) or vf (feed of the segment starting on that row); neither:\n"
+                  "unlimited feed")
+      ->required();
+  cmd->add_option("-o,--output", args->output, "output CSV, written completely or not at all")->required();
+  cmd->add_option("--vmax", args->vmax, "max velocity per axis, rad/s: one value or V1,...,VN")->required();
+  cmd->add_option("--amax", args->amax, "max acceleration per axis, rad/s^2: one value or A1,...,AN")->required();
+  cmd->add_option("--lookahead", args->lookahead, "look-ahead window k, segments (>= 1)")->capture_default_str();
+  cmd->add_option("--period", args->period, "interpolation period T, s (> 0)")->capture_default_str();
+  cmd->add_option("--filter-taps", args->filter_taps,
+                  "S-filter taps per stage m (0 = off); jerk <= 2 A_max / (m T)")
+      ->capture_default_str();
+  cmd->add_option("--corner-tolerance", args->corner_tolerance,
+                  "max distance of the path from each corner point (joint-space norm, rad); default:\n"
+                  "only L_s <= half the shorter segment");
+  cmd->add_option("--max-samples", args->max_samples, "refuse trajectories longer than this many samples")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json,
+                "print a JSON summary: duration_s, segments, samples, plan_us_median, plan_us_max, ...");
+  cmd->callback([args] { run_plan(*args); });
+}
+
+}  // namespace mrtsltp::app

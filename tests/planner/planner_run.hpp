@@ -1,0 +1,23 @@
+// Test helper: runs the streaming planner over a whole polyline, as the CLI does.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <vector>
+
+#include "mrtsltp/planner/realtime.hpp"
+
+namespace mrtsltp::testing {
+
+struct PlannedRun {
+  std::vector<Eigen::VectorXd> samples;
+  std::int64_t segments = 0;
+};
+
+// Feeds `points` (feeds[i] for the segment ending at points[i], or unlimited when empty) and
+// collects samples until Finished. Fails the current test if it takes more than max_samples.
+PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
+                       const std::vector<Eigen::VectorXd>& points, const std::vector<double>& feeds = {},
+                       std::size_t max_samples = 5'000'000);
+
+}  // namespace mrtsltp::testing

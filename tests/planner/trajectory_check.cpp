@@ -1,0 +1,148 @@
+#include "trajectory_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace mrtsltp::testing {
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+double distance_to_segment(const Eigen::VectorXd& p, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                           double* parameter) {
+  const Eigen::VectorXd ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  if (parameter) *parameter = t;
+  return (p - (a + t * ab)).norm();
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> distinct_points(const std::vector<Eigen::VectorXd>& points) {
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& p : points) {
+    if (out.empty()) {
+      out.push_back(p);
+      continue;
+    }
+    const double scale = 1 + std::max(p.cwiseAbs().maxCoeff(), out.back().cwiseAbs().maxCoeff());
+    if ((p - out.back()).norm() > 1e-12 * scale) out.push_back(p);
+  }
+  return out;
+}
+
+CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::VectorXd>& q) {
+  CheckResult r;
+  auto fail = [&r](const std::string& what) {
+    if (r.failures.size() < 10) r.failures.push_back(what);
+  };
+  const auto& poly = in.polyline;
+  const int segments = static_cast<int>(poly.size()) - 1;
+  if (q.size() < 2) {
+    fail("fewer than 2 samples");
+    return r;
+  }
+  // Rounding allowance of the finite differences: a few ulps of the largest coordinate.
+  double scale = 1;
+  for (const auto& p : poly) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  const double T = in.period;
+  const double pos_round = 8 * kEps * scale;
+  for (std::size_t k = 0; k + 1 < q.size(); ++k) {
+    const Eigen::VectorXd v = (q[k + 1] - q[k]) / T;
+    for (Eigen::Index j = 0; j < v.size(); ++j) {
+      const double ratio = std::abs(v[j]) / in.max_velocity[j];
+      r.max_velocity_ratio = std::max(r.max_velocity_ratio, ratio);
+      if (std::abs(v[j]) > in.max_velocity[j] * (1 + 1e-9) + pos_round / T) {
+        std::ostringstream s;
+        s << "velocity of axis " << j + 1 << " at sample " << k << " is " << v[j] << " > " << in.max_velocity[j];
+        fail(s.str());
+      }
+    }
+    if (k == 0) continue;
+    const Eigen::VectorXd a = (q[k + 1] - 2 * q[k] + q[k - 1]) / (T * T);
+    for (Eigen::Index j = 0; j < a.size(); ++j) {
+      const double ratio = std::abs(a[j]) / in.max_acceleration[j];
+      r.max_acceleration_ratio = std::max(r.max_acceleration_ratio, ratio);
+      if (std::abs(a[j]) > in.max_acceleration[j] * (1 + 1e-9) + 4 * pos_round / (T * T)) {
+        std::ostringstream s;
+        s << "acceleration of axis " << j + 1 << " at sample " << k << " is " << a[j] << " > "
+          << in.max_acceleration[j];
+        fail(s.str());
+      }
+    }
+  }
+  if (q.front() != poly.front()) fail("the first sample is not the first position");
+  if (q.back() != poly.back()) {
+    std::ostringstream s;
+    s << "the last sample is not exactly the last position (off by " << (q.back() - poly.back()).norm() << ")";
+    fail(s.str());
+  }
+  if (q[q.size() - 2] != q.back()) fail("the trajectory does not end at rest (last two samples differ)");
+
+  // Corner bounds: the largest radius L_s,max = min(L_i, L_{i+1}) / 2 (section 2.3), and the
+  // deviation L_s ||dR|| / 4, or the tolerance given to the planner when smaller.
+  std::vector<double> corner_bound(static_cast<std::size_t>(std::max(segments, 1)), 0.0);
+  std::vector<double> zone(static_cast<std::size_t>(std::max(segments, 1)), 0.0);
+  for (int i = 0; i + 1 < segments; ++i) {
+    const Eigen::VectorXd d0 = poly[i + 1] - poly[i], d1 = poly[i + 2] - poly[i + 1];
+    const double dr = (d1.normalized() - d0.normalized()).norm();
+    zone[i] = 0.5 * std::min(d0.norm(), d1.norm());
+    corner_bound[i] = std::min(zone[i] * dr / 4, in.max_corner_deviation) + in.extra_deviation;
+  }
+  // Walk the samples through the states segment 0, corner 0, segment 1, corner 1, ... (state 2s is
+  // segment s, 2s + 1 the corner after it), never going back. A sample fits segment s when it lies
+  // on it, moving forwards along it; it fits corner i when it is within L_s,max (plus the filter's
+  // allowance) of the corner point and within the corner's deviation bound of its two segments.
+  const double tol = 1e-9 * scale;
+  const int states = 2 * segments - 1;
+  const double reach = in.max_velocity.norm() * T * 1.01 + 2 * in.extra_deviation + tol;
+  int cur = 0;
+  double last_param = 0;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    bool placed = false;
+    // Candidates: the current state and the later ones whose skipped segments one period's travel
+    // (at most ||V_max|| T) can cover; tiny segments may hold no sample.
+    double skipped = 0;
+    for (int state = cur; state < states && !placed; ++state) {
+      const int s = state / 2;
+      if (state % 2 == 0 && s >= cur / 2 + 2) skipped += (poly[s] - poly[s - 1]).norm();
+      if (skipped > reach) break;
+      if (state % 2 == 0) {
+        double param = 0;
+        const double length = (poly[s + 1] - poly[s]).norm();
+        const double d = distance_to_segment(q[k], poly[s], poly[s + 1], &param);
+        if (d > tol + in.extra_deviation) continue;
+        // Staying on a segment: forwards along it (the path may retrace a segment after a reversal;
+        // then the sample belongs to a later one).
+        if (state == cur && param * length + tol < last_param * length) continue;
+        if (state == cur && k > 0 && (q[k] - q[k - 1]).dot(poly[s + 1] - poly[s]) < -tol * length) continue;
+        if (state != cur) last_param = 0;
+        last_param = std::max(last_param, param);
+        r.worst_deviation_excess = std::max(r.worst_deviation_excess, d - in.extra_deviation);
+      } else {
+        if ((q[k] - poly[s + 1]).norm() > zone[s] + in.extra_deviation + tol) continue;
+        const double d = std::min(distance_to_segment(q[k], poly[s], poly[s + 1], nullptr),
+                                  distance_to_segment(q[k], poly[s + 1], poly[s + 2], nullptr));
+        if (d > corner_bound[s] + tol) continue;
+        r.worst_deviation_excess = std::max(r.worst_deviation_excess, d - corner_bound[s]);
+      }
+      cur = state;
+      placed = true;
+    }
+    if (!placed) {
+      std::ostringstream s;
+      s << "sample " << k << " is off the path or moves backwards after "
+        << (cur % 2 ? "corner " : "segment ") << cur / 2;
+      fail(s.str());
+      break;
+    }
+  }
+  // Reaching the end is the exact-last-sample check above: segments shorter than one period's
+  // travel may hold no sample of their own, so the walk need not visit the last state.
+  return r;
+}
+
+}  // namespace mrtsltp::testing
