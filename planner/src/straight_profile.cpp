@@ -6,13 +6,11 @@
 namespace mrtsltp {
 
 namespace {
-// Time to change speed from v0 to v1 over distance d at constant rate: d / mean speed.
+// Time to change speed from v0 to v1 over distance d at constant rate: d / mean speed (robust
+// when v1 - v0 is tiny, unlike (v1 - v0) / A).
 double phase_time(double distance, double v0, double v1) {
   const double mean_twice = v0 + v1;
   return mean_twice > 0 ? 2 * distance / mean_twice : 0.0;
-}
-double phase_rate(double v0, double v1, double time) {
-  return time > 0 ? std::abs(v1 - v0) / time : 0.0;
 }
 }  // namespace
 
@@ -24,6 +22,7 @@ StraightProfile plan_straight(double length, double start_speed_sq, double end_s
   const double critical_sq = 0.5 * (start_speed_sq + end_speed_sq + 2 * accel * p.length);
   double peak_sq = std::min(critical_sq, speed_cap * speed_cap);
   double accel_distance = 0, decel_distance = 0, cruise_distance = 0;
+  p.accel = p.decel = accel;
   if (peak_sq >= std::max(start_speed_sq, end_speed_sq)) {
     accel_distance = (peak_sq - start_speed_sq) / (2 * accel);
     decel_distance = (peak_sq - end_speed_sq) / (2 * accel);
@@ -34,6 +33,8 @@ StraightProfile plan_straight(double length, double start_speed_sq, double end_s
     // whole length, whose rate then exceeds A by a few ulps.
     peak_sq = std::max(start_speed_sq, end_speed_sq);
     (start_speed_sq < end_speed_sq ? accel_distance : decel_distance) = p.length;
+    const double rate = p.length > 0 ? std::abs(end_speed_sq - start_speed_sq) / (2 * p.length) : 0.0;
+    (start_speed_sq < end_speed_sq ? p.accel : p.decel) = rate;
   }
   p.start_speed = std::sqrt(start_speed_sq);
   p.peak_speed = std::sqrt(peak_sq);
@@ -41,8 +42,6 @@ StraightProfile plan_straight(double length, double start_speed_sq, double end_s
   p.accel_time = phase_time(accel_distance, p.start_speed, p.peak_speed);
   p.decel_time = phase_time(decel_distance, p.peak_speed, p.end_speed);
   p.cruise_time = p.peak_speed > 0 ? cruise_distance / p.peak_speed : 0.0;
-  p.accel = phase_rate(p.start_speed, p.peak_speed, p.accel_time);
-  p.decel = phase_rate(p.peak_speed, p.end_speed, p.decel_time);
   return p;
 }
 
