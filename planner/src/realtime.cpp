@@ -44,8 +44,6 @@ RealtimePlanner::RealtimePlanner(const AxisLimits& limits, const PlannerOptions&
     s.geometry.direction.resize(n);
     s.end_corner.accel_direction.resize(n);
   }
-  window_.resize(static_cast<std::size_t>(options_.lookahead));
-  bounds_.resize(static_cast<std::size_t>(options_.lookahead));
 }
 
 bool RealtimePlanner::can_append() const { return !finished_ && count_ < capacity(); }
@@ -91,29 +89,53 @@ const Eigen::VectorXd& RealtimePlanner::end_point(int i) const {
   return i + 1 < count_ ? slot(i + 1).start : last_point_;
 }
 
+WindowSegment RealtimePlanner::window_segment(int j, int k) const {
+  const Slot& s = slot(j);
+  WindowSegment w;
+  w.length = s.geometry.length;
+  w.accel = s.geometry.max_acceleration;
+  if (j + 1 < k) {
+    const double cap = std::min(speed_cap(s), speed_cap(slot(j + 1)));  // 2.3, both segments
+    w.end_radius_per_speed_sq = s.end_corner.radius_per_speed_sq;
+    w.end_speed_sq_cap = std::min(s.end_corner.geometric_speed_sq_cap, cap * cap);
+  }
+  return w;  // the window's last segment ends at rest: c = 0, cap 0
+}
+
+// The reverse pass of lookahead.hpp, from the window's end towards the front. U at corner a
+// depends only on segment a + 1, corner a and U at corner a + 1; since the previous window, only
+// the corner after its last segment (absolute index previous_window_end_) has changed. So once a
+// bound at a corner a <= previous_window_end_ - 1 equals the one stored there, every bound before
+// it is unchanged too, and the pass stops (grbl's planner makes the same observation): a re-plan
+// per segment then costs a few steps instead of k, with bit-identical results.
+double RealtimePlanner::reverse_pass_to_front(int k) {
+  double bound = 0;  // at rest at the window's end
+  WindowSegment after = window_segment(k - 1, k);
+  for (int j = k - 1; j >= 1; --j) {
+    const WindowSegment before = window_segment(j - 1, k);
+    bound = reverse_bound(after, before.end_radius_per_speed_sq, before.end_speed_sq_cap, bound);
+    Slot& corner_slot = slot(j - 1);
+    if (options_.incremental_reverse_pass && segments_completed_ + j - 1 <= previous_window_end_ - 1 &&
+        bound == corner_slot.end_bound) {
+      return slot(0).end_bound;
+    }
+    corner_slot.end_bound = bound;
+    after = before;
+  }
+  return bound;
+}
+
 void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
   const auto clock_start = options_.measure_replan_time ? std::chrono::steady_clock::now()
                                                         : std::chrono::steady_clock::time_point{};
   const int k = std::min(count_, options_.lookahead);
-  for (int j = 0; j < k; ++j) {
-    const Slot& s = slot(j);
-    WindowSegment& w = window_[static_cast<std::size_t>(j)];
-    w.length = s.geometry.length;
-    w.accel = s.geometry.max_acceleration;
-    if (j + 1 < k) {
-      const double cap = std::min(speed_cap(s), speed_cap(slot(j + 1)));  // 2.3, both segments
-      w.end_radius_per_speed_sq = s.end_corner.radius_per_speed_sq;
-      w.end_speed_sq_cap = std::min(s.end_corner.geometric_speed_sq_cap, cap * cap);
-    } else {
-      w.end_radius_per_speed_sq = 0;
-      w.end_speed_sq_cap = 0;  // the window ends at rest
-    }
-  }
-  reverse_pass(window_.data(), k, bounds_.data());
-  const double end_speed_sq = forward_bound(window_[0], start_speed_sq, start_offset, bounds_[0]);
+  const double front_bound = reverse_pass_to_front(k);
+  previous_window_end_ = segments_completed_ + k - 1;
+  const WindowSegment front_segment = window_segment(0, k);
+  const double end_speed_sq = forward_bound(front_segment, start_speed_sq, start_offset, front_bound);
 
   const Slot& front = slot(0);
-  const double end_radius = window_[0].end_radius_per_speed_sq * end_speed_sq;
+  const double end_radius = front_segment.end_radius_per_speed_sq * end_speed_sq;
   straight_ = plan_straight(front.geometry.length - start_offset - end_radius, start_speed_sq,
                             end_speed_sq, speed_cap(front), front.geometry.max_acceleration);
   corner_speed_ = std::sqrt(end_speed_sq);

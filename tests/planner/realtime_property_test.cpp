@@ -100,6 +100,20 @@ TEST(RealtimePlannerProperty, RandomPolylinesKeepEveryInvariant) {
   }
 }
 
+TEST(RealtimePlannerProperty, IncrementalReversePassIsBitIdenticalToTheFullOne) {
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    std::mt19937_64 rng(seed * 31);
+    RandomCase c = random_case(rng);
+    const auto incremental = run_planner(c.limits, c.options, c.points, c.feeds);
+    c.options.incremental_reverse_pass = false;
+    const auto full = run_planner(c.limits, c.options, c.points, c.feeds);
+    ASSERT_EQ(incremental.samples.size(), full.samples.size()) << "seed " << seed;
+    for (std::size_t k = 0; k < full.samples.size(); ++k) {
+      ASSERT_EQ(incremental.samples[k], full.samples[k]) << "seed " << seed << " sample " << k;
+    }
+  }
+}
+
 TEST(RealtimePlannerProperty, CornerToleranceIsHonouredAtEveryCorner) {
   for (std::uint64_t seed = 1; seed <= 500; ++seed) {
     std::mt19937_64 rng(seed * 7919);
@@ -153,6 +167,106 @@ TEST(RealtimePlannerProperty, HugeSegmentsWithLargeLimits) {
     expect_valid(c, "huge", seed);
     if (HasFatalFailure()) return;
   }
+}
+
+}  // namespace
+}  // namespace mrtsltp
+
+namespace mrtsltp {
+namespace {
+
+TEST(RealtimePlannerStreaming, PositionsArrivingWhileMovingKeepEveryInvariant) {
+  // A producer slower than the robot: one position every few samples. The window then often ends
+  // at the last known position; the planner must stay safe (stop there if need be), re-plan when
+  // more arrives, report Starved while it waits, and still end exactly at the last position.
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    std::mt19937_64 rng(seed);
+    const int n = 3;
+    const AxisLimits limits{Eigen::VectorXd::Constant(n, 2.0), Eigen::VectorXd::Constant(n, 20.0)};
+    PlannerOptions options;
+    options.lookahead = 1 + static_cast<int>(seed % 8);
+    std::vector<Eigen::VectorXd> points{random_vector(rng, n)};
+    for (int i = 0; i < 20; ++i) points.push_back(points.back() + 0.2 * random_vector(rng, n));
+    RealtimePlanner planner(limits, options, points.front());
+    const int every = seed % 5 == 0 ? 500 : 1 + static_cast<int>(seed % 40);
+    std::vector<Eigen::VectorXd> samples;
+    Eigen::VectorXd q(n);
+    std::size_t next = 1;
+    bool starved = false;
+    for (int k = 0; k < 1'000'000; ++k) {
+      if (k % every == 0 && next < points.size() && planner.can_append()) {
+        planner.append(points[next]);
+        if (++next == points.size()) planner.finish();
+      }
+      const PlannerStatus status = planner.next_sample(q);
+      samples.push_back(q);
+      starved |= status == PlannerStatus::Starved;
+      if (status == PlannerStatus::Finished) break;
+    }
+    testing::CheckInput in;
+    in.polyline = points;
+    in.max_velocity = limits.max_velocity;
+    in.max_acceleration = limits.max_acceleration;
+    const auto result = testing::check_trajectory(in, samples);
+    ASSERT_TRUE(result.failures.empty()) << "seed " << seed << ": " << result.failures.front();
+    if (every == 500) EXPECT_TRUE(starved) << "seed " << seed << ": a slow producer must starve the planner";
+  }
+}
+
+TEST(RealtimePlannerStreaming, MemoryIsBoundedByTheWindow) {
+  const AxisLimits limits{Eigen::VectorXd::Constant(2, 1.0), Eigen::VectorXd::Constant(2, 10.0)};
+  PlannerOptions options;
+  options.lookahead = 4;
+  RealtimePlanner planner(limits, options, Eigen::Vector2d(0, 0));
+  int accepted = 0;
+  while (planner.can_append()) planner.append(Eigen::Vector2d(++accepted, accepted % 2));
+  EXPECT_EQ(accepted, options.lookahead + 1);  // the segment being executed and k ahead
+  EXPECT_THROW(planner.append(Eigen::Vector2d(9, 9)), std::logic_error);
+}
+
+TEST(RealtimePlannerStreaming, BadInputIsRejectedWithAClearError) {
+  const AxisLimits limits{Eigen::VectorXd::Constant(2, 1.0), Eigen::VectorXd::Constant(2, 10.0)};
+  RealtimePlanner planner(limits, PlannerOptions{}, Eigen::Vector2d(0, 0));
+  EXPECT_THROW(planner.append(Eigen::Vector3d(1, 1, 1)), std::invalid_argument);
+  EXPECT_THROW(planner.append(Eigen::Vector2d(NAN, 1)), std::invalid_argument);
+  EXPECT_THROW(planner.append(Eigen::Vector2d(1, 1), 0.0), std::invalid_argument);
+  EXPECT_THROW(planner.append(Eigen::Vector2d(1, 1), NAN), std::invalid_argument);
+  PlannerOptions bad;
+  bad.lookahead = 0;
+  EXPECT_THROW(RealtimePlanner(limits, bad, Eigen::Vector2d(0, 0)), std::invalid_argument);
+  bad = PlannerOptions{};
+  bad.period = 0;
+  EXPECT_THROW(RealtimePlanner(limits, bad, Eigen::Vector2d(0, 0)), std::invalid_argument);
+  const AxisLimits zero{Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)};
+  EXPECT_THROW(RealtimePlanner(zero, PlannerOptions{}, Eigen::Vector2d(0, 0)), std::invalid_argument);
+  const AxisLimits nan{Eigen::Vector2d(1, 1), Eigen::Vector2d(1, NAN)};
+  EXPECT_THROW(RealtimePlanner(nan, PlannerOptions{}, Eigen::Vector2d(0, 0)), std::invalid_argument);
+}
+
+TEST(RealtimePlannerTiming, SingleSegmentTakesTheTimeOptimalDuration) {
+  // From rest to rest along one segment the optimum is the trapezoid L / V + V / A (or the
+  // triangle 2 sqrt(L / A)); the samples reach the end within one period of it.
+  for (double length : {0.05, 0.5, 3.0}) {
+    const AxisLimits limits{Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(8.0, 4.0)};
+    const Eigen::Vector2d end(0.6 * length, 0.8 * length);
+    const double v = std::min(1.0 / 0.6, 2.0 / 0.8), a = std::min(8.0 / 0.6, 4.0 / 0.8);
+    const double optimal = length >= v * v / a ? length / v + v / a : 2 * std::sqrt(length / a);
+    const auto run = testing::run_planner(limits, PlannerOptions{}, {Eigen::Vector2d(0, 0), end});
+    std::size_t first_at_end = 0;
+    while (run.samples[first_at_end] != end) ++first_at_end;
+    EXPECT_GE(first_at_end * 1e-3, optimal - 1e-9) << length;
+    EXPECT_LE(first_at_end * 1e-3, optimal + 1e-3 + 1e-9) << length;
+  }
+}
+
+TEST(RealtimePlannerTiming, CollinearPointsDoNotSlowTheMotion) {
+  // Splitting a segment into collinear pieces must give the same duration (no transitions).
+  const AxisLimits limits{Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(5, 5, 5)};
+  std::vector<Eigen::VectorXd> split;
+  for (int i = 0; i <= 50; ++i) split.push_back(Eigen::Vector3d(1, 2, -1) * (i / 50.0) * (i / 50.0));
+  const auto one = testing::run_planner(limits, PlannerOptions{}, {split.front(), split.back()});
+  const auto many = testing::run_planner(limits, PlannerOptions{}, split);
+  EXPECT_NEAR(static_cast<double>(many.samples.size()), static_cast<double>(one.samples.size()), 1.0);
 }
 
 }  // namespace

@@ -37,6 +37,9 @@ struct PlannerOptions {
   // paper's bound L_s <= min(L_i, L_{i+1}) / 2 applies.
   double max_corner_deviation = std::numeric_limits<double>::infinity();
   bool measure_replan_time = false;  // record the wall time of every window re-plan
+  // Stop each reverse pass where it reproduces the previous window's bounds (exact, much faster);
+  // false runs the full pass every time, which the tests use to check that both agree bit for bit.
+  bool incremental_reverse_pass = true;
 };
 
 // Throws std::invalid_argument naming the option when it is out of range.
@@ -85,6 +88,7 @@ class RealtimePlanner {
     Segment geometry;
     double feed = 0;        // V_F
     Corner end_corner;      // the corner with the next segment (valid if there is one)
+    double end_bound = 0;   // U at end_corner from the last reverse pass that reached it
   };
   enum class Phase { Idle, Straight, Transition, Done };
 
@@ -96,6 +100,10 @@ class RealtimePlanner {
   double speed_cap(const Slot& s) const;
   const Eigen::VectorXd& end_point(int i) const;
 
+  // The scalars MSLTP needs of window segment j of a window of k segments.
+  WindowSegment window_segment(int j, int k) const;
+  // Reverse pass (2.4) over the window of k segments; returns U at the front segment's end corner.
+  double reverse_pass_to_front(int k);
   // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
   void plan_block(double start_speed_sq, double start_offset);
   // Drops the finished front segment and starts the next block, or stops (Idle / Done).
@@ -110,8 +118,9 @@ class RealtimePlanner {
   Eigen::VectorXd last_point_;   // end of the last appended segment (the start before any)
   bool finished_ = false;
 
-  std::vector<WindowSegment> window_;  // scratch for MSLTP, size k
-  std::vector<double> bounds_;         // scratch for the reverse pass, size k
+  // Absolute index of the last segment of the previous window (-1: none). The reverse pass of the
+  // next window stops where it reproduces a bound of the previous one (see reverse_pass_to_front).
+  std::int64_t previous_window_end_ = -1;
 
   // The block being executed.
   Phase phase_ = Phase::Idle;
