@@ -42,8 +42,9 @@ std::vector<Field> split(std::string_view line) {
 [[noreturn]] void fail(const std::string& path, int line, int column, const std::string& field,
                        const std::string& what) {
   std::ostringstream message;
-  message << path << ":" << line;
-  if (column > 0) message << ":" << column;
+  message << path;
+  if (line > 0) message << ":" << line;
+  if (line > 0 && column > 0) message << ":" << column;
   message << ": ";
   if (!field.empty()) message << "field '" << field << "': ";
   message << what;

@@ -1,0 +1,22 @@
+// Runs the built `mrtsltp` executable as a user would, capturing exit status, stdout and stderr.
+#pragma once
+
+#include <string>
+
+namespace mrtsltp::testing {
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+};
+
+// `arguments` is appended to the executable's path as shell words (quote them as needed).
+CliResult run_cli(const std::string& arguments);
+
+// A fresh empty directory for one test's files.
+std::string temporary_directory(const std::string& name);
+void write_file(const std::string& path, const std::string& content);
+std::string read_file(const std::string& path);
+bool file_exists(const std::string& path);
+
+}  // namespace mrtsltp::testing

@@ -1,0 +1,152 @@
+// `mrtsltp plan` as DESIGN.md specifies it: input formats, output format, --json, exit codes, and
+// a clear file:line:column error for every kind of bad CSV, with no output file left behind.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "cli_run.hpp"
+
+namespace mrtsltp::testing {
+namespace {
+
+struct Rows {
+  std::vector<std::vector<double>> values;
+  std::vector<std::string> header;
+};
+
+Rows parse_output(const std::string& csv) {
+  Rows rows;
+  std::stringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream h(line);
+  for (std::string cell; std::getline(h, cell, ',');) rows.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
+    rows.values.push_back(v);
+  }
+  return rows;
+}
+
+class PlanCli : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = temporary_directory(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  std::string input(const std::string& content) {
+    const std::string path = dir_ + "/in.csv";
+    write_file(path, content);
+    return path;
+  }
+  std::string output() const { return dir_ + "/out.csv"; }
+  CliResult plan(const std::string& content, const std::string& options = "--vmax 2 --amax 20") {
+    return run_cli("plan " + input(content) + " -o " + output() + " " + options);
+  }
+  std::string dir_;
+};
+
+TEST_F(PlanCli, WritesTheSampledTrajectoryFromFirstToLastAtRest) {
+  const auto r = plan("q1,q2\n0,0\n1,0\n1,1\n", "--vmax 2,1 --amax 20,10 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Rows rows = parse_output(read_file(output()));
+  EXPECT_EQ(rows.header, (std::vector<std::string>{"t", "q1", "q2"}));
+  ASSERT_GT(rows.values.size(), 100u);
+  EXPECT_EQ(rows.values.front(), (std::vector<double>{0, 0, 0}));
+  const auto& last = rows.values.back();
+  EXPECT_EQ(std::vector<double>(last.begin() + 1, last.end()), (std::vector<double>{1, 1}));
+  EXPECT_EQ(std::vector<double>(last.begin() + 1, last.end()),
+            std::vector<double>(rows.values[rows.values.size() - 2].begin() + 1, rows.values[rows.values.size() - 2].end()));
+  for (std::size_t i = 0; i < rows.values.size(); ++i) EXPECT_NEAR(rows.values[i][0], i * 0.001, 1e-12);
+  for (const char* key : {"\"duration_s\":", "\"segments\":2", "\"samples\":", "\"plan_us_median\":", "\"plan_us_max\":"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+}
+
+TEST_F(PlanCli, TimesGiveFeedsAndTheFeedSlowsTheMotion) {
+  // t: feed = L / dt. One metre-like unit in 2 s is far below the axis limits: ~2 s plus ramps.
+  const auto slow = plan("t,q1\n0,0\n2,1\n", "--vmax 5 --amax 50 --json");
+  ASSERT_EQ(slow.status, 0) << slow.err;
+  const auto fast = plan("q1\n0\n1\n", "--vmax 5 --amax 50 --json");
+  ASSERT_EQ(fast.status, 0) << fast.err;
+  auto duration = [](const std::string& json) { return std::stod(json.substr(json.find("\"duration_s\":") + 13)); };
+  EXPECT_NEAR(duration(slow.out), 2.0 + 0.5 / 50, 2e-3);
+  EXPECT_NEAR(duration(fast.out), 1.0 / 5 + 5.0 / 50, 2e-3);
+  const auto vf = plan("q1,vf\n0,0.5\n1,0\n", "--vmax 5 --amax 50 --json");
+  ASSERT_EQ(vf.status, 0) << vf.err;
+  EXPECT_NEAR(duration(vf.out), 2.0 + 0.5 / 50, 2e-3);
+}
+
+TEST_F(PlanCli, FilterTapsDelayAndSmoothButKeepTheEnd) {
+  const auto r = plan("q1\n0\n1\n", "--vmax 2 --amax 20 --filter-taps 20");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Rows rows = parse_output(read_file(output()));
+  EXPECT_EQ(rows.values.back()[1], 1.0);
+  // The first planned step 0.5 A T^2 = 1e-5 enters the triangle kernel with weight 1 / m^2.
+  EXPECT_NEAR(rows.values[1][1], 1e-5 / 400, 1e-15);
+}
+
+struct BadCsv {
+  const char* name;
+  const char* content;
+  const char* options;
+  const char* message;  // expected substring of the one-line error
+};
+
+class PlanCliBadInput : public PlanCli, public ::testing::WithParamInterface<BadCsv> {};
+
+TEST_P(PlanCliBadInput, ExitsTwoWithFileLineAndFieldAndWritesNothing) {
+  const BadCsv& bad = GetParam();
+  const auto r = plan(bad.content, bad.options);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(bad.message), std::string::npos) << "stderr: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  EXPECT_FALSE(file_exists(output()));
+}
+
+const BadCsv kBadInputs[] = {
+    {"NoHeader", "0,0\n1,1\n", "--vmax 1 --amax 1", "in.csv:1:1: field '0': unknown column"},
+    {"Empty", "", "--vmax 1 --amax 1", "the file is empty"},
+    {"HeaderOnly", "q1,q2\n", "--vmax 1 --amax 1", "needs at least 2 distinct positions"},
+    {"Ragged", "q1,q2\n0,0\n1\n", "--vmax 1 --amax 1", "in.csv:3: row has 1 fields, the header has 2"},
+    {"NotANumber", "q1,q2\n0,0\n1,abc\n", "--vmax 1 --amax 1", "in.csv:3:3: field 'q2': 'abc' is not a number"},
+    {"NaN", "q1,q2\n0,0\nnan,1\n", "--vmax 1 --amax 1", "in.csv:3:1: field 'q1': value is not finite"},
+    {"Infinite", "q1\n0\ninf\n", "--vmax 1 --amax 1", "in.csv:3:1: field 'q1': value is not finite"},
+    {"OneDistinctPoint", "q1,q2\n1,1\n1,1\n", "--vmax 1 --amax 1", "needs at least 2 distinct positions"},
+    {"MissingAxis", "q1,q3\n0,0\n1,1\n", "--vmax 1 --amax 1", "field 'q2': column is missing"},
+    {"DuplicateColumn", "q1,q1\n0,0\n1,1\n", "--vmax 1 --amax 1", "field 'q1': column appears twice"},
+    {"TimesNotIncreasing", "t,q1\n0,0\n0,1\n", "--vmax 1 --amax 1", "in.csv:3:1: field 't': times must increase"},
+    {"BothTimeAndFeed", "t,vf,q1\n0,1,0\n1,1,1\n", "--vmax 1 --amax 1", "either a t or a vf column"},
+    {"ZeroFeed", "q1,vf\n0,0\n1,1\n", "--vmax 1 --amax 1", "in.csv:2: field 'vf': feed velocity must be > 0"},
+    {"ZeroLimit", "q1\n0\n1\n", "--vmax 0 --amax 1", "--vmax: '0' is not a finite number > 0"},
+    {"WrongLimitCount", "q1,q2\n0,0\n1,1\n", "--vmax 1,2,3 --amax 1", "--vmax: give one value or one per axis (2)"},
+    {"NaNLimit", "q1\n0\n1\n", "--vmax nan --amax 1", "--vmax: 'nan' is not a finite number > 0"},
+    {"ZeroWindow", "q1\n0\n1\n", "--vmax 1 --amax 1 --lookahead 0", "lookahead must be between 1"},
+    {"ZeroPeriod", "q1\n0\n1\n", "--vmax 1 --amax 1 --period 0", "period must be a finite number of seconds > 0"},
+    {"TooManySamples", "q1\n0\n1000\n", "--vmax 1e-3 --amax 1 --max-samples 1000", "needs more than 1000 samples"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Table, PlanCliBadInput, ::testing::ValuesIn(kBadInputs),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST_F(PlanCli, MissingFileAndMissingOptionsAreUsageErrors) {
+  auto r = run_cli("plan " + dir_ + "/nope.csv -o " + output() + " --vmax 1 --amax 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nope.csv: cannot open the file"), std::string::npos) << r.err;
+  r = run_cli("plan " + input("q1\n0\n1\n") + " -o " + output());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--vmax"), std::string::npos) << r.err;
+  r = run_cli("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("plan"), std::string::npos);
+}
+
+TEST_F(PlanCli, RepeatedPointsAreMergedNotRejected) {
+  const auto r = plan("q1,q2\n0,0\n0,0\n1,0\n1,0\n1,0\n1,1\n1,1\n", "--vmax 1 --amax 10 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"segments\":2"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace mrtsltp::testing
