@@ -43,7 +43,10 @@ double forward_bound(const WindowSegment& segment, double start_speed_sq, double
   const double beta = 1 - two_a * segment.end_radius_per_speed_sq;
   double y = std::min(end_bound, (start_speed_sq + d) / alpha);  // (acc)
   if (beta < 0) y = std::min(y, (d - start_speed_sq) / -beta);   // (dec) as an upper bound
-  return std::max(y, 0.0);
+  // (dec) as a lower bound: above y only after a command lowered the caps (beyond rounding).
+  const double lowest = beta > 0 ? (start_speed_sq - d) / beta : 0.0;
+  const double rounding = 1e-12 * (start_speed_sq + d);
+  return std::max(lowest > y + rounding ? lowest : y, 0.0);
 }
 
 void reverse_pass(const WindowSegment* segments, int count, double* bounds) {

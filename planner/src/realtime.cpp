@@ -29,7 +29,11 @@ void validate(const PlannerOptions& options) {
 
 RealtimePlanner::RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
                                  const Eigen::Ref<const Eigen::VectorXd>& start)
-    : limits_(limits), options_(options), last_point_(start) {
+    : limits_(limits),
+      options_(options),
+      last_point_(start),
+      hold_(start),
+      command_effect_time_(std::numeric_limits<double>::quiet_NaN()) {
   validate(limits_);
   validate(options_);
   if (start.size() != limits_.axes()) {
@@ -81,8 +85,36 @@ void RealtimePlanner::append(const Eigen::Ref<const Eigen::VectorXd>& position, 
 
 void RealtimePlanner::finish() { finished_ = true; }
 
+void RealtimePlanner::command_issued() {
+  command_pending_ = true;
+  command_effect_time_ = std::numeric_limits<double>::quiet_NaN();
+  previous_window_end_ = -1;  // every cap may have changed: the next reverse pass runs in full
+}
+
+void RealtimePlanner::set_feed_override(double factor) {
+  if (!(factor >= kMinFeedOverride && factor <= kMaxFeedOverride)) {
+    throw std::invalid_argument("feed override must be between " + std::to_string(kMinFeedOverride) +
+                                " and " + std::to_string(kMaxFeedOverride) + ", got " + std::to_string(factor));
+  }
+  feed_override_ = factor;
+  command_issued();
+}
+
+void RealtimePlanner::stop() {
+  stop_requested_ = true;
+  command_issued();
+}
+
+void RealtimePlanner::resume() {
+  stop_requested_ = false;
+  command_issued();
+}
+
 double RealtimePlanner::speed_cap(const Slot& s) const {
-  return std::min(s.feed, s.geometry.max_velocity);  // V_F capped by V_max,i (eq. 3)
+  if (stop_requested_) return 0;
+  // V_F scaled by the override, capped by V_max,i (eq. 3); an override below 1 also scales V_max,i
+  // so that it slows segments whose feed is unlimited.
+  return std::min(feed_override_ * s.feed, std::min(1.0, feed_override_) * s.geometry.max_velocity);
 }
 
 const Eigen::VectorXd& RealtimePlanner::end_point(int i) const {
@@ -126,6 +158,13 @@ double RealtimePlanner::reverse_pass_to_front(int k) {
 }
 
 void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
+  if (stop_requested_ && start_speed_sq == 0) {
+    // Already at rest: a stop holds here (a zero-speed profile would skip the segment).
+    start_offset_ = start_offset;
+    hold_ = slot(0).start + slot(0).geometry.direction * start_offset;
+    phase_ = Phase::Stopped;
+    return;
+  }
   const auto clock_start = options_.measure_replan_time ? std::chrono::steady_clock::now()
                                                         : std::chrono::steady_clock::time_point{};
   const int k = std::min(count_, options_.lookahead);
@@ -136,12 +175,19 @@ void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
 
   const Slot& front = slot(0);
   const double end_radius = front_segment.end_radius_per_speed_sq * end_speed_sq;
-  straight_ = plan_straight(front.geometry.length - start_offset - end_radius, start_speed_sq,
-                            end_speed_sq, speed_cap(front), front.geometry.max_acceleration);
-  corner_speed_ = std::sqrt(end_speed_sq);
+  const double straight_length = front.geometry.length - start_offset - end_radius;
+  straight_ = plan_straight(straight_length, start_speed_sq, end_speed_sq, speed_cap(front),
+                            front.geometry.max_acceleration);
+  // A stop that ends within this segment: no transition; the block ends at rest (Stopped).
+  stops_in_segment_ = stop_requested_ && straight_.length < straight_length;
+  corner_speed_ = stops_in_segment_ ? 0.0 : std::sqrt(end_speed_sq);
   transition_time_ = k > 1 ? transition_duration(front.end_corner, corner_speed_) : 0.0;
   start_offset_ = start_offset;
   phase_ = Phase::Straight;
+  if (command_pending_) {
+    command_pending_ = false;
+    command_effect_time_ = current_time_;
+  }
   window_was_short_ = k < options_.lookahead && !finished_;
   grew_since_plan_ = false;
   if (options_.measure_replan_time) {
@@ -152,6 +198,17 @@ void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
 
 void RealtimePlanner::advance_block() {
   const double duration = straight_.duration() + transition_time_;
+  if (stops_in_segment_) {
+    start_offset_ += straight_.length;
+    if (!stop_requested_) {  // resumed while braking to the stop: go on from rest here
+      block_start_time_ += duration;
+      plan_block(0, start_offset_);
+      return;
+    }
+    hold_ = slot(0).start + slot(0).geometry.direction * start_offset_;
+    phase_ = Phase::Stopped;
+    return;
+  }
   const double end_speed = corner_speed_;
   const double end_radius = end_speed > 0 ? transition_radius(slot(0).end_corner, end_speed) : 0.0;
   front_ = (front_ + 1) % capacity();
@@ -162,7 +219,21 @@ void RealtimePlanner::advance_block() {
     return;
   }
   block_start_time_ += duration;
+  if (stop_requested_ && end_speed == 0) {
+    hold_ = slot(0).start;  // stopped exactly at the corner point
+    start_offset_ = 0;
+    phase_ = Phase::Stopped;
+    return;
+  }
   plan_block(end_speed * end_speed, end_radius);
+}
+
+void RealtimePlanner::replan_straight_at(double t) {
+  const double local = t - block_start_time_;
+  const double offset = start_offset_ + straight_.distance_at(local);
+  const double speed = straight_.speed_at(local);
+  block_start_time_ = t;
+  plan_block(speed * speed, offset);
 }
 
 void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
@@ -170,7 +241,9 @@ void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::Vector
   if (phase_ == Phase::Straight) {
     const double s = start_offset_ + straight_.distance_at(local_time);
     out = front.start + front.geometry.direction * s;
+    path_speed_ = straight_.speed_at(local_time);
   } else {
+    path_speed_ = corner_speed_;
     const double tau = std::min(local_time - straight_.duration(), transition_time_);
     transition_position(end_point(0), front.geometry, front.end_corner, corner_speed_, tau, out);
   }
@@ -178,22 +251,19 @@ void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::Vector
 
 PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
   const double t = next_sample_time();
+  current_time_ = t;
   ++sample_index_;
   if (phase_ == Phase::Idle && count_ == 0 && finished_) phase_ = Phase::Done;
-  if (phase_ == Phase::Idle && count_ > 0) {
-    block_start_time_ = t;  // start from rest now, not when the previous block ended
-    plan_block(0, 0);
-  }
-  if (phase_ == Phase::Straight && grew_since_plan_ && window_was_short_ &&
-      t - block_start_time_ < straight_.duration()) {
-    // More of the path is known than when this straight part was planned: re-plan it from the
-    // current position and speed, so the robot need not slow down for a window end that moved.
-    const double local = t - block_start_time_;
-    const double offset = start_offset_ + straight_.distance_at(local);
-    const double speed = straight_.speed_at(local);
+  if ((phase_ == Phase::Idle && count_ > 0 && !stop_requested_) || (phase_ == Phase::Stopped && !stop_requested_)) {
+    // Start from rest now (not when the previous block ended): after waiting for positions, or on
+    // resume after a stop, from where the robot stands.
     block_start_time_ = t;
-    plan_block(speed * speed, offset);
+    plan_block(0, phase_ == Phase::Stopped ? start_offset_ : 0.0);
   }
+  const bool in_straight = phase_ == Phase::Straight && t - block_start_time_ < straight_.duration();
+  // Re-plan the straight part being executed when more of the path became known than when it was
+  // planned (the window's end moved), or a command arrived.
+  if (in_straight && (command_pending_ || (grew_since_plan_ && window_was_short_))) replan_straight_at(t);
   while (phase_ == Phase::Straight || phase_ == Phase::Transition) {
     const double local = t - block_start_time_;
     if (phase_ == Phase::Straight && local >= straight_.duration()) phase_ = Phase::Transition;
@@ -204,8 +274,21 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
     write_position(local, out);
     return PlannerStatus::Working;
   }
+  path_speed_ = 0;
+  if (command_pending_ && phase_ != Phase::Stopped) {
+    command_pending_ = false;  // at rest: nothing to re-plan until there is a block again
+    command_effect_time_ = t;
+  }
+  if (phase_ == Phase::Stopped) {
+    if (command_pending_) {
+      command_pending_ = false;
+      command_effect_time_ = t;
+    }
+    out = hold_;
+    return PlannerStatus::Stopped;
+  }
   out = last_point_;
-  if (phase_ == Phase::Idle) return PlannerStatus::Starved;
+  if (phase_ == Phase::Idle) return stop_requested_ ? PlannerStatus::Stopped : PlannerStatus::Starved;
   ++end_samples_;
   return end_samples_ >= 2 ? PlannerStatus::Finished : PlannerStatus::Working;
 }

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mrtsltp::testing {
 
 PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
                        const std::vector<Eigen::VectorXd>& points, const std::vector<double>& feeds,
-                       std::size_t max_samples) {
+                       std::size_t max_samples, const std::vector<Command>& commands) {
   PlannedRun run;
   RealtimePlanner planner(limits, options, points.front());
   std::size_t next = 1;
@@ -17,9 +19,25 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
       if (++next == points.size()) planner.finish();
     }
     if (points.size() == 1) planner.finish();
+    for (const Command& c : commands) {
+      if (std::abs(c.time - planner.next_sample_time()) > 0.5 * options.period) continue;
+      if (c.kind == Command::Override) planner.set_feed_override(c.factor);
+      if (c.kind == Command::Stop) planner.stop();
+      if (c.kind == Command::Resume) planner.resume();
+    }
     const PlannerStatus status = planner.next_sample(q);
     run.samples.push_back(q);
+    run.statuses.push_back(status);
     if (status == PlannerStatus::Finished) break;
+    if (status == PlannerStatus::Stopped && !planner.stop_requested()) {
+      ADD_FAILURE() << "stopped without a stop at t = " << planner.next_sample_time();
+      break;
+    }
+    if (status == PlannerStatus::Stopped && run.samples.size() >= 2 && run.samples.back() == run.samples[run.samples.size() - 2]) {
+      bool resume_ahead = false;
+      for (const Command& c : commands) resume_ahead |= c.kind == Command::Resume && c.time >= planner.next_sample_time();
+      if (!resume_ahead) break;  // stopped for good: the run ends at rest where it stopped
+    }
     // Starved is legitimate when the window's k segments were all used up within one period
     // (tiny segments): the planner then waits at rest for the positions it had no room for.
     if (status == PlannerStatus::Starved && next == points.size()) {

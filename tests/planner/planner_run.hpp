@@ -11,13 +11,21 @@ namespace mrtsltp::testing {
 
 struct PlannedRun {
   std::vector<Eigen::VectorXd> samples;
+  std::vector<PlannerStatus> statuses;
   std::int64_t segments = 0;
+};
+
+// A real-time command delivered before the sample at `time`.
+struct Command {
+  enum Kind { Override, Stop, Resume } kind;
+  double time;
+  double factor = 1;  // for Override
 };
 
 // Feeds `points` (feeds[i] for the segment ending at points[i], or unlimited when empty) and
 // collects samples until Finished. Fails the current test if it takes more than max_samples.
 PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
                        const std::vector<Eigen::VectorXd>& points, const std::vector<double>& feeds = {},
-                       std::size_t max_samples = 5'000'000);
+                       std::size_t max_samples = 5'000'000, const std::vector<Command>& commands = {});
 
 }  // namespace mrtsltp::testing

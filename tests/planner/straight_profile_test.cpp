@@ -24,9 +24,9 @@ TEST(StraightProfile, ReachesTheEndAtTheEndSpeedWithinTheRate) {
     EXPECT_NEAR(p.distance_at(p.duration()), length, 1e-12 * (1 + length));
     EXPECT_NEAR(p.speed_at(p.duration()), std::sqrt(w1), 1e-9 * (1 + cap));
     EXPECT_NEAR(p.speed_at(0), v0, 1e-12);
-    EXPECT_LE(p.peak_speed, cap * (1 + 1e-12) + 1e-12);
-    EXPECT_LE(p.accel, accel * (1 + 1e-9));
-    EXPECT_LE(p.decel, accel * (1 + 1e-9));
+    EXPECT_LE(p.cruise_speed, cap * (1 + 1e-12) + 1e-12);
+    EXPECT_LE(std::abs(p.first_rate), accel * (1 + 1e-9));
+    EXPECT_LE(std::abs(p.last_rate), accel * (1 + 1e-9));
     // Distance is the integral of speed: check by the trapezoidal rule on a fine grid.
     double integral = 0, previous = p.speed_at(0);
     const int steps = 2000;
@@ -36,7 +36,7 @@ TEST(StraightProfile, ReachesTheEndAtTheEndSpeedWithinTheRate) {
       previous = v;
     }
     // Exact on each linear piece; each of the two kinks costs at most peak * step / 2.
-    EXPECT_NEAR(integral, length, p.peak_speed * p.duration() / steps + 1e-12);
+    EXPECT_NEAR(integral, length, p.cruise_speed * p.duration() / steps + 1e-12);
   }
 }
 
@@ -50,6 +50,27 @@ TEST(StraightProfile, SingleSegmentFromRestToRestIsTimeOptimal) {
       EXPECT_NEAR(p.duration(), optimal, 1e-12 * optimal);
     }
   }
+}
+
+TEST(StraightProfile, FasterThanTheCapSlowsDownAtOnce) {
+  // After an override decrease: from 2 to the cap 0.5 at A = 4 takes (4 - 0.25) / 8 of the length.
+  const StraightProfile p = plan_straight(10, 4, 0.25, 0.5, 4);
+  EXPECT_DOUBLE_EQ(p.first_rate, -4);
+  EXPECT_NEAR(p.distance_at(p.first_time), 3.75 / 8, 1e-12);
+  EXPECT_NEAR(p.speed_at(p.first_time + 1e-9), 0.5, 1e-12);
+  EXPECT_NEAR(p.distance_at(p.duration()), 10, 1e-12);
+}
+
+TEST(StraightProfile, StopEndsAtRestAfterTheBrakingDistance) {
+  // Stop command (3.2): v^2 / (2 A) on a straight segment.
+  const StraightProfile p = plan_straight(10, 9, 0, 0, 6);
+  EXPECT_DOUBLE_EQ(p.length, 9.0 / 12);
+  EXPECT_NEAR(p.duration(), 3.0 / 6, 1e-12);
+  EXPECT_EQ(p.speed_at(p.duration()), 0);
+  // Not enough room: brake over the whole length to the end speed the look-ahead chose.
+  const StraightProfile q = plan_straight(0.5, 9, 3, 0, 6);
+  EXPECT_DOUBLE_EQ(q.length, 0.5);
+  EXPECT_NEAR(q.first_rate, -6, 1e-12);
 }
 
 }  // namespace

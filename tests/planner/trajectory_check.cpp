@@ -75,7 +75,7 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
     }
   }
   if (q.front() != poly.front()) fail("the first sample is not the first position");
-  if (q.back() != poly.back()) {
+  if (q.back() != poly.back() && !in.ends_stopped) {
     std::ostringstream s;
     s << "the last sample is not exactly the last position (off by " << (q.back() - poly.back()).norm() << ")";
     fail(s.str());

@@ -16,6 +16,8 @@ struct CheckInput {
   double max_corner_deviation = 1e300;  // as given to the planner
   // Extra allowance on the corner deviation (the S-filter's bound, for filtered trajectories).
   double extra_deviation = 0;
+  // The run ended with a stop command: at rest on the path, not at the last position.
+  bool ends_stopped = false;
 };
 
 struct CheckResult {

@@ -47,6 +47,10 @@ double reverse_bound(const WindowSegment& segment, double start_c, double start_
 
 // Forward step of 2.5: the largest w in [0, end_bound] at the end corner of `segment` reachable
 // from `start_speed_sq`, when the transition at its start already uses `start_radius` of it.
+// When even full braking cannot get below end_bound (after a feed override decrease or a stop
+// command lowered the caps, 3.1-3.2), the lowest reachable w: brake as hard as the limits allow.
+// That w stays within the bounds of the limits alone, because the start was reached by a plan
+// that respected them (the stoppable set of the limits is an interval containing 0).
 double forward_bound(const WindowSegment& segment, double start_speed_sq, double start_radius,
                      double end_bound);
 

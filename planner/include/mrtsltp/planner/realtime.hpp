@@ -9,6 +9,19 @@
 // the window had room and more positions arrive, the straight part being executed is re-planned
 // from the current position and speed (the transition being executed is never changed).
 //
+// Real-time commands (section 3), accepted between any two samples:
+//   - feed override F (3.1): every segment's cap becomes min(F V_F, min(1, F) V_max); an increase
+//     or decrease re-plans the straight part being executed from the current position and speed
+//     (a decrease brakes at once at A_max,i, and where braking cannot reach the new cap by the next
+//     corner, the corner is taken at the lowest speed the limits allow and braking continues);
+//   - stop (3.2): every cap becomes 0: brake on the path to rest as soon as the limits allow,
+//     across corners when one segment is not enough; on a straight part the stopping distance is
+//     v^2 / (2 A_max,i);
+//   - resume (feed hold / cycle start, beyond the paper): re-plan from rest where it stopped, to
+//     the same end.
+// A transition already being executed is finished first (its parabola is committed), so a command
+// takes effect at the next sample in a straight part, or at the end of the current transition.
+//
 // The caller drives it one sample per interpolation period (Ruckig-style): next_sample() returns
 // the position at t = i T for i = 0, 1, 2, ... The first sample is the first position; once the
 // stream is finished and the end reached, samples are exactly the last position and the status
@@ -48,6 +61,7 @@ void validate(const PlannerOptions& options);
 enum class PlannerStatus {
   Working,   // moving, or at rest at the end before the final sample
   Starved,   // at rest at the last known position, waiting for more positions
+  Stopped,   // at rest after a stop command, waiting for resume()
   Finished,  // at rest at the last position of a finished stream; every later sample is the same
 };
 
@@ -73,6 +87,23 @@ class RealtimePlanner {
   // No more positions: the last one appended is the end of the trajectory.
   void finish();
 
+  // Feed override factor F (3.1), kMinFeedOverride <= F <= kMaxFeedOverride; throws
+  // std::invalid_argument otherwise. Takes effect as described above.
+  void set_feed_override(double factor);
+  double feed_override() const { return feed_override_; }
+  void stop();    // stop command (3.2)
+  void resume();  // after stop(): continue from rest to the same end
+  bool stop_requested() const { return stop_requested_; }
+  // Sample time at which the latest command took effect (the first re-plan after it); NaN while
+  // it is pending or when there was none. The first sample that differs follows one period later.
+  double last_command_effect_time() const { return command_effect_time_; }
+  // Generalized path speed at the last sample, and the current segment's speed cap.
+  double path_speed() const { return path_speed_; }
+  double current_speed_cap() const { return count_ > 0 ? speed_cap(slot(0)) : 0.0; }
+
+  static constexpr double kMinFeedOverride = 1e-3;
+  static constexpr double kMaxFeedOverride = 100;
+
   // Writes the position at the next sample time into `out` (size axes()).
   PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out);
 
@@ -90,7 +121,7 @@ class RealtimePlanner {
     Corner end_corner;      // the corner with the next segment (valid if there is one)
     double end_bound = 0;   // U at end_corner from the last reverse pass that reached it
   };
-  enum class Phase { Idle, Straight, Transition, Done };
+  enum class Phase { Idle, Straight, Transition, Stopped, Done };
 
   Slot& slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
   const Slot& slot(int i) const {
@@ -106,8 +137,11 @@ class RealtimePlanner {
   double reverse_pass_to_front(int k);
   // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
   void plan_block(double start_speed_sq, double start_offset);
-  // Drops the finished front segment and starts the next block, or stops (Idle / Done).
+  // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done).
   void advance_block();
+  // Re-plans the straight part being executed from the position and speed at sample time t.
+  void replan_straight_at(double t);
+  void command_issued();
   void write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out);
 
   AxisLimits limits_;
@@ -131,6 +165,15 @@ class RealtimePlanner {
   double transition_time_ = 0;      // t_m of that transition (0: none)
   bool window_was_short_ = false;   // planned with fewer than k segments known
   bool grew_since_plan_ = false;
+  bool stops_in_segment_ = false;   // the straight part ends at rest before the segment's end
+  Eigen::VectorXd hold_;            // position while Stopped
+
+  double feed_override_ = 1;
+  bool stop_requested_ = false;
+  bool command_pending_ = false;    // a command arrived after the current block was planned
+  double command_effect_time_;
+  double current_time_ = 0;         // time of the sample being computed
+  double path_speed_ = 0;
 
   std::int64_t sample_index_ = 0;
   int end_samples_ = 0;

@@ -4,31 +4,34 @@
 // The paper's cases (Figs. 4-7) are all one trapezoid: accelerate at A_max,i from v_s to the
 // critical velocity v_c = sqrt((v_s^2 + v_t^2 + 2 A_max L_c) / 2) (eq. 14, 15), capped at the feed
 // V_F (then cruise at V_F), and decelerate to v_t; a phase of zero length is simply absent.
-// Acceleration and deceleration both happen along the segment's direction, so each axis sees
+// After a feed override decrease or a stop command (3.1, 3.2) the start can be faster than the
+// cap: then the first phase decelerates at once to the cap. A cap of 0 with v_t = 0 (a stop) ends
+// the profile where the speed reaches 0, usually before the segment's end.
+// Every phase runs along the segment's direction at no more than A_max,i, so each axis sees
 // |a R_ij| <= A_max^j (eq. 3).
 #pragma once
 
 namespace mrtsltp {
 
 struct StraightProfile {
-  double length = 0;       // L_c, generalized length of the straight part
-  double start_speed = 0;  // v_s
-  double peak_speed = 0;   // v_c or V_F
-  double end_speed = 0;    // v_t
-  double accel = 0;        // rate of the accelerating phase (A_max,i)
-  double decel = 0;        // rate of the decelerating phase (A_max,i)
-  double accel_time = 0;
+  double length = 0;        // distance covered, L_c (or the stopping distance, see above)
+  double start_speed = 0;   // v_s
+  double cruise_speed = 0;  // v_c or V_F
+  double end_speed = 0;     // v_t
+  double first_rate = 0;    // signed rate of the first phase (v_s -> cruise), > 0 accelerates
+  double last_rate = 0;     // signed rate of the last phase (cruise -> v_t)
+  double first_time = 0;
   double cruise_time = 0;
-  double decel_time = 0;
+  double last_time = 0;
 
-  double duration() const { return accel_time + cruise_time + decel_time; }
+  double duration() const { return first_time + cruise_time + last_time; }
   // Distance travelled after time t (t clamped to [0, duration()]).
   double distance_at(double t) const;
   // Generalized speed at time t (t clamped to [0, duration()]).
   double speed_at(double t) const;
 };
 
-// The time-optimal trapezoid over `length` from start_speed_sq to end_speed_sq under `accel` and
+// The time-optimal profile over `length` from start_speed_sq to end_speed_sq under `accel` and
 // the speed cap. The look-ahead guarantees |end^2 - start^2| <= 2 accel length; when rounding makes
 // it fail by a few ulps, the phase's rate is stretched to fit exactly (never the distance).
 StraightProfile plan_straight(double length, double start_speed_sq, double end_speed_sq,

@@ -1,0 +1,174 @@
+// Real-time commands of the streaming planner (sections 3.1 and 3.2, and resume): random feed
+// overrides, stops and resumes at random times on random polylines keep every invariant; the
+// stopping distance is v^2 / (2 A); the paper's velocity-tuning case has its expected shape.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "mrtsltp/planner/realtime.hpp"
+#include "planner_run.hpp"
+#include "trajectory_check.hpp"
+
+namespace mrtsltp {
+namespace {
+
+using testing::Command;
+
+Eigen::VectorXd random_vector(std::mt19937_64& rng, int n, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd v(n);
+  for (int j = 0; j < n; ++j) v[j] = u(rng);
+  return v;
+}
+
+testing::CheckResult check(const AxisLimits& limits, const PlannerOptions& options,
+                           const std::vector<Eigen::VectorXd>& points, const testing::PlannedRun& run) {
+  // (a run that ends stopped must end at rest on the path instead of at the last position)
+  testing::CheckInput in;
+  in.polyline = testing::distinct_points(points);
+  in.max_velocity = limits.max_velocity;
+  in.max_acceleration = limits.max_acceleration;
+  in.period = options.period;
+  in.max_corner_deviation = options.max_corner_deviation;
+  in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
+  return testing::check_trajectory(in, run.samples);
+}
+
+TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::uint64_t seed = 1; seed <= 800; ++seed) {
+    std::mt19937_64 rng(seed);
+    const int n = 1 + static_cast<int>(seed % 6);
+    const AxisLimits limits{Eigen::VectorXd::Constant(n, 1 + 3 * u(rng)), Eigen::VectorXd::Constant(n, 5 + 40 * u(rng))};
+    PlannerOptions options;
+    options.lookahead = 1 + static_cast<int>(seed % 12);
+    if (seed % 4 == 0) options.max_corner_deviation = 0.01;
+    std::vector<Eigen::VectorXd> points{random_vector(rng, n, 1)};
+    const int m = 3 + static_cast<int>(u(rng) * 20);
+    for (int i = 0; i < m; ++i) {
+      const double kind = u(rng);
+      if (kind < 0.1 && points.size() > 1) points.push_back(points[points.size() - 2]);  // reversal
+      else if (kind < 0.2) points.push_back(points.back() + random_vector(rng, n, 1e-4));
+      else points.push_back(points.back() + random_vector(rng, n, 0.6));
+    }
+    // Commands at random times (anywhere: straight parts, transitions, accelerating, braking).
+    std::vector<Command> commands;
+    double t = 0;
+    bool stopped = false;
+    for (int c = 0; c < 8; ++c) {
+      t += 0.001 * std::floor(1 + 600 * u(rng));
+      const double kind = u(rng);
+      if (kind < 0.6) {
+        commands.push_back({Command::Override, t, std::pow(10.0, -2 + 3 * u(rng))});
+      } else if (!stopped) {
+        commands.push_back({Command::Stop, t});
+        stopped = true;
+      } else {
+        commands.push_back({Command::Resume, t});
+        stopped = false;
+      }
+    }
+    if (stopped) commands.push_back({Command::Resume, t + 0.5});
+    const auto run = testing::run_planner(limits, options, points, {}, 5'000'000, commands);
+    const auto result = check(limits, options, points, run);
+    ASSERT_TRUE(result.failures.empty()) << "seed " << seed << ": " << result.failures.front();
+  }
+}
+
+TEST(RealtimeCommands, StoppingDistanceOnAStraightSegmentIsVSquaredOverTwoA) {
+  // Cruising at V_max along a long segment: a stop brakes at A_max,i at once.
+  const AxisLimits limits{Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(5.0, 10.0)};
+  const Eigen::Vector2d end(6, 8);  // R = (0.6, 0.8): V = min(1/0.6, 2/0.8) = 1.667, A = 8.333
+  const double v = 1 / 0.6, a = 5 / 0.6;
+  const double stop_time = 2.0;
+  const auto run = testing::run_planner(limits, PlannerOptions{}, {Eigen::Vector2d(0, 0), end}, {}, 5'000'000,
+                                        {{Command::Stop, stop_time}});
+  const std::size_t k = static_cast<std::size_t>(std::lround(stop_time / 1e-3));
+  const double at_command = run.samples[k].norm();
+  ASSERT_EQ(run.statuses.back(), PlannerStatus::Stopped);
+  const double distance = run.samples.back().norm() - at_command;
+  EXPECT_NEAR(distance, v * v / (2 * a), v * 1e-3) << "3.2: L' = v_s^2 / (2 A_m)";
+  EXPECT_LT(run.samples.back().norm(), end.norm());
+  // Stopped on the segment.
+  EXPECT_NEAR(run.samples.back()[0] * 0.8 - run.samples.back()[1] * 0.6, 0, 1e-12);
+}
+
+TEST(RealtimeCommands, StopAcrossCornersWhenOneSegmentIsNotEnough) {
+  // Short segments at speed: braking must continue through several corners, on the path.
+  const AxisLimits limits{Eigen::Vector2d(3, 3), Eigen::Vector2d(4, 4)};
+  std::vector<Eigen::VectorXd> points;
+  for (int i = 0; i < 40; ++i) points.push_back(Eigen::Vector2d(0.1 * i, 0.02 * (i % 2)));
+  testing::PlannedRun free_run = testing::run_planner(limits, PlannerOptions{}, points);
+  const double stop_time = 0.5 * free_run.samples.size() * 1e-3;
+  const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000, {{Command::Stop, stop_time}});
+  ASSERT_EQ(run.statuses.back(), PlannerStatus::Stopped);
+  const auto result = check(limits, PlannerOptions{}, points, run);
+  EXPECT_TRUE(result.failures.empty()) << result.failures.front();
+  const std::size_t k = static_cast<std::size_t>(stop_time / 1e-3);
+  EXPECT_GT(run.samples.back()[0] - run.samples[k][0], 0.1) << "the stop spans more than one segment";
+}
+
+TEST(RealtimeCommands, ResumeReachesTheSameEnd) {
+  const AxisLimits limits{Eigen::Vector3d(2, 2, 2), Eigen::Vector3d(20, 20, 20)};
+  const std::vector<Eigen::VectorXd> points{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
+                                            Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(1, 1, 1)};
+  const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000,
+                                        {{Command::Stop, 0.6}, {Command::Resume, 1.5}});
+  EXPECT_EQ(run.statuses.back(), PlannerStatus::Finished);
+  EXPECT_EQ(run.samples.back(), points.back());
+  EXPECT_TRUE(check(limits, PlannerOptions{}, points, run).failures.empty());
+  int stopped = 0;
+  for (auto s : run.statuses) stopped += s == PlannerStatus::Stopped;
+  EXPECT_GT(stopped, 500) << "held at rest between stop and resume";
+}
+
+// Generalized speed by finite differences of the samples.
+std::vector<double> speeds(const std::vector<Eigen::VectorXd>& q, double period) {
+  std::vector<double> v;
+  for (std::size_t k = 1; k < q.size(); ++k) v.push_back((q[k] - q[k - 1]).norm() / period);
+  return v;
+}
+
+TEST(RealtimeCommands, PaperVelocityTuningCaseHasItsShape) {
+  // Section 4.3: reduce to 1/10 at 400 ms, then x10 at 1500 ms; look-ahead 100, 1 ms. On a long
+  // straight 6-axis path at its feed: the speed falls to 1/10 as fast as A allows, holds, and
+  // comes back to the feed.
+  const AxisLimits limits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+  std::vector<Eigen::VectorXd> points;
+  const Eigen::VectorXd dir = Eigen::VectorXd::LinSpaced(6, 1, 2).normalized();
+  for (int i = 0; i <= 200; ++i) points.push_back(dir * (0.03 * i));
+  std::vector<double> feeds(points.size(), 1.5);
+  const auto run = testing::run_planner(limits, PlannerOptions{}, points, feeds, 5'000'000,
+                                        {{Command::Override, 0.4, 0.1}, {Command::Override, 1.5, 1.0}});
+  const auto v = speeds(run.samples, 1e-3);
+  const double a = 30 / dir.maxCoeff();
+  EXPECT_NEAR(v[390], 1.5, 1e-6);
+  // Braking from 1.5 to 0.15 takes 1.35 / A; the speed then holds at 0.15 until 1.5 s.
+  const std::size_t settled = 400 + static_cast<std::size_t>(std::ceil(1.35 / a * 1000)) + 2;
+  EXPECT_NEAR(v[settled], 0.15, 1e-6);
+  EXPECT_NEAR(v[1490], 0.15, 1e-6);
+  EXPECT_LT(v[401], 1.5) << "the first sample after the command already brakes";
+  const std::size_t back = 1500 + static_cast<std::size_t>(std::ceil(1.35 / a * 1000)) + 2;
+  EXPECT_NEAR(v[back], 1.5, 1e-6);
+  EXPECT_TRUE(check(limits, PlannerOptions{}, points, run).failures.empty());
+}
+
+TEST(RealtimeCommands, CommandLatencyIsOnePeriodInAStraightPart) {
+  const AxisLimits limits{Eigen::Vector2d(1, 1), Eigen::Vector2d(10, 10)};
+  RealtimePlanner planner(limits, PlannerOptions{}, Eigen::Vector2d(0, 0));
+  planner.append(Eigen::Vector2d(5, 0));
+  planner.finish();
+  Eigen::VectorXd q(2);
+  for (int k = 0; k < 1000; ++k) planner.next_sample(q);
+  EXPECT_TRUE(std::isnan(planner.last_command_effect_time()));
+  planner.set_feed_override(0.5);
+  const double commanded = planner.next_sample_time();
+  planner.next_sample(q);
+  EXPECT_DOUBLE_EQ(planner.last_command_effect_time(), commanded);
+  EXPECT_THROW(planner.set_feed_override(0), std::invalid_argument);
+  EXPECT_THROW(planner.set_feed_override(NAN), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mrtsltp
