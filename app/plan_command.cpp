@@ -11,6 +11,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
+#include "mrtsltp/planner/command_schedule.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 #include "position_csv.hpp"
@@ -28,7 +29,70 @@ struct PlanArguments {
   double corner_tolerance = std::numeric_limits<double>::infinity();
   long long max_samples = 20'000'000;
   bool json = false;
+  std::vector<std::string> overrides;  // "T:F"
+  std::vector<double> stop_at, resume_at;
 };
+
+double parse_double(const std::string& option, const std::string& text) {
+  double v = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
+    throw UsageError(option + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
+
+CommandSchedule parse_commands(const PlanArguments& args) {
+  std::vector<TimedCommand> commands;
+  for (const std::string& item : args.overrides) {
+    const auto colon = item.find(':');
+    if (colon == std::string::npos) throw UsageError("--override: expected T:F (time in s, factor), got '" + item + "'");
+    commands.push_back({TimedCommand::Kind::FeedOverride, parse_double("--override", item.substr(0, colon)),
+                        parse_double("--override", item.substr(colon + 1))});
+  }
+  for (double t : args.stop_at) commands.push_back({TimedCommand::Kind::Stop, t});
+  for (double t : args.resume_at) commands.push_back({TimedCommand::Kind::Resume, t});
+  try {
+    return CommandSchedule(std::move(commands));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--override/--stop-at/--resume-at: ") + e.what());
+  }
+}
+
+const char* kind_name(TimedCommand::Kind kind) {
+  switch (kind) {
+    case TimedCommand::Kind::FeedOverride: return "override";
+    case TimedCommand::Kind::Stop: return "stop";
+    case TimedCommand::Kind::Resume: return "resume";
+  }
+  return "";
+}
+
+// Seconds as JSON: a number, or null when the event never happened.
+std::string json_time(double seconds) {
+  if (std::isnan(seconds)) return "null";
+  std::ostringstream s;
+  s << seconds;
+  return s.str();
+}
+
+void write_command_responses(std::ostream& out, const CommandSchedule& schedule) {
+  out << ",\"commands\":[";
+  double worst_ms = 0;
+  bool first = true;
+  for (const CommandResponse& r : schedule.responses()) {
+    if (!first) out << ",";
+    first = false;
+    out << "{\"kind\":\"" << kind_name(r.command.kind) << "\",\"time_s\":" << r.command.time;
+    if (r.command.kind == TimedCommand::Kind::FeedOverride) out << ",\"factor\":" << r.command.factor;
+    out << ",\"effect_s\":" << json_time(r.effect_s) << ",\"first_change_s\":" << json_time(r.first_change_s)
+        << ",\"new_speed_s\":" << json_time(r.new_speed_s)
+        << ",\"response_ms\":" << json_time((r.first_change_s - r.command.time) * 1e3)
+        << ",\"to_new_speed_ms\":" << json_time((r.new_speed_s - r.command.time) * 1e3) << "}";
+    if (!std::isnan(r.first_change_s)) worst_ms = std::max(worst_ms, (r.first_change_s - r.command.time) * 1e3);
+  }
+  out << "],\"response_ms_max\":" << worst_ms;
+}
 
 // "V" or "V1,V2,...,VN" -> one value per axis.
 Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& text, int axes) {
@@ -77,6 +141,7 @@ void run_plan(const PlanArguments& args) {
   options.measure_replan_time = true;
   if (args.filter_taps < 0) throw UsageError("--filter-taps: must be >= 0, got " + std::to_string(args.filter_taps));
 
+  CommandSchedule schedule = parse_commands(args);
   std::unique_ptr<RealtimePlanner> planner;
   try {
     planner = std::make_unique<RealtimePlanner>(limits, options, table.positions[0]);
@@ -108,7 +173,9 @@ void run_plan(const PlanArguments& args) {
       if (++next_row == table.positions.size()) planner->finish();
     }
     const double t = planner->next_sample_time();
+    schedule.deliver(*planner);
     const PlannerStatus status = planner->next_sample(planned);
+    schedule.observe(*planner, status, t);
     if (filter) {
       filter->push(planned, sample);
     } else {
@@ -123,7 +190,9 @@ void run_plan(const PlanArguments& args) {
     previous = sample;
     ++samples;
     const bool filter_done = !filter || filter->settled();
-    if (status == PlannerStatus::Finished && filter_done && rest_run >= 1) break;
+    const bool at_end = status == PlannerStatus::Finished ||
+                        (status == PlannerStatus::Stopped && !schedule.resume_pending());
+    if (at_end && filter_done && rest_run >= 1) break;
     if (samples >= args.max_samples) {
       throw UsageError("the trajectory needs more than " + std::to_string(args.max_samples) +
                        " samples (--max-samples); are the limits or the period far too small?");
@@ -142,7 +211,9 @@ void run_plan(const PlanArguments& args) {
               << ",\"plan_us_median\":" << stats.quantile_seconds(0.5) * 1e6
               << ",\"plan_us_max\":" << stats.max_seconds() * 1e6
               << ",\"plan_us_mean\":" << (stats.count() ? stats.total_seconds() / stats.count() * 1e6 : 0.0)
-              << ",\"wall_s\":" << wall << "}\n";
+              << ",\"wall_s\":" << wall;
+    write_command_responses(std::cout, schedule);
+    std::cout << "}\n";
   }
 }
 
@@ -173,8 +244,15 @@ void add_plan_command(CLI::App& root) {
                   "only L_s <= half the shorter segment");
   cmd->add_option("--max-samples", args->max_samples, "refuse trajectories longer than this many samples")
       ->capture_default_str();
+  cmd->add_option("--override", args->overrides,
+                  "T:F (repeatable): at time T s set the feed override factor to F (0.001..100)");
+  cmd->add_option("--stop-at", args->stop_at, "stop command at time T s: brake on the path to rest")
+      ->expected(1);
+  cmd->add_option("--resume-at", args->resume_at, "resume after the stop at time T s, to the same end")
+      ->expected(1);
   cmd->add_flag("--json", args->json,
-                "print a JSON summary: duration_s, segments, samples, plan_us_median, plan_us_max, ...");
+                "print a JSON summary: duration_s, segments, samples, plan_us_median, plan_us_max,\n"
+                "and per command its effect time, first changed sample and time to the new speed");
   cmd->callback([args] { run_plan(*args); });
 }
 

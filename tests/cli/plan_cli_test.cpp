@@ -150,3 +150,52 @@ TEST_F(PlanCli, RepeatedPointsAreMergedNotRejected) {
 
 }  // namespace
 }  // namespace mrtsltp::testing
+
+namespace mrtsltp::testing {
+namespace {
+
+class PlanCommandsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = temporary_directory(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    write_file(dir_ + "/in.csv", "q1,q2\n0,0\n2,0\n2,2\n");
+  }
+  CliResult plan(const std::string& options) {
+    return run_cli("plan " + dir_ + "/in.csv -o " + dir_ + "/out.csv --vmax 1 --amax 10 --json " + options);
+  }
+  std::string dir_;
+};
+
+TEST_F(PlanCommandsCli, OverrideStopAndResumeReportTheirResponse) {
+  const auto r = plan("--override 0.5:0.1 --override 1.5:1 --stop-at 2.5 --resume-at 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* key : {"\"kind\":\"override\",\"time_s\":0.5,\"factor\":0.1,\"effect_s\":0.5,\"first_change_s\":0.501",
+                          "\"kind\":\"stop\"", "\"kind\":\"resume\"", "\"response_ms_max\":"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  const std::string csv = read_file(dir_ + "/out.csv");
+  EXPECT_EQ(csv.substr(csv.size() - 5), ",2,2\n") << "ends at the last position after the resume";
+}
+
+TEST_F(PlanCommandsCli, AStopWithoutResumeEndsAtRestWhereItStopped) {
+  const auto r = plan("--stop-at 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = read_file(dir_ + "/out.csv");
+  const auto last = csv.rfind('\n', csv.size() - 2);
+  const auto before = csv.rfind('\n', last - 1);
+  const std::string a = csv.substr(before + 1, last - before - 1), b = csv.substr(last + 1);
+  EXPECT_EQ(a.substr(a.find(',')), b.substr(b.find(','), b.size() - b.find(',') - 1)) << "two rows at rest";
+  EXPECT_EQ(csv.find(",2,2\n"), std::string::npos) << "stopped before the end";
+}
+
+TEST_F(PlanCommandsCli, BadCommandsAreUsageErrors) {
+  for (const char* bad : {"--override 1", "--override x:1", "--override 1:0", "--override 1:nan", "--resume-at 1",
+                          "--stop-at -1"}) {
+    const auto r = plan(bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--"), std::string::npos) << bad << ": " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace mrtsltp::testing
