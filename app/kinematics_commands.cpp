@@ -1,0 +1,180 @@
+// `mrtsltp fk Q1,...,Q6` and `mrtsltp ik POSE`: forward and inverse kinematics of the paper's robot
+// (section 4.3, table 1; planner/kinematics). Numbers are printed in the shortest form that reads
+// back exactly, so `mrtsltp fk $(mrtsltp ik POSE | head -1)` round-trips.
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "mrtsltp/planner/kinematics.hpp"
+
+namespace mrtsltp::app {
+namespace {
+
+// The numbers of one argument list: tokens joined, split on commas (so "1,2,3" and "1 2 3" and
+// "1, 2,3" all work).
+std::vector<double> parse_numbers(const std::string& what, const std::vector<std::string>& tokens) {
+  std::string joined;
+  for (const std::string& t : tokens) joined += (joined.empty() ? "" : ",") + t;
+  std::vector<double> values;
+  std::stringstream stream(joined);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    const auto first = item.find_first_not_of(" \t");
+    const auto last = item.find_last_not_of(" \t");
+    item = first == std::string::npos ? "" : item.substr(first, last - first + 1);
+    if (item.empty() && stream.eof() && !values.empty()) break;  // a trailing comma
+    double v = 0.0;
+    const char* begin = item.data() + (item.size() > 1 && item[0] == '+' ? 1 : 0);
+    const auto [end, error] = std::from_chars(begin, item.data() + item.size(), v);
+    if (item.empty() || error != std::errc() || end != item.data() + item.size() || !std::isfinite(v)) {
+      throw UsageError(what + ": value " + std::to_string(values.size() + 1) + " '" + item +
+                       "' is not a finite number");
+    }
+    values.push_back(v);
+  }
+  return values;
+}
+
+// Shortest exact form; magnitudes below 1e-14 (cos(90 deg) in floating point) print as 0.
+std::string number(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, std::abs(v) < 1e-14 ? 0.0 : v);
+  return std::string(buffer, result.ptr);
+}
+
+std::string joined(const double* v, int n, const char* separator) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += (i ? separator : "") + number(v[i]);
+  return out;
+}
+
+std::string matrix_json(const Eigen::Matrix4d& m) {
+  std::string out = "[";
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector4d row = m.row(i).transpose();
+    out += (i ? ", [" : "[") + joined(row.data(), 4, ", ") + "]";
+  }
+  return out + "]";
+}
+
+void run_fk(const std::vector<std::string>& tokens, bool json) {
+  const std::vector<double> values = parse_numbers("fk", tokens);
+  if (values.size() != 6) {
+    throw UsageError("fk: expected 6 joint values Q1,...,Q6 in radians, got " +
+                     std::to_string(values.size()));
+  }
+  const Vector6d q = Eigen::Map<const Vector6d>(values.data());
+  const RobotDescription& robot = paper_robot();
+  try {
+    check_in_range(robot, q);
+  } catch (const KinematicsError& e) {
+    throw UsageError(std::string("fk: ") + e.what());
+  }
+  const Eigen::Matrix4d t = forward_kinematics(robot, q).matrix();
+  if (json) {
+    std::cout << "{\"q_rad\": [" << joined(q.data(), 6, ", ") << "], \"pose_mm\": " << matrix_json(t)
+              << "}\n";
+    return;
+  }
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector4d row = t.row(i).transpose();
+    std::cout << joined(row.data(), 4, " ") << "\n";
+  }
+}
+
+// Fixed-axis roll-pitch-yaw: R = Rz(yaw) * Ry(pitch) * Rx(roll).
+Eigen::Matrix3d rpy_rotation(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+void run_ik(const std::vector<std::string>& tokens, bool json) {
+  const std::vector<double> v = parse_numbers("ik", tokens);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (v.size() == 12) {
+    Eigen::Matrix3d r;
+    r << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
+    pose.translation() << v[3], v[7], v[11];
+    // Matrices copied from a text are rounded (the paper's have 3 decimals): accept up to 1e-2
+    // from orthonormal and solve for the nearest rotation, saying so.
+    const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (error > 1e-2 || r.determinant() <= 0.0) {
+      throw UsageError("ik: the 3x3 part of the pose is not a rotation (max |R^T R - I| = " +
+                       number(error) + ", det = " + number(r.determinant()) + ")");
+    }
+    pose.linear() = nearest_rotation(r);
+    if (error > 1e-9) {
+      std::cerr << "mrtsltp: note: R is orthonormal only to " << number(error)
+                << "; solving for the nearest rotation\n";
+    }
+  } else if (v.size() == 6) {
+    pose.translation() << v[0], v[1], v[2];
+    pose.linear() = rpy_rotation(v[3], v[4], v[5]);
+  } else {
+    throw UsageError("ik: expected 12 numbers (3x4 [R|p] row by row, mm) or 6 (x,y,z mm, roll,pitch,yaw "
+                     "rad), got " + std::to_string(v.size()));
+  }
+  std::vector<Vector6d> solutions;
+  try {
+    solutions = inverse_kinematics(paper_robot(), pose);
+  } catch (const KinematicsError& e) {
+    throw UsageError(std::string("ik: ") + e.what());
+  }
+  if (json) {
+    std::cout << "{\"pose_mm\": " << matrix_json(pose.matrix()) << ", \"count\": " << solutions.size()
+              << ", \"solutions_rad\": [";
+    for (std::size_t i = 0; i < solutions.size(); ++i) {
+      std::cout << (i ? ", [" : "[") << joined(solutions[i].data(), 6, ", ") << "]";
+    }
+    std::cout << "]}\n";
+    return;
+  }
+  for (const Vector6d& q : solutions) std::cout << joined(q.data(), 6, ",") << "\n";
+}
+
+}  // namespace
+
+// The numbers are taken from the subcommand's unparsed arguments rather than a positional option:
+// CLI11 reads a token such as "-0.898,0.066,..." as an unknown short option, and with
+// allow_extra_args it keeps such tokens, in order, with the plain ones.
+void add_kinematics_commands(CLI::App& root) {
+  struct Arguments {
+    bool fk_json = false, ik_json = false;
+  };
+  auto args = std::make_shared<Arguments>();
+
+  CLI::App* fk = root.add_subcommand(
+      "fk",
+      "Forward kinematics of the paper's robot (table 1, modified DH): prints the 4x4 tool pose,\n"
+      "rotation and position in mm, one row per line.\n"
+      "Usage: mrtsltp fk Q1,...,Q6 [--json]: six joint values in radians within table 1's ranges\n"
+      "(commas or spaces).");
+  fk->allow_extras(true);
+  fk->add_flag("--json", args->fk_json, "print {\"q_rad\": [...], \"pose_mm\": 4x4} instead");
+  fk->callback([args, fk] { run_fk(fk->remaining(), args->fk_json); });
+
+  CLI::App* ik = root.add_subcommand(
+      "ik",
+      "Inverse kinematics of the paper's robot: prints every solution within table 1's joint ranges,\n"
+      "one per line as Q1,...,Q6 in radians (the input format of fk); exit 2 if there is none.\n"
+      "Usage: mrtsltp ik POSE [--json], POSE either\n"
+      "  12 numbers R11,R12,R13,X,R21,R22,R23,Y,R31,R32,R33,Z: the 3x4 [R|p] row by row, mm (a\n"
+      "     rounded R, up to 1e-2 from orthonormal, is replaced by the nearest rotation), or\n"
+      "  6 numbers X,Y,Z,ROLL,PITCH,YAW: mm and radians, fixed-axis roll-pitch-yaw,\n"
+      "     R = Rz(yaw) * Ry(pitch) * Rx(roll).\n"
+      "At a singularity one member of the continuum is printed (q1 = 0 or q4 = 0 for the free angle).");
+  ik->allow_extras(true);
+  ik->add_flag("--json", args->ik_json,
+               "print {\"pose_mm\": 4x4, \"count\": N, \"solutions_rad\": [[...], ...]} instead");
+  ik->callback([args, ik] { run_ik(ik->remaining(), args->ik_json); });
+}
+
+}  // namespace mrtsltp::app
