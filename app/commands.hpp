@@ -24,5 +24,6 @@ struct CheckFailed : std::runtime_error {
 
 void add_plan_command(CLI::App& root);
 void add_kinematics_commands(CLI::App& root);  // fk, ik (app/kinematics_commands.cpp)
+void add_path_command(CLI::App& root);         // the paper's cases as planner input
 
 }  // namespace mrtsltp::app

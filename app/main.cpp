@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   mrtsltp::app::add_plan_command(root);
   mrtsltp::app::add_kinematics_commands(root);
+  mrtsltp::app::add_path_command(root);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,58 @@
+// `mrtsltp path CASE -o OUTPUT.csv`: the paper's task-space cases (sections 4.3 and 5.2) rough-
+// interpolated and converted to joint positions by inverse kinematics: the planner's input Q, as
+// a CSV that `mrtsltp plan` reads (t gives the paper's feed: distance / rough period).
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <memory>
+
+#include "atomic_file.hpp"
+#include "commands.hpp"
+#include "mrtsltp/planner/path.hpp"
+
+namespace mrtsltp::app {
+
+namespace {
+
+void write_number(std::ostream& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.write(buffer, result.ptr - buffer);
+}
+
+void run_path(const std::string& name, const std::string& output) {
+  JointPath path;
+  try {
+    path = paper_joint_path(name);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  AtomicFile file(output);
+  std::ostream& out = file.stream();
+  out << "t,q1,q2,q3,q4,q5,q6\n";
+  for (std::size_t i = 0; i < path.q.size(); ++i) {
+    write_number(out, path.times_s[i]);
+    for (Eigen::Index j = 0; j < path.q[i].size(); ++j) {
+      out.put(',');
+      write_number(out, path.q[i][j]);
+    }
+    out.put('\n');
+  }
+  file.commit();
+}
+
+}  // namespace
+
+void add_path_command(CLI::App& root) {
+  auto name = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  std::string cases;
+  for (const std::string& c : paper_case_names()) cases += (cases.empty() ? "" : ", ") + c;
+  CLI::App* cmd = root.add_subcommand(
+      "path", "Write one of the paper's cases as joint positions (IK of the rough interpolation): " + cases);
+  cmd->add_option("case", *name, "case name: " + cases)->required();
+  cmd->add_option("-o,--output", *output, "output CSV t,q1..q6 (radians), input of `mrtsltp plan`")->required();
+  cmd->callback([name, output] { run_path(*name, *output); });
+}
+
+}  // namespace mrtsltp::app
