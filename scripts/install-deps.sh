@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev
   libpng-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  chromium
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -103,7 +103,9 @@ TEST(PlanWindow, EverySegmentOfThePlanIsExecutableAndEndsAtRest) {
     for (int j = 0; j < count; ++j) {
       const auto& s = w[static_cast<std::size_t>(j)];
       const double end = speeds[static_cast<std::size_t>(j)];
-      if (j + 1 < count) EXPECT_LE(end, s.end_speed_sq_cap);
+      if (j + 1 < count) {
+        EXPECT_LE(end, s.end_speed_sq_cap);
+      }
       const Interval ends = reachable_ends(s, start_c, start, 1e300);
       EXPECT_GE(end, ends.lo - 1e-9 * (1 + ends.lo)) << "trial " << trial << " segment " << j;
       EXPECT_LE(end, ends.hi + 1e-9 * (1 + ends.hi)) << "trial " << trial << " segment " << j;

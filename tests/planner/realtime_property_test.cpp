@@ -209,7 +209,9 @@ TEST(RealtimePlannerStreaming, PositionsArrivingWhileMovingKeepEveryInvariant) {
     in.max_acceleration = limits.max_acceleration;
     const auto result = testing::check_trajectory(in, samples);
     ASSERT_TRUE(result.failures.empty()) << "seed " << seed << ": " << result.failures.front();
-    if (every == 500) EXPECT_TRUE(starved) << "seed " << seed << ": a slow producer must starve the planner";
+    if (every == 500) {
+      EXPECT_TRUE(starved) << "seed " << seed << ": a slow producer must starve the planner";
+    }
   }
 }
 
@@ -219,7 +221,10 @@ TEST(RealtimePlannerStreaming, MemoryIsBoundedByTheWindow) {
   options.lookahead = 4;
   RealtimePlanner planner(limits, options, Eigen::Vector2d(0, 0));
   int accepted = 0;
-  while (planner.can_append()) planner.append(Eigen::Vector2d(++accepted, accepted % 2));
+  while (planner.can_append()) {
+    ++accepted;
+    planner.append(Eigen::Vector2d(accepted, accepted % 2));
+  }
   EXPECT_EQ(accepted, options.lookahead + 1);  // the segment being executed and k ahead
   EXPECT_THROW(planner.append(Eigen::Vector2d(9, 9)), std::logic_error);
 }

@@ -1,0 +1,95 @@
+// Opens a report in a real headless browser (Debian's chromium) and checks that the page renders
+// with every image loaded. Skipped where chromium is not installed.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "mrtsltp/report/contact_sheet.hpp"
+#include "mrtsltp/report/figure_plot.hpp"
+#include "mrtsltp/report/html_report.hpp"
+#include "mrtsltp/report/png_writer.hpp"
+#include "report_test_support.hpp"
+
+namespace mrtsltp::report {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string findChromium() {
+  for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
+    if (fs::exists(candidate)) {
+      return candidate;
+    }
+  }
+  return {};
+}
+
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    return out;
+  }
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), pipe)) > 0;) {
+    out.append(buf, n);
+  }
+  ::pclose(pipe);
+  return out;
+}
+
+TEST(HtmlInBrowser, ReportRendersWithEveryImageLoaded) {
+  const std::string chromium = findChromium();
+  if (chromium.empty()) {
+    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
+  }
+  test::ScratchDir dir;
+  fs::create_directories(dir.path() / "plots");
+  fs::create_directories(dir.path() / "frames");
+
+  PlotSpec spec;
+  spec.title = "Joint 1 position";
+  spec.x_label = "time [s]";
+  spec.y_label = "position [rad]";
+  spec.series = {{"preset", colors::blue, {0.0, 1.0, 2.0}, {0.0, 1.0, 0.5}}};
+  writePlot(test::plotContext(), spec, dir.file("plots/joint 1 position.png"));
+  writeContactSheet({Image(64, 36, colors::grey), Image(64, 36, colors::green)}, 2,
+                    dir.file("frames/contact_sheet.png"));
+
+  HtmlReport report;
+  report.title = "browser check";
+  report.thresholds = {{"max joint error", 1e-4, 5e-4, "rad", "<=", true}};
+  report.sections = {{"Plots", {{"plots/joint 1 position.png", "position"}}},
+                     {"Frames", {{"frames/contact_sheet.png", "contact sheet"}}}};
+  const std::string index = dir.file("index.html");
+  writeHtmlReport(index, report);
+
+  // A copy of the page, in the same directory so relative paths resolve alike, with a probe that
+  // records after loading how many images decoded and their natural widths.
+  std::ifstream in(index);
+  std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string probe =
+      "<script>window.addEventListener('load',()=>{const im=[...document.images];"
+      "document.body.dataset.loaded=im.filter(i=>i.complete&&i.naturalWidth>0).length+'/'+"
+      "im.length;document.body.dataset.widths=im.map(i=>i.naturalWidth).join(',');"
+      "document.body.dataset.table=document.querySelectorAll('tr.pass').length;});</script>";
+  html.insert(html.rfind("</body>"), probe);
+  std::ofstream(dir.file("probe.html")) << html;
+
+  const std::string dom =
+      run("timeout 120 " + chromium +
+          " --headless --no-sandbox --disable-gpu --allow-file-access-from-files"
+          " --virtual-time-budget=10000 --dump-dom 'file://" +
+          dir.file("probe.html") + "' 2>/dev/null");
+  ASSERT_THAT(dom, HasSubstr("<h1>browser check</h1>")) << "chromium did not render the page";
+  EXPECT_THAT(dom, HasSubstr("data-loaded=\"2/2\""));
+  EXPECT_THAT(dom, HasSubstr("data-widths=\"1280,152\""));  // 8 + 2 * (64 + 8)
+  EXPECT_THAT(dom, HasSubstr("data-table=\"1\""));
+}
+
+}  // namespace
+}  // namespace mrtsltp::report
