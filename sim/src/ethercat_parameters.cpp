@@ -1,0 +1,50 @@
+// Range checks of the drive and bus parameters, run once by the constructors (never in a cycle).
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "mrtsltp/sim/ethercat/parameters.hpp"
+
+namespace mrtsltp::sim::ethercat {
+namespace {
+
+void require(bool ok, const char* field) {
+  if (!ok) throw std::invalid_argument(std::string("ethercat: parameter out of range: ") + field);
+}
+
+bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+
+constexpr std::uint32_t kMaxI32 =
+    static_cast<std::uint32_t>(std::numeric_limits<std::int32_t>::max());
+constexpr std::uint32_t kMaxDelayCycles = 1000;
+
+}  // namespace
+
+void validate(const DriveParameters& p) {
+  require(positive(p.cycle_time_s), "cycle_time_s");
+  require(p.encoder_bits >= 1 && p.encoder_bits <= 31, "encoder_bits");
+  require(positive(p.gear_ratio), "gear_ratio");
+  require(positive(p.rated_torque_nm), "rated_torque_nm");
+  require(positive(p.max_torque_nm), "max_torque_nm");
+  require(p.following_error_window_counts <= kMaxI32, "following_error_window_counts");
+  require(p.position_window_counts <= kMaxI32, "position_window_counts");
+  require(positive(p.quick_stop_deceleration_rad_s2), "quick_stop_deceleration_rad_s2");
+  require(p.quick_stop_option == QuickStopOption::kRampThenSwitchOnDisabled ||
+              p.quick_stop_option == QuickStopOption::kRampAndStay,
+          "quick_stop_option");
+  require(p.fault_reaction == FaultReaction::kDisableDrive ||
+              p.fault_reaction == FaultReaction::kQuickStopRamp,
+          "fault_reaction");
+  require(p.enable_window_counts <= kMaxI32, "enable_window_counts");
+}
+
+void validate(const BusParameters& p) {
+  require(p.output_delay_cycles <= kMaxDelayCycles, "output_delay_cycles");
+  require(p.input_delay_cycles <= kMaxDelayCycles, "input_delay_cycles");
+  require(p.jitter_probability >= 0.0 && p.jitter_probability <= 1.0, "jitter_probability");
+  require(p.loss_probability >= 0.0 && p.loss_probability <= 1.0, "loss_probability");
+}
+
+}  // namespace mrtsltp::sim::ethercat
