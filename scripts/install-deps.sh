@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev
   libcli11-dev
-  libyaml-cpp-dev
+  libyaml-cpp-dev nlohmann-json3-dev
   libmujoco-dev libqhull-dev
   libosmesa6-dev
   libpng-dev

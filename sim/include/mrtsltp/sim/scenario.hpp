@@ -1,0 +1,133 @@
+// A scenario: one case of the harness (robot, limits, planner settings, path, timed events, drive
+// and bus settings, injected faults, pass/fail thresholds, rendering), read from a YAML file.
+// The file format is documented in docs/scenarios.md; this is its in-memory form, already
+// validated: every field is in range and consistent, paths are resolved relative to the file.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/planner/limits.hpp"
+#include "mrtsltp/sim/ethercat/parameters.hpp"
+
+namespace mrtsltp::sim {
+
+// "FILE:LINE:COLUMN: field.path: what is wrong" (LINE and COLUMN 1-based; omitted when unknown).
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One task-space piece of a path: a line, or the arc through start, middle and end.
+struct TaskPiece {
+  enum class Kind { Line, Arc };
+  enum class Profile { Constant, Trapezoidal, SType };
+  Kind kind = Kind::Line;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), middle = Eigen::Vector3d::Zero(),
+                  end = Eigen::Vector3d::Zero();  // mm, base frame
+  // Tool orientation at start, middle (arcs) and end; all equal when the file gives one
+  // `orientation` for the piece.
+  Eigen::Matrix3d start_orientation = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d middle_orientation = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d end_orientation = Eigen::Matrix3d::Identity();
+  double speed_mm_s = 0;       // cruise speed along the path, > 0
+  Profile profile = Profile::Constant;
+  double accel_mm_s2 = 0;      // Trapezoidal and SType, > 0
+  double jerk_mm_s3 = 0;       // SType, > 0
+  int line = 0;                // where the piece starts in the file, for reachability errors
+};
+
+struct PathConfig {
+  enum class Source { Joints, TaskSpace, PaperCase };
+  Source source = Source::Joints;
+  // Joints: positions (rad) inline or from a CSV (t,q1..q6 or q1..q6, as `mrtsltp plan` reads),
+  // with optional times (s) giving the feeds as L / dt; empty times: unlimited feed.
+  std::vector<Eigen::VectorXd> joint_positions;
+  std::vector<double> joint_times;
+  std::string joint_csv;  // absolute path when the positions came from a file
+  // TaskSpace: pieces in order (each starts where the previous ended), rough-interpolated every
+  // rough_period_s and converted by inverse kinematics, starting on the branch nearest ik_seed.
+  std::vector<TaskPiece> pieces;
+  double rough_period_s = 0.002;
+  Vector6d ik_seed = Vector6d::Zero();
+  // PaperCase: one of paper_case_names() (planner/path.hpp).
+  std::string paper_case;
+};
+
+struct PlannerConfig {
+  int lookahead = 100;                  // k, segments
+  double interpolation_period_s = 0.001;  // T, the communication task's period
+  double planning_period_s = 0.020;     // the planning task's period (paper: 20 ms)
+  int buffer_samples = 50;              // buffer 3 is refilled to this many samples
+  int filter_taps = 0;                  // S-filter taps per stage, 0 = off
+  double corner_tolerance = std::numeric_limits<double>::infinity();  // rad, joint-space norm
+};
+
+// A fault injected into the simulation at a given time.
+struct FaultInjection {
+  enum class Kind {
+    BlockJoint,  // the joint is held mechanically (a collision): its drive must trip on following error
+    LoseFrames,  // the bus loses every frame from time_s for duration_s: the drives' watchdog trips
+  };
+  Kind kind = Kind::BlockJoint;
+  double time_s = 0;
+  int axis = 0;            // 0-based, BlockJoint
+  double duration_s = 0;   // LoseFrames
+};
+
+// Pass/fail limits; an absent one is not checked.
+struct Thresholds {
+  std::optional<double> max_joint_error_rad;     // max over axes and cycles of |preset - actual|
+  std::optional<double> max_cartesian_error_mm;  // max over cycles of the tool-centre distance
+  std::optional<double> max_vel_ratio;           // max over axes of max |v| / V_max of the preset
+  std::optional<double> max_acc_ratio;           // likewise for acceleration
+  std::optional<double> max_duration_s;          // time to reach the end (or the expected stop)
+  // "" (no fault may occur), or the fault the run must end with: "following_error", "watchdog",
+  // "underrun". When a fault is expected, the run passes only if it occurs and ends in a
+  // controlled stop.
+  std::string expected_fault;
+};
+
+struct RenderConfig {
+  bool enabled = true;
+  std::vector<double> frame_times_s;  // empty: 6 frames evenly over the run
+  int width = 1280, height = 720;
+};
+
+struct Scenario {
+  std::string name;         // defaults to the file's stem
+  std::string description;
+  std::string file;         // absolute path of the YAML file
+  std::string model_file;   // absolute path of the MJCF
+  AxisLimits limits;        // 6 axes
+  PlannerConfig planner;
+  PathConfig path;
+  std::vector<TimedCommand> events;  // velocity tuning, stop, resume at given times
+  ethercat::DriveParameters drive;
+  ethercat::BusParameters bus;
+  std::vector<FaultInjection> faults;
+  Thresholds thresholds;
+  RenderConfig render;
+  double max_sim_time_s = 60;  // the run is cut (and fails) if it has not ended by then
+};
+
+// Reads and validates a scenario file. Throws ScenarioError for unknown keys, wrong types, values
+// out of range or inconsistent, missing files, malformed YAML (with its line and column).
+Scenario load_scenario(const std::string& path);
+
+// The planner's input of a scenario: the joint positions and their times (feeds), from the path
+// section (task-space pieces and paper cases through inverse kinematics). Throws ScenarioError
+// naming the file, line and piece for unreachable poses or branch jumps.
+struct JointInput {
+  std::vector<Eigen::VectorXd> positions;
+  std::vector<double> times;  // empty: unlimited feed
+};
+JointInput joint_input(const Scenario& scenario);
+
+}  // namespace mrtsltp::sim
