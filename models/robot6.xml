@@ -20,12 +20,14 @@
     J_rotor    1.0e-4   1.0e-4   0.30e-4  0.14e-4  0.06e-4  0.05e-4  kg m^2
     ratio      121      153      121      81       80       50
     armature   1.46     2.34     0.44     0.092    0.038    0.0125   kg m^2
-  Joint damping stands for the reducers' viscous friction.
+  Joint damping stands for the reducers' viscous friction (wrist values from the tracking study in
+  docs/simulation.md: 0.2-0.1 N m s/rad keep the uncompensated friction lag of the small servos
+  below the paper's 1 mrad).
 
   Servos: one position servo per joint, force = KP (ctrl - q) - KV qdot (2.2.2 has no kv on
-  <position>, hence <general ... biastype="affine">). KP, KV give a natural frequency of 30 Hz and
+  <position>, hence <general ... biastype="affine">). KP, KV give a natural frequency of 45 Hz and
   critical damping for the effective inertia at the home pose (armature + links, from mj_fullM):
-  KP = I w^2, KV = 2 I w, w = 2 pi 30 rad/s. The gains live only in <actuator> below (gainprm = KP,
+  KP = I w^2, KV = 2 I w, w = 2 pi 45 rad/s. The gains live only in <actuator> below (gainprm = KP,
   biasprm = 0 -KP -KV); mrtsltp::sim::Robot can override them at run time. A velocity feed-forward
   v goes through ctrl as q_target + (KV / KP) v. forcerange is the reducer's peak output torque.
   ctrl is not limited: the drives' software position limits are the drive emulation's.
@@ -97,21 +99,21 @@
 
           <!-- Frame 4 (wrist centre): a_3 = 85 mm, alpha_3 = -90 deg, offset 0, d_4 = 425 mm. -->
           <body name="link4" pos="0.085 0.425 0" quat="0.70710678118654757 -0.70710678118654757 0 0">
-            <joint name="j4" range="-2.7925268031909272 2.7925268031909272" armature="0.092" damping="1"/>
+            <joint name="j4" range="-2.7925268031909272 2.7925268031909272" armature="0.092" damping="0.2"/>
             <inertial pos="0 0 -0.15" mass="3.5" diaginertia="0.028 0.028 0.0044"/>
             <geom name="forearm" type="capsule" fromto="0 0 -0.25 0 0 -0.07" size="0.05"/>
             <geom name="wrist_fork" type="capsule" fromto="0 0 -0.07 0 0 -0.02" size="0.05" material="grey"/>
 
             <!-- Frame 5: a_4 = 0, alpha_4 = 90 deg, offset 0, d_5 = 0. -->
             <body name="link5" pos="0 0 0" quat="0.70710678118654757 0.70710678118654757 0 0">
-              <joint name="j5" range="-2.0943951023931953 2.0943951023931953" armature="0.038" damping="1"/>
+              <joint name="j5" range="-2.0943951023931953 2.0943951023931953" armature="0.038" damping="0.2"/>
               <inertial pos="0 0.02 0" mass="1.5" diaginertia="0.002 0.002 0.0015"/>
               <geom name="wrist" type="cylinder" fromto="0 0 -0.05 0 0 0.05" size="0.045"/>
               <geom name="wrist_nose" type="capsule" fromto="0 0 0 0 0.045 0" size="0.04"/>
 
               <!-- Frame 6 (flange): a_5 = 0, alpha_5 = -90 deg, offset 0, d_6 = 0. -->
               <body name="link6" pos="0 0 0" quat="0.70710678118654757 -0.70710678118654757 0 0">
-                <joint name="j6" range="-6.2831853071795862 6.2831853071795862" armature="0.0125" damping="0.5"/>
+                <joint name="j6" range="-6.2831853071795862 6.2831853071795862" armature="0.0125" damping="0.1"/>
                 <inertial pos="0 0 0.07" mass="0.6" diaginertia="0.0004 0.0004 0.0005"/>
                 <geom name="flange" type="cylinder" fromto="0 0 0.05 0 0 0.062" size="0.035" material="steel"/>
                 <geom name="tool" type="cylinder" fromto="0 0 0.062 0 0 0.08" size="0.012" material="steel"/>
@@ -127,15 +129,15 @@
   </worldbody>
 
   <!-- The servo gains, in one place (docs/robot-model.md, "Servo gains"): gainprm = KP,
-       biasprm = 0 -KP -KV, KP in N m/rad, KV in N m s/rad. KP = I w^2, KV = 2 I w, w = 2 pi 30 rad/s,
+       biasprm = 0 -KP -KV, KP in N m/rad, KV in N m s/rad. KP = I w^2, KV = 2 I w, w = 2 pi 45 rad/s,
        I = effective inertia at the home pose (armature + links, mj_fullM), kg m^2:
        2.99, 5.91, 1.32, 0.099, 0.0434, 0.013. -->
   <actuator>
-    <general name="act1" joint="j1" gaintype="fixed" biastype="affine" gainprm="106000" biasprm="0 -106000 -1130" forcelimited="true" forcerange="-400 400"/>
-    <general name="act2" joint="j2" gaintype="fixed" biastype="affine" gainprm="210000" biasprm="0 -210000 -2230" forcelimited="true" forcerange="-500 500"/>
-    <general name="act3" joint="j3" gaintype="fixed" biastype="affine" gainprm="46800" biasprm="0 -46800 -496" forcelimited="true" forcerange="-250 250"/>
-    <general name="act4" joint="j4" gaintype="fixed" biastype="affine" gainprm="3510" biasprm="0 -3510 -37.3" forcelimited="true" forcerange="-60 60"/>
-    <general name="act5" joint="j5" gaintype="fixed" biastype="affine" gainprm="1540" biasprm="0 -1540 -16.4" forcelimited="true" forcerange="-60 60"/>
-    <general name="act6" joint="j6" gaintype="fixed" biastype="affine" gainprm="462" biasprm="0 -462 -4.9" forcelimited="true" forcerange="-30 30"/>
+    <general name="act1" joint="j1" gaintype="fixed" biastype="affine" gainprm="239000" biasprm="0 -239000 -1690" forcelimited="true" forcerange="-400 400"/>
+    <general name="act2" joint="j2" gaintype="fixed" biastype="affine" gainprm="472500" biasprm="0 -472500 -3340" forcelimited="true" forcerange="-500 500"/>
+    <general name="act3" joint="j3" gaintype="fixed" biastype="affine" gainprm="105500" biasprm="0 -105500 -746" forcelimited="true" forcerange="-250 250"/>
+    <general name="act4" joint="j4" gaintype="fixed" biastype="affine" gainprm="7910" biasprm="0 -7910 -56" forcelimited="true" forcerange="-60 60"/>
+    <general name="act5" joint="j5" gaintype="fixed" biastype="affine" gainprm="3470" biasprm="0 -3470 -24.5" forcelimited="true" forcerange="-60 60"/>
+    <general name="act6" joint="j6" gaintype="fixed" biastype="affine" gainprm="1040" biasprm="0 -1040 -7.35" forcelimited="true" forcerange="-30 30"/>
   </actuator>
 </mujoco>

@@ -30,16 +30,15 @@ CommandSchedule::CommandSchedule(std::vector<TimedCommand> commands) {
   }
 }
 
-void CommandSchedule::deliver(RealtimePlanner& planner) {
-  const double t = planner.next_sample_time();
-  while (next_ < responses_.size() && responses_[next_].command.time <= t + 0.5 * planner.options().period) {
+void CommandSchedule::deliver(RealtimePlanner& planner, double now) {
+  while (next_ < responses_.size() && responses_[next_].command.time <= now + 0.5 * planner.options().period) {
     CommandResponse& r = responses_[next_++];
     switch (r.command.kind) {
       case TimedCommand::Kind::FeedOverride: planner.set_feed_override(r.command.factor); break;
       case TimedCommand::Kind::Stop: planner.stop(); break;
       case TimedCommand::Kind::Resume: planner.resume(); break;
     }
-    r.delivered_s = t;
+    r.delivered_s = now;
     speed_at_delivery_ = planner.path_speed();
   }
 }

@@ -36,7 +36,8 @@ Frame& Link::send(std::uint64_t cycle) {
   f.sent_cycle = cycle;
   f.arrival_cycle = cycle + output_delay_ + (late ? 1 : 0);
   f.in_use = true;
-  f.lost = random_loss || std::binary_search(lost_cycles_.begin(), lost_cycles_.end(), cycle);
+  f.lost = random_loss || std::binary_search(lost_cycles_.begin(), lost_cycles_.end(), cycle) ||
+           (cycle >= outage_begin_ && cycle < outage_end_);
   f.processed = false;
   f.working_counter = 0;
   std::fill(f.slave_working_counter.begin(), f.slave_working_counter.end(), std::uint8_t{0});

@@ -1,7 +1,9 @@
 // Loading and stepping the MuJoCo model of the robot (see robot.hpp).
 #include "mrtsltp/sim/robot.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace mrtsltp::sim {
@@ -44,11 +46,33 @@ Robot::Robot(const std::string& mjcf_path, int substeps) : path_(mjcf_path), sub
     qpos_adr_[i] = m->jnt_qposadr[j];
     dof_adr_[i] = m->jnt_dofadr[j];
     actuator_[i] = a;
+    model_force_limit_[i] = m->actuator_forcelimited[a]
+                                ? std::min(-m->actuator_forcerange[2 * a], m->actuator_forcerange[2 * a + 1])
+                                : std::numeric_limits<double>::infinity();
   }
   tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
   if (tcp_site_ < 0) throw ModelError("MJCF model '" + mjcf_path + "' has no site named 'tcp'");
   model_->opt.timestep = kControlPeriod / substeps_;
   mj_forward(model_.get(), data_.get());
+}
+
+void Robot::set_feedforward_torque(int joint, double torque_nm) {
+  data_->qfrc_applied[dof_adr_[checked_joint(joint)]] = torque_nm;
+}
+
+void Robot::set_force_limit(int joint, double limit_nm) {
+  const int i = checked_joint(joint);
+  const double limit = std::min(std::abs(limit_nm), model_force_limit_[i]);
+  const int a = actuator_[i];
+  model_->actuator_forcelimited[a] = 1;
+  model_->actuator_forcerange[2 * a] = -limit;
+  model_->actuator_forcerange[2 * a + 1] = limit;
+}
+
+void Robot::block_joint(int joint) {
+  // 1e7 N m s/rad: the servo's few hundred N m move the joint by well under a microradian per
+  // second, while the implicit integrator stays stable.
+  model_->dof_damping[dof_adr_[checked_joint(joint)]] = 1e7;
 }
 
 Vector6d Robot::joint_positions() const {

@@ -65,6 +65,14 @@ class Robot {
   double servo_kp(int joint) const;
   double servo_kv(int joint) const;
 
+  // Joint torque added to the servo's in the coming steps (the drive's torque feedforward), N m.
+  void set_feedforward_torque(int joint, double torque_nm);
+  // Limits the servo's force to +-min(limit, the model's forcerange) (the drive's max torque).
+  void set_force_limit(int joint, double limit_nm);
+  // Fault injection: the joint is held as by a collision (a very large joint damping), so that its
+  // servo cannot follow and the drive trips on following error.
+  void block_joint(int joint);
+
   // One control period: `substeps` calls of mj_step, then the kinematics at the final state so that
   // tcp_* describe the state the period ended in. Allocation-free. Throws std::runtime_error if
   // MuJoCo flags the state as diverged (bad accelerations).
@@ -94,6 +102,7 @@ class Robot {
   std::array<int, kJoints> qpos_adr_{};
   std::array<int, kJoints> dof_adr_{};
   std::array<int, kJoints> actuator_{};
+  std::array<double, kJoints> model_force_limit_{};  // the MJCF's forcerange bound, N m
   int tcp_site_ = -1;
 };
 

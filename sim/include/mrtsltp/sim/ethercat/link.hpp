@@ -44,6 +44,12 @@ class Link {
   Frame* arrive(std::uint64_t cycle);
   // The processed frame that is back at the master in `cycle`; nullptr if none.
   const Frame* receive(std::uint64_t cycle) const;
+  // An outage from now on: every frame sent in cycles [first, first + count) is lost (a cable
+  // pulled for a while). Replaces an earlier outage.
+  void lose_frames(std::uint64_t first, std::uint64_t count) {
+    outage_begin_ = first;
+    outage_end_ = first + count;
+  }
 
  private:
   double uniform();  // [0, 1)
@@ -54,6 +60,7 @@ class Link {
   double loss_probability_;
   std::vector<std::uint64_t> lost_cycles_;  // sorted
   std::vector<std::uint64_t> late_cycles_;  // sorted
+  std::uint64_t outage_begin_ = 0, outage_end_ = 0;
   std::uint64_t rng_state_;
   std::vector<Frame> frames_;  // ring: a frame lives at most output + 1 + input delay cycles
 };

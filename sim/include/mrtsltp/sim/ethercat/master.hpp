@@ -61,6 +61,8 @@ class Master {
                   std::int16_t torque_offset_permille = 0);
 
   CycleReport cycle();
+  // Fault injection: the frames of the next `count` cycles are lost.
+  void lose_frames(std::uint64_t count) { link_.lose_frames(cycle_, count); }
 
   const TxPdo& input(std::size_t axis) const { return slaves_[axis].input; }
   const RxPdo& output(std::size_t axis) const { return slaves_[axis].output; }  // last sent

@@ -1,0 +1,31 @@
+// The whole simulated loop of one scenario (planner, controller, EtherCAT drives, MuJoCo physics,
+// recording; no rendering): goal >= 100 times faster than real time on the 2-core machine.
+// Run: build/bin/sim_bench --benchmark_filter=Loop
+#include <benchmark/benchmark.h>
+
+#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/sim/simulation.hpp"
+
+namespace {
+
+void BM_SimulatedLoopPaperLine(benchmark::State& state) {
+  using namespace mrtsltp;
+  sim::Scenario scenario;
+  scenario.model_file = std::string(MRTSLTP_MODELS_DIR) + "/robot6.xml";
+  scenario.limits = {Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+  scenario.planner.filter_taps = 50;
+  const JointPath path = paper_joint_path("5.2-line");
+  const sim::JointInput input{path.q, path.times_s};
+  double simulated = 0, wall = 0;
+  for (auto _ : state) {
+    const sim::RunRecord r = sim::simulate(scenario, input);
+    simulated += r.t.size() * scenario.planner.interpolation_period_s;
+    wall += r.wall_s;
+    benchmark::DoNotOptimize(r.actual.data());
+  }
+  state.counters["realtime_factor"] = simulated / wall;
+  state.counters["cycles"] = benchmark::Counter(simulated / 1e-3, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulatedLoopPaperLine)->Unit(benchmark::kMillisecond);
+
+}  // namespace

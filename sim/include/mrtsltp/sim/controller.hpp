@@ -1,0 +1,56 @@
+// The control system of the paper's section 5 (Figs. 27-28), in simulation:
+//   buffer 1  every position to plan and its feed (the scenario's joint input);
+//   buffer 2  the planner's window of k segments (RealtimePlanner);
+//   buffer 3  sampled positions (SampleFifo), filled by the planning task every 20 ms;
+//   buffer 4  the S-filter's output: one preset per 1 ms communication task.
+// The planning task delivers the operator's commands (velocity tuning, stop, resume) due at its
+// time; the planner then runs ahead of the robot by buffer 3's fill, so a command changes the
+// presets that come after the samples already buffered (docs/simulation.md, "Latency").
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/planner/realtime.hpp"
+#include "mrtsltp/planner/s_filter.hpp"
+#include "mrtsltp/planner/sample_fifo.hpp"
+#include "mrtsltp/sim/scenario.hpp"
+
+namespace mrtsltp::sim {
+
+class Controller {
+ public:
+  // Throws std::invalid_argument for settings the planner rejects.
+  Controller(const AxisLimits& limits, const PlannerConfig& config, JointInput input,
+             std::vector<TimedCommand> commands);
+
+  // The planning task at robot time `now`: commands due, buffer 1 -> buffer 2, planner -> buffer 3
+  // until it holds config.buffer_samples samples (or the planner has nothing more to give).
+  void planning_task(double now);
+  // The communication task: buffer 3 -> S-filter -> `preset`. Returns false on an underrun (buffer
+  // 3 empty while the planner still has path to give); `preset` then holds the last one.
+  bool communication_task(Eigen::Ref<Eigen::VectorXd> preset);
+
+  // The whole path has been sent and the filter has settled (or a stop without resume holds).
+  bool done() const;
+  const RealtimePlanner& planner() const { return *planner_; }
+  const CommandSchedule& commands() const { return schedule_; }
+  int buffered() const { return fifo_.size(); }
+
+ private:
+  bool planner_done() const;
+
+  PlannerConfig config_;
+  JointInput input_;
+  std::size_t next_input_ = 1;
+  std::unique_ptr<RealtimePlanner> planner_;
+  CommandSchedule schedule_;
+  SampleFifo fifo_;
+  SFilter filter_;
+  PlannerStatus last_status_ = PlannerStatus::Working;
+  Eigen::VectorXd sample_, last_sample_;
+};
+
+}  // namespace mrtsltp::sim

@@ -1,0 +1,35 @@
+// The physics behind one emulated drive: a joint of the MuJoCo robot and its position servo
+// (ethercat::Axis). The drive's position set-point becomes the servo's ctrl; its velocity
+// feedforward enters as ctrl = q_ref + (KV / KP) v_ff, so that the servo's damping term acts on the
+// velocity error (KP (q_ref - q) + KV (v_ff - qdot)); its torque feedforward is a joint torque; its
+// torque limit bounds the servo's force.
+#pragma once
+
+#include "mrtsltp/sim/ethercat/axis.hpp"
+#include "mrtsltp/sim/robot.hpp"
+
+namespace mrtsltp::sim {
+
+class MujocoAxis final : public ethercat::Axis {
+ public:
+  MujocoAxis(Robot& robot, int joint) : robot_(&robot), joint_(joint), set_point_(position()) {}
+
+  double position() const override;
+  double velocity() const override;
+  double torque() const override;
+  void command(const ethercat::AxisCommand& command) override;
+  // Power stage off: the holding brake engages, emulated by the servo holding where it is.
+  void disable() override;
+  // The position set-point of the current cycle (what the servo was last told to reach), rad.
+  double set_point() const { return set_point_; }
+
+ private:
+  Robot* robot_;
+  int joint_;
+  double feedforward_torque_ = 0;
+  double set_point_ = 0;
+  bool braked_ = false;
+  double held_position_ = 0;
+};
+
+}  // namespace mrtsltp::sim

@@ -1,0 +1,68 @@
+#include "mrtsltp/sim/controller.hpp"
+
+#include <limits>
+
+namespace mrtsltp::sim {
+
+namespace {
+PlannerOptions planner_options(const PlannerConfig& config) {
+  PlannerOptions options;
+  options.lookahead = config.lookahead;
+  options.period = config.interpolation_period_s;
+  options.max_corner_deviation = config.corner_tolerance;
+  options.measure_replan_time = true;
+  return options;
+}
+}  // namespace
+
+Controller::Controller(const AxisLimits& limits, const PlannerConfig& config, JointInput input,
+                       std::vector<TimedCommand> commands)
+    : config_(config),
+      input_(std::move(input)),
+      planner_(std::make_unique<RealtimePlanner>(limits, planner_options(config), input_.positions.front())),
+      schedule_(std::move(commands)),
+      fifo_(limits.axes(), config.buffer_samples),
+      filter_(std::max(config.filter_taps, 1), input_.positions.front()),
+      sample_(input_.positions.front()),
+      last_sample_(input_.positions.front()) {}
+
+bool Controller::planner_done() const {
+  return last_status_ == PlannerStatus::Finished ||
+         (last_status_ == PlannerStatus::Stopped && !schedule_.resume_pending());
+}
+
+void Controller::planning_task(double now) {
+  schedule_.deliver(*planner_, now);
+  while (!fifo_.full() && !planner_done()) {
+    // Buffer 1 -> buffer 2: the feed of segment i is L_i / (t_{i+1} - t_i) when times are given.
+    while (next_input_ < input_.positions.size() && planner_->can_append()) {
+      const std::size_t i = next_input_++;
+      double feed = std::numeric_limits<double>::infinity();
+      if (!input_.times.empty()) {
+        const double length = (input_.positions[i] - input_.positions[i - 1]).norm();
+        if (length > 0) feed = length / (input_.times[i] - input_.times[i - 1]);
+      }
+      planner_->append(input_.positions[i], feed);
+      if (next_input_ == input_.positions.size()) planner_->finish();
+    }
+    const double t = planner_->next_sample_time();
+    last_status_ = planner_->next_sample(sample_);
+    schedule_.observe(*planner_, last_status_, t);
+    fifo_.push(sample_);
+  }
+}
+
+bool Controller::communication_task(Eigen::Ref<Eigen::VectorXd> preset) {
+  bool ok = true;
+  if (!fifo_.empty()) {
+    fifo_.pop(last_sample_);
+  } else if (!planner_done()) {
+    ok = false;  // underrun: the planning task did not keep up; hold the last sample
+  }
+  filter_.push(last_sample_, preset);
+  return ok;
+}
+
+bool Controller::done() const { return planner_done() && fifo_.empty() && filter_.settled(); }
+
+}  // namespace mrtsltp::sim

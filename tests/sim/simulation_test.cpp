@@ -1,0 +1,109 @@
+// The whole loop (controller, EtherCAT drives, MuJoCo) on the paper's cases and on injected
+// faults: tracking within the documented bounds, the bus delay as a pure shift, a blocked joint
+// and a bus outage ending in a controlled stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/sim/run_metrics.hpp"
+#include "mrtsltp/sim/simulation.hpp"
+
+namespace mrtsltp::sim {
+namespace {
+
+Scenario paper_scenario() {
+  Scenario s;
+  s.name = "test";
+  s.model_file = std::string(MRTSLTP_SOURCE_DIR) + "/models/robot6.xml";
+  s.limits = {Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+  s.planner.filter_taps = 50;
+  return s;
+}
+
+JointInput paper_input(const std::string& name) {
+  const JointPath path = paper_joint_path(name);
+  return {path.q, path.times_s};
+}
+
+TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
+  const Scenario s = paper_scenario();
+  const RunRecord r = simulate(s, paper_input("5.2-line"));
+  ASSERT_EQ(r.end, "finished");
+  EXPECT_TRUE(r.faults.empty());
+  const RunMetrics m = evaluate(s, r);
+  EXPECT_LT(m.max_joint_error_overall_rad, 1e-3) << "the paper: joint error below 0.001 rad";
+  EXPECT_LT(m.max_cartesian_error_mm, 1.0) << "the paper: about 1 mm on the fast line";
+  EXPECT_GT(m.max_joint_error_overall_rad, 1e-5) << "the actual comes from the physics, not the command";
+  EXPECT_LE(m.max_velocity_ratio.maxCoeff(), 1 + 1e-6);
+  EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1 + 1e-3);  // quantisation-free preset
+  // The robot ends where the path ends, at rest.
+  const Eigen::VectorXd end = paper_input("5.2-line").positions.back();
+  // The servo has no integral action: gravity leaves a static sag of a few 1e-4 rad.
+  EXPECT_LT((r.actual.back() - Vector6d(end)).cwiseAbs().maxCoeff(), 3e-4);
+}
+
+TEST(Simulation, SlowRunsTrackCloser) {
+  const Scenario s = paper_scenario();
+  const RunMetrics fast = evaluate(s, simulate(s, paper_input("5.2-arc")));
+  const RunMetrics slow = evaluate(s, simulate(s, paper_input("5.2-arc-slow")));
+  EXPECT_LT(slow.max_joint_error_overall_rad, 0.6 * fast.max_joint_error_overall_rad);
+  EXPECT_LT(slow.max_joint_error_overall_rad, 4e-4) << "the paper: [-0.0004, 0.0003] rad slow";
+}
+
+TEST(Simulation, BusDelayIsAPureShiftOfNCycles) {
+  for (std::uint32_t delay : {0u, 1u, 3u}) {
+    Scenario s = paper_scenario();
+    s.bus.output_delay_cycles = delay;
+    const RunRecord r = simulate(s, paper_input("5.2-arc"));
+    ASSERT_EQ(r.end, "finished") << delay;
+    // The drive executes the controller's preset of `delay` cycles earlier, exactly up to the
+    // encoder count: an N-cycle delay is an N ms shift and nothing else.
+    const std::size_t shift = delay;
+    double worst = 0;
+    for (std::size_t k = shift; k < r.t.size(); ++k) {
+      worst = std::max(worst, (r.command[k] - r.preset[k - shift]).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst, 1e-7) << "output delay " << delay;
+  }
+}
+
+TEST(Simulation, BlockedJointTripsFollowingErrorAndStopsUnderControl) {
+  Scenario s = paper_scenario();
+  s.faults.push_back({FaultInjection::Kind::BlockJoint, 0.2, 1, 0});
+  s.thresholds.expected_fault = "following_error";
+  const RunRecord r = simulate(s, paper_input("5.2-line"));
+  ASSERT_FALSE(r.faults.empty());
+  EXPECT_EQ(r.faults.front().axis, 1);
+  EXPECT_EQ(r.faults.front().what, "following error");
+  EXPECT_EQ(r.faults.front().code, 0x8611);
+  EXPECT_GT(r.faults.front().time_s, 0.2);
+  EXPECT_LT(r.faults.front().time_s, 0.3);
+  EXPECT_EQ(r.end, "fault");
+  EXPECT_TRUE(evaluate(s, r).passed);
+}
+
+TEST(Simulation, BusOutageBeyondTheWatchdogFaultsAndShorterDoesNot) {
+  Scenario s = paper_scenario();
+  s.faults.push_back({FaultInjection::Kind::LoseFrames, 0.3, 0, 0.003});  // 3 frames: tolerated
+  const RunRecord ok = simulate(s, paper_input("5.2-arc"));
+  EXPECT_EQ(ok.end, "finished");
+  EXPECT_TRUE(ok.faults.empty());
+  EXPECT_GE(ok.lost_frames, 3u);
+  s.faults.back().duration_s = 0.010;  // 10 frames: the watchdog (3 missed) trips
+  const RunRecord cut = simulate(s, paper_input("5.2-arc"));
+  ASSERT_FALSE(cut.faults.empty());
+  EXPECT_EQ(cut.faults.front().what, "watchdog");
+  EXPECT_EQ(cut.end, "fault");
+}
+
+TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
+  Scenario s = paper_scenario();
+  const double with = evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;
+  s.drive.use_velocity_offset = false;
+  const double without = evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;
+  EXPECT_GT(without, 5 * with);
+}
+
+}  // namespace
+}  // namespace mrtsltp::sim
