@@ -59,15 +59,6 @@ CommandSchedule parse_commands(const PlanArguments& args) {
   }
 }
 
-const char* kind_name(TimedCommand::Kind kind) {
-  switch (kind) {
-    case TimedCommand::Kind::FeedOverride: return "override";
-    case TimedCommand::Kind::Stop: return "stop";
-    case TimedCommand::Kind::Resume: return "resume";
-  }
-  return "";
-}
-
 // Seconds as JSON: a number, or null when the event never happened.
 std::string json_time(double seconds) {
   if (std::isnan(seconds)) return "null";
@@ -83,7 +74,7 @@ void write_command_responses(std::ostream& out, const CommandSchedule& schedule)
   for (const CommandResponse& r : schedule.responses()) {
     if (!first) out << ",";
     first = false;
-    out << "{\"kind\":\"" << kind_name(r.command.kind) << "\",\"time_s\":" << r.command.time;
+    out << "{\"kind\":\"" << command_kind_name(r.command.kind) << "\",\"time_s\":" << r.command.time;
     if (r.command.kind == TimedCommand::Kind::FeedOverride) out << ",\"factor\":" << r.command.factor;
     out << ",\"effect_s\":" << json_time(r.effect_s) << ",\"first_change_s\":" << json_time(r.first_change_s)
         << ",\"new_speed_s\":" << json_time(r.new_speed_s)

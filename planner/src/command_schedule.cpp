@@ -7,6 +7,15 @@
 
 namespace mrtsltp {
 
+const char* command_kind_name(TimedCommand::Kind kind) {
+  switch (kind) {
+    case TimedCommand::Kind::FeedOverride: return "override";
+    case TimedCommand::Kind::Stop: return "stop";
+    case TimedCommand::Kind::Resume: return "resume";
+  }
+  return "";
+}
+
 CommandSchedule::CommandSchedule(std::vector<TimedCommand> commands) {
   std::stable_sort(commands.begin(), commands.end(),
                    [](const TimedCommand& a, const TimedCommand& b) { return a.time < b.time; });

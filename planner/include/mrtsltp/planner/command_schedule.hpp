@@ -17,6 +17,9 @@ struct TimedCommand {
   double factor = 1;  // feed override factor (FeedOverride only)
 };
 
+// "override", "stop", "resume": the names used in files and reports.
+const char* command_kind_name(TimedCommand::Kind kind);
+
 struct CommandResponse {
   static constexpr double kNever = std::numeric_limits<double>::quiet_NaN();
   TimedCommand command;
