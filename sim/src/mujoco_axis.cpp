@@ -1,5 +1,7 @@
 #include "mrtsltp/sim/mujoco_axis.hpp"
 
+#include <algorithm>
+
 namespace mrtsltp::sim {
 
 double MujocoAxis::position() const { return robot_->joint_positions()(joint_); }
@@ -16,11 +18,17 @@ void MujocoAxis::command(const ethercat::AxisCommand& command) {
   ctrl(joint_) = command.position_rad + (kp > 0 ? kv / kp : 0.0) * command.velocity_ff_rad_s;
   robot_->set_ctrl(ctrl);
   robot_->set_force_limit(joint_, command.torque_limit_nm);
-  feedforward_torque_ = command.torque_ff_nm;
+  // The integral action of the drive's velocity loop (PI in every servo drive): without it gravity
+  // leaves a static sag of a few 1e-4 rad. KI = KP / T_i, clamped to the torque limit (anti-windup).
+  const double error = command.position_rad - position();
+  const double limit = command.torque_limit_nm;
+  integral_torque_ = std::clamp(integral_torque_ + kp * error * Robot::kControlPeriod / kIntegralTime, -limit, limit);
+  feedforward_torque_ = command.torque_ff_nm + integral_torque_;
   robot_->set_feedforward_torque(joint_, feedforward_torque_);
 }
 
 void MujocoAxis::disable() {
+  integral_torque_ = 0;
   if (!braked_) held_position_ = position();  // the brake holds where the power stage went off
   braked_ = true;
   Vector6d ctrl = robot_->ctrl();

@@ -39,8 +39,9 @@ TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
   EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1 + 1e-3);  // quantisation-free preset
   // The robot ends where the path ends, at rest.
   const Eigen::VectorXd end = paper_input("5.2-line").positions.back();
-  // The servo has no integral action: gravity leaves a static sag of a few 1e-4 rad.
-  EXPECT_LT((r.actual.back() - Vector6d(end)).cwiseAbs().maxCoeff(), 3e-4);
+  // The run ends when every joint is at rest; the servo's integral is still settling the last
+  // 1e-4 rad of gravity sag then.
+  EXPECT_LT((r.actual.back() - Vector6d(end)).cwiseAbs().maxCoeff(), 2e-4);
 }
 
 TEST(Simulation, SlowRunsTrackCloser) {
@@ -48,6 +49,7 @@ TEST(Simulation, SlowRunsTrackCloser) {
   const RunMetrics fast = evaluate(s, simulate(s, paper_input("5.2-arc")));
   const RunMetrics slow = evaluate(s, simulate(s, paper_input("5.2-arc-slow")));
   EXPECT_LT(slow.max_joint_error_overall_rad, 0.6 * fast.max_joint_error_overall_rad);
+  EXPECT_LT(slow.max_cartesian_error_mm, 0.06) << "the paper: below 0.06 mm on the slow arc";
   EXPECT_LT(slow.max_joint_error_overall_rad, 4e-4) << "the paper: [-0.0004, 0.0003] rad slow";
 }
 

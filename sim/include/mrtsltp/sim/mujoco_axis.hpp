@@ -1,7 +1,8 @@
 // The physics behind one emulated drive: a joint of the MuJoCo robot and its position servo
 // (ethercat::Axis). The drive's position set-point becomes the servo's ctrl; its velocity
 // feedforward enters as ctrl = q_ref + (KV / KP) v_ff, so that the servo's damping term acts on the
-// velocity error (KP (q_ref - q) + KV (v_ff - qdot)); its torque feedforward is a joint torque; its
+// velocity error (KP (q_ref - q) + KV (v_ff - qdot)); an integral term KP / T_i of the position
+// error stands for the drive's PI velocity loop; its torque feedforward is a joint torque; its
 // torque limit bounds the servo's force.
 #pragma once
 
@@ -26,7 +27,11 @@ class MujocoAxis final : public ethercat::Axis {
  private:
   Robot* robot_;
   int joint_;
+  // T_i = 1/30 s: the integral corner at about 5 Hz, a tenth of the 45 Hz position loop, removes
+  // the gravity sag without overshoot (docs/simulation.md, tracking study).
+  static constexpr double kIntegralTime = 1.0 / 30;
   double feedforward_torque_ = 0;
+  double integral_torque_ = 0;
   double set_point_ = 0;
   bool braked_ = false;
   double held_position_ = 0;
