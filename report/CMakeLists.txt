@@ -2,8 +2,10 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
 file(GLOB MRTSLTP_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mrtsltp_report STATIC ${MRTSLTP_REPORT_SOURCES})
 add_library(mrtsltp::report ALIAS mrtsltp_report)
 target_include_directories(mrtsltp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrtsltp_report PUBLIC mrtsltp::sim PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(mrtsltp_report PUBLIC mrtsltp::sim PkgConfig::OSMESA PNG::PNG
+                      PRIVATE nlohmann_json::nlohmann_json)

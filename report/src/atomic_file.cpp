@@ -19,15 +19,15 @@ namespace {
 
 // Unique per process and call, so concurrent writers (threads or processes) never share a
 // temporary file.
-std::string temporaryName(const std::string& path) {
+std::string temporary_name(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
 }
 
 }  // namespace
 
-void writeFileAtomic(const std::string& path, std::string_view bytes) {
-  const std::string tmp = temporaryName(path);
+void write_file_atomic(const std::string& path, std::string_view bytes) {
+  const std::string tmp = temporary_name(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) {
     fail("cannot create", tmp, errno);

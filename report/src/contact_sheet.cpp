@@ -29,7 +29,7 @@ Image shrink(const Image& src, int n) {
 
 }  // namespace
 
-Image contactSheet(const std::vector<Image>& tiles, int columns, int downscale, int gap,
+Image contact_sheet(const std::vector<Image>& tiles, int columns, int downscale, int gap,
                    Color background) {
   if (tiles.empty() || columns < 1 || gap < 0 || downscale < 1) {
     throw std::invalid_argument(
@@ -61,9 +61,9 @@ Image contactSheet(const std::vector<Image>& tiles, int columns, int downscale, 
   return sheet;
 }
 
-void writeContactSheet(const std::vector<Image>& tiles, int columns, const std::string& path,
+void write_contact_sheet(const std::vector<Image>& tiles, int columns, const std::string& path,
                        int downscale, int gap, Color background) {
-  writePng(path, contactSheet(tiles, columns, downscale, gap, background));
+  write_png(path, contact_sheet(tiles, columns, downscale, gap, background));
 }
 
 }  // namespace mrtsltp::report

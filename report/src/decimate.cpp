@@ -1,15 +1,16 @@
 #include "mrtsltp/report/decimate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 
 namespace mrtsltp::report {
 
-std::vector<std::size_t> decimateMinMax(const std::vector<double>& y, std::size_t max_points) {
+std::vector<std::size_t> decimate_min_max(const std::vector<double>& y, std::size_t max_points) {
   if (max_points < 4) {
-    throw std::invalid_argument("decimateMinMax: max_points must be at least 4, got " +
+    throw std::invalid_argument("decimate_min_max: max_points must be at least 4, got " +
                                 std::to_string(max_points));
   }
   const std::size_t n = y.size();
@@ -43,6 +44,52 @@ std::vector<std::size_t> decimateMinMax(const std::vector<double>& y, std::size_
   }
   keep.push_back(n - 1);
   return keep;
+}
+
+std::vector<std::size_t> simplify_in_pixels(const std::vector<double>& x,
+                                            const std::vector<double>& y,
+                                            const std::vector<std::size_t>& indices,
+                                            double x_scale, double y_scale, double tolerance_px) {
+  const std::size_t n = indices.size();
+  if (n <= 2) {
+    return indices;
+  }
+  auto px = [&](std::size_t k) { return x[indices[k]] * x_scale; };
+  auto py = [&](std::size_t k) { return y[indices[k]] * y_scale; };
+  std::vector<bool> keep(n, false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> spans{{0, n - 1}};
+  while (!spans.empty()) {
+    const auto [first, last] = spans.back();
+    spans.pop_back();
+    const double dx = px(last) - px(first);
+    const double dy = py(last) - py(first);
+    const double len = std::hypot(dx, dy);
+    double worst = -1.0;
+    std::size_t worst_k = first;
+    for (std::size_t k = first + 1; k < last; ++k) {
+      const double ex = px(k) - px(first);
+      const double ey = py(k) - py(first);
+      // Distance to the chord's line; to its start point if the chord has no length.
+      const double d = len > 0.0 ? std::abs(ex * dy - ey * dx) / len : std::hypot(ex, ey);
+      if (d > worst) {
+        worst = d;
+        worst_k = k;
+      }
+    }
+    if (worst > tolerance_px) {
+      keep[worst_k] = true;
+      spans.emplace_back(first, worst_k);
+      spans.emplace_back(worst_k, last);
+    }
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (keep[k]) {
+      out.push_back(indices[k]);
+    }
+  }
+  return out;
 }
 
 }  // namespace mrtsltp::report

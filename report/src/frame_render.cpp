@@ -37,7 +37,7 @@ double distance(const Point& a, const Point& b) {
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-double distanceToSegment(const Point& p, const Point& a, const Point& b) {
+double distance_to_segment(const Point& p, const Point& a, const Point& b) {
   const Point ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   const double len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
   double t = 0.0;
@@ -61,7 +61,7 @@ std::vector<Point> simplify(const std::vector<Point>& points, double tolerance) 
     double worst = -1.0;
     std::size_t worst_i = first;
     for (std::size_t i = first + 1; i < last; ++i) {
-      const double d = distanceToSegment(points[i], points[first], points[last]);
+      const double d = distance_to_segment(points[i], points[first], points[last]);
       if (d > worst) {
         worst = d;
         worst_i = i;
@@ -84,7 +84,7 @@ std::vector<Point> simplify(const std::vector<Point>& points, double tolerance) 
 
 // Simplifies to within a quarter of the tube radius (invisible at tube scale), coarser if the
 // path still needs more than `max_segments` tubes.
-std::vector<Point> thinPath(const std::vector<Point>& points, double radius, int max_segments) {
+std::vector<Point> thin_path(const std::vector<Point>& points, double radius, int max_segments) {
   double tolerance = 0.25 * radius;
   std::vector<Point> kept = simplify(points, tolerance);
   while (static_cast<int>(kept.size()) - 1 > std::max(1, max_segments)) {
@@ -97,28 +97,28 @@ std::vector<Point> thinPath(const std::vector<Point>& points, double radius, int
 void validate(const OffscreenContext& ctx, const mjModel* model, const mjData* data,
               const FrameSpec& spec) {
   if (model == nullptr || data == nullptr) {
-    throw std::invalid_argument("renderFrame: model and data must not be null");
+    throw std::invalid_argument("render_frame: model and data must not be null");
   }
   if (model != ctx.model()) {
     throw std::invalid_argument(
-        "renderFrame: the model is not the one the rendering context was made for");
+        "render_frame: the model is not the one the rendering context was made for");
   }
   for (const Polyline& p : spec.paths) {
     if (p.points.size() < 2) {
-      throw std::invalid_argument("renderFrame: path '" + p.name + "' has " +
+      throw std::invalid_argument("render_frame: path '" + p.name + "' has " +
                                   std::to_string(p.points.size()) + " points, needs at least 2");
     }
     for (std::size_t i = 0; i < p.points.size(); ++i) {
       const Point& q = p.points[i];
       if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2])) {
-        throw std::invalid_argument("renderFrame: path '" + p.name +
+        throw std::invalid_argument("render_frame: path '" + p.name +
                                     "' has a non-finite point at index " + std::to_string(i));
       }
     }
   }
 }
 
-void addPaths(const mjModel* model, const FrameSpec& spec, mjvScene* scn) {
+void add_paths(const mjModel* model, const FrameSpec& spec, mjvScene* scn) {
   std::size_t requested = 0;
   for (const Polyline& p : spec.paths) {
     requested += p.points.size() - 1;
@@ -130,7 +130,7 @@ void addPaths(const mjModel* model, const FrameSpec& spec, mjvScene* scn) {
     const int share = static_cast<int>(static_cast<double>(free_geoms) *
                                        static_cast<double>(p.points.size() - 1) /
                                        static_cast<double>(std::max<std::size_t>(requested, 1)));
-    const std::vector<Point> pts = thinPath(p.points, radius, share);
+    const std::vector<Point> pts = thin_path(p.points, radius, share);
     const float rgba[4] = {p.color.r, p.color.g, p.color.b, p.color.a};
     for (std::size_t i = 0; i + 1 < pts.size() && scn->ngeom < scn->maxgeom; ++i) {
       mjvGeom* g = &scn->geoms[scn->ngeom];
@@ -148,7 +148,7 @@ void addPaths(const mjModel* model, const FrameSpec& spec, mjvScene* scn) {
   }
 }
 
-void setCamera(const mjModel* model, const FreeCamera& c, mjvCamera* cam) {
+void set_camera(const mjModel* model, const FreeCamera& c, mjvCamera* cam) {
   mjv_defaultFreeCamera(model, cam);
   cam->azimuth = c.azimuth;
   cam->elevation = c.elevation;
@@ -162,11 +162,11 @@ void setCamera(const mjModel* model, const FreeCamera& c, mjvCamera* cam) {
 
 }  // namespace
 
-Image renderFrame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
+Image render_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
                   int width, int height) {
   validate(ctx, model, data, spec);
-  ctx.requireFits(width, height, "renderFrame");
-  ctx.makeCurrent();
+  ctx.require_fits(width, height, "render_frame");
+  ctx.make_current();
   const mjrContext& con = ctx.mujoco();
   // mjv_makeScene reports a failed allocation through mju_error, which would exit the process.
   const detail::MujocoErrorTrap trap;
@@ -175,9 +175,9 @@ Image renderFrame(OffscreenContext& ctx, const mjModel* model, mjData* data, con
   mjvOption opt;
   mjv_defaultOption(&opt);
   mjvCamera cam;
-  setCamera(model, spec.camera, &cam);
+  set_camera(model, spec.camera, &cam);
   mjv_updateScene(model, data, &opt, nullptr, &cam, mjCAT_ALL, &scene.scn);
-  addPaths(model, spec, &scene.scn);
+  add_paths(model, spec, &scene.scn);
   scene.scn.flags[mjRND_SHADOW] = spec.shadows ? 1 : 0;
   scene.scn.flags[mjRND_REFLECTION] = spec.reflections ? 1 : 0;
 
@@ -185,28 +185,28 @@ Image renderFrame(OffscreenContext& ctx, const mjModel* model, mjData* data, con
   mjr_render(viewport, &scene.scn, &con);
 
   const int margin = con.charHeight / 2;
-  const std::string label = detail::asciiForGl(spec.label);
+  const std::string label = detail::ascii_for_gl(spec.label);
   if (!label.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, label.c_str(), nullptr, &con);
   }
   if (spec.legend) {
     std::vector<detail::LegendEntry> entries;
     for (const Polyline& p : spec.paths) {
-      std::string name = detail::asciiForGl(p.name);
+      std::string name = detail::ascii_for_gl(p.name);
       if (!name.empty()) {
         entries.push_back(
             {std::move(name), Color{p.color.r, p.color.g, p.color.b}, detail::LineStyle::solid});
       }
     }
-    const detail::LegendSize size = detail::measureLegend(con, entries);
-    detail::drawLegend(con, entries, margin, margin + size.height);
+    const detail::LegendSize size = detail::measure_legend(con, entries);
+    detail::draw_legend(con, entries, margin, margin + size.height);
   }
-  return ctx.readPixels(width, height);
+  return ctx.read_pixels(width, height);
 }
 
-void writeFrame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
+void write_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
                 const std::string& path, int width, int height) {
-  writePng(path, renderFrame(ctx, model, data, spec, width, height));
+  write_png(path, render_frame(ctx, model, data, spec, width, height));
 }
 
 }  // namespace mrtsltp::report

@@ -62,7 +62,7 @@ std::string escape(const std::string& text) {
 
 // Percent-encodes everything but unreserved characters and '/', so a file name with spaces or
 // '#' still resolves to the file.
-std::string urlPath(const std::string& path) {
+std::string url_path(const std::string& path) {
   static constexpr char kHex[] = "0123456789ABCDEF";
   std::string out;
   for (unsigned char c : path) {
@@ -86,7 +86,7 @@ std::string number(double v) {
   return buf;
 }
 
-void checkImage(const fs::path& dir, const ReportImage& image) {
+void check_image(const fs::path& dir, const ReportImage& image) {
   const fs::path rel(image.path);
   const bool bad = image.path.empty() || rel.is_absolute() || rel.has_root_name() ||
                    image.path.find(':') != std::string::npos ||
@@ -103,40 +103,69 @@ void checkImage(const fs::path& dir, const ReportImage& image) {
   }
 }
 
-void writeThresholds(std::ostringstream& html, const std::vector<ThresholdRow>& rows) {
+std::string shown(const std::string& text, double value, const std::string& unit) {
+  return text.empty() ? number(value) + unit : escape(text);
+}
+
+void write_thresholds(std::ostringstream& html, const std::vector<ThresholdRow>& rows) {
   html << "<h2>Thresholds</h2>\n<table>\n<thead><tr><th>threshold</th><th>value</th>"
           "<th></th><th>limit</th><th>result</th></tr></thead>\n<tbody>\n";
   for (const ThresholdRow& r : rows) {
     const std::string unit = r.unit.empty() ? "" : " " + escape(r.unit);
     html << "<tr class=\"" << (r.passed ? "pass" : "fail") << "\"><td>" << escape(r.name)
-         << "</td><td class=\"num\">" << number(r.value) << unit << "</td><td>"
-         << escape(r.comparison) << "</td><td class=\"num\">" << number(r.limit) << unit
+         << "</td><td class=\"num\">" << shown(r.value_text, r.value, unit) << "</td><td>"
+         << escape(r.comparison) << "</td><td class=\"num\">" << shown(r.limit_text, r.limit, unit)
          << "</td><td class=\"status\">" << (r.passed ? "PASS" : "FAIL") << "</td></tr>\n";
+  }
+  html << "</tbody>\n</table>\n";
+}
+
+void write_table(std::ostringstream& html, const ReportTable& table) {
+  html << "<h2>" << escape(table.heading) << "</h2>\n<table>\n<thead><tr>";
+  for (const std::string& c : table.columns) {
+    html << "<th>" << escape(c) << "</th>";
+  }
+  html << "</tr></thead>\n<tbody>\n";
+  for (const auto& row : table.rows) {
+    html << "<tr>";
+    for (const std::string& cell : row) {
+      html << "<td>" << escape(cell) << "</td>";
+    }
+    html << "</tr>\n";
   }
   html << "</tbody>\n</table>\n";
 }
 
 }  // namespace
 
-void writeHtmlReport(const std::string& path, const HtmlReport& report) {
+void write_html_report(const std::string& path, const HtmlReport& report) {
   const fs::path dir = fs::path(path).parent_path();
   for (const ReportSection& section : report.sections) {
     for (const ReportImage& image : section.images) {
-      checkImage(dir.empty() ? fs::path(".") : dir, image);
+      check_image(dir.empty() ? fs::path(".") : dir, image);
     }
   }
 
   const auto passed = static_cast<std::size_t>(std::count_if(
       report.thresholds.begin(), report.thresholds.end(), [](const auto& r) { return r.passed; }));
-  const bool all_passed = passed == report.thresholds.size();
+  for (const ReportTable& table : report.tables) {
+    for (const auto& row : table.rows) {
+      if (row.size() != table.columns.size()) {
+        throw std::invalid_argument("HTML report: a row of table '" + table.heading + "' has " +
+                                    std::to_string(row.size()) + " cells for " +
+                                    std::to_string(table.columns.size()) + " columns");
+      }
+    }
+  }
+  const bool verdict = report.passed.value_or(passed == report.thresholds.size());
 
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
        << "<title>" << escape(report.title) << "</title>\n<style>" << kStyle << "</style>\n"
        << "</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n"
-       << "<p><span class=\"verdict " << (all_passed ? "pass" : "fail") << "\">"
-       << (all_passed ? "PASS" : "FAIL") << "</span> " << passed << " of "
+       << "<p><span class=\"verdict " << (verdict ? "pass" : "fail") << "\">"
+       << (verdict ? "PASS" : "FAIL") << "</span> " << passed << " of "
        << report.thresholds.size() << " thresholds passed</p>\n";
   if (!report.facts.empty()) {
     html << "<dl class=\"facts\">\n";
@@ -146,18 +175,21 @@ void writeHtmlReport(const std::string& path, const HtmlReport& report) {
     html << "</dl>\n";
   }
   if (!report.thresholds.empty()) {
-    writeThresholds(html, report.thresholds);
+    write_thresholds(html, report.thresholds);
+  }
+  for (const ReportTable& table : report.tables) {
+    write_table(html, table);
   }
   for (const ReportSection& section : report.sections) {
     html << "<h2>" << escape(section.heading) << "</h2>\n";
     for (const ReportImage& image : section.images) {
-      html << "<figure><img src=\"" << escape(urlPath(image.path)) << "\" alt=\""
+      html << "<figure><img src=\"" << escape(url_path(image.path)) << "\" alt=\""
            << escape(image.caption) << "\"><figcaption>" << escape(image.caption)
            << "</figcaption></figure>\n";
     }
   }
   html << "</body>\n</html>\n";
-  writeFileAtomic(path, html.str());
+  write_file_atomic(path, html.str());
 }
 
 }  // namespace mrtsltp::report

@@ -9,13 +9,13 @@ namespace mrtsltp::report::detail {
 namespace {
 // Unwinding through MuJoCo's C frames relies on their unwind tables (present on x86-64 Linux
 // builds); the frames own no resources that the callers do not release themselves.
-[[noreturn]] void throwMujocoError(const char* msg) {
+[[noreturn]] void throw_mujoco_error(const char* msg) {
   throw MujocoError(std::string("MuJoCo: ") + msg);
 }
 }  // namespace
 
 MujocoErrorTrap::MujocoErrorTrap() : previous_(mju_user_error) {
-  mju_user_error = throwMujocoError;
+  mju_user_error = throw_mujoco_error;
 }
 
 MujocoErrorTrap::~MujocoErrorTrap() { mju_user_error = previous_; }

@@ -18,10 +18,10 @@ namespace {
 // framebuffer object, so this one only has to exist.
 constexpr int kOsmesaBufferSize = 16;
 
-std::string describeSize(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+std::string describe_size(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 // mj_loadXML reads files only; a one-file virtual file system keeps the built-in model in memory.
-mjModel* loadPlotModel(int width, int height) {
+mjModel* load_plot_model(int width, int height) {
   const std::string xml = "<mujoco model=\"report_plots\"><visual><global offwidth=\"" +
                           std::to_string(width) + "\" offheight=\"" + std::to_string(height) +
                           "\"/></visual><worldbody/></mujoco>";
@@ -58,7 +58,7 @@ struct OffscreenContext::Impl {
   ~Impl() {
     if (osmesa != nullptr) {
       // mjr_freeContext deletes GL objects, which needs this context current.
-      makeOsmesaCurrent();
+      make_osmesa_current();
       mjr_freeContext(&con);
       OSMesaDestroyContext(osmesa);
     }
@@ -67,7 +67,7 @@ struct OffscreenContext::Impl {
     }
   }
 
-  bool makeOsmesaCurrent() {
+  bool make_osmesa_current() {
     return OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, kOsmesaBufferSize,
                              kOsmesaBufferSize) != 0;
   }
@@ -81,7 +81,7 @@ struct OffscreenContext::Impl {
     if (osmesa == nullptr) {
       throw std::runtime_error("OSMesaCreateContextExt(RGBA, depth 24, stencil 8) failed");
     }
-    if (!makeOsmesaCurrent()) {
+    if (!make_osmesa_current()) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
     try {
@@ -107,13 +107,13 @@ OffscreenContext::OffscreenContext(const mjModel* model, int fontscale)
 
 OffscreenContext::OffscreenContext(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
-OffscreenContext OffscreenContext::forPlots(int max_width, int max_height, int fontscale) {
+OffscreenContext OffscreenContext::for_plots(int max_width, int max_height, int fontscale) {
   if (max_width <= 0 || max_height <= 0) {
-    throw std::invalid_argument("OffscreenContext::forPlots: size must be positive, got " +
-                                describeSize(max_width, max_height));
+    throw std::invalid_argument("OffscreenContext::for_plots: size must be positive, got " +
+                                describe_size(max_width, max_height));
   }
   auto impl = std::make_unique<Impl>();
-  impl->owned_model = loadPlotModel(max_width, max_height);
+  impl->owned_model = load_plot_model(max_width, max_height);
   impl->create(impl->owned_model, fontscale);
   return OffscreenContext(std::move(impl));
 }
@@ -122,8 +122,8 @@ OffscreenContext::OffscreenContext(OffscreenContext&&) noexcept = default;
 OffscreenContext& OffscreenContext::operator=(OffscreenContext&&) noexcept = default;
 OffscreenContext::~OffscreenContext() = default;
 
-void OffscreenContext::makeCurrent() {
-  if (!impl_->makeOsmesaCurrent()) {
+void OffscreenContext::make_current() {
+  if (!impl_->make_osmesa_current()) {
     throw std::runtime_error("OSMesaMakeCurrent failed");
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->con);
@@ -131,24 +131,24 @@ void OffscreenContext::makeCurrent() {
 
 const mjModel* OffscreenContext::model() const { return impl_->model; }
 mjrContext& OffscreenContext::mujoco() { return impl_->con; }
-int OffscreenContext::bufferWidth() const { return impl_->con.offWidth; }
-int OffscreenContext::bufferHeight() const { return impl_->con.offHeight; }
+int OffscreenContext::buffer_width() const { return impl_->con.offWidth; }
+int OffscreenContext::buffer_height() const { return impl_->con.offHeight; }
 
-void OffscreenContext::requireFits(int width, int height, const char* what) const {
+void OffscreenContext::require_fits(int width, int height, const char* what) const {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument(std::string(what) + ": size must be positive, got " +
-                                describeSize(width, height));
+                                describe_size(width, height));
   }
-  if (width > bufferWidth() || height > bufferHeight()) {
-    throw std::invalid_argument(std::string(what) + ": " + describeSize(width, height) +
+  if (width > buffer_width() || height > buffer_height()) {
+    throw std::invalid_argument(std::string(what) + ": " + describe_size(width, height) +
                                 " exceeds the offscreen buffer " +
-                                describeSize(bufferWidth(), bufferHeight()) +
+                                describe_size(buffer_width(), buffer_height()) +
                                 "; raise <visual><global offwidth offheight/> in the model");
   }
 }
 
-Image OffscreenContext::readPixels(int width, int height) {
-  requireFits(width, height, "readPixels");
+Image OffscreenContext::read_pixels(int width, int height) {
+  require_fits(width, height, "read_pixels");
   std::vector<unsigned char> bottom_up(static_cast<std::size_t>(width) * height * 3);
   mjr_readPixels(bottom_up.data(), nullptr, mjrRect{0, 0, width, height}, &impl_->con);
   Image image(width, height);

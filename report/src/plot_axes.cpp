@@ -9,7 +9,7 @@ namespace {
 
 constexpr int kMaxGridLines = 20;
 
-double roundStep(double raw) {
+double round_step(double raw) {
   const double base = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 2.5, 5.0}) {
     if (m * base >= raw * (1 - 1e-9)) {
@@ -35,12 +35,24 @@ void widen(double& min, double& max, double pad) {
 
 }  // namespace
 
-AxisTicks niceAxis(double min, double max, int target, double pad) {
+AxisTicks nice_axis(double min, double max, int target, double pad) {
   widen(min, max, pad);
-  return axisWithStep(min, max, roundStep((max - min) / std::max(1, target)), 0.0);
+  const AxisTicks coarse =
+      axis_with_step(min, max, round_step((max - min) / std::max(1, target)), 0.0);
+  // Rounding both ends out to the step can leave a band of data in a range twice as wide (-1.3
+  // to 1.3 on -2 to 2). The next finer round step is taken when it saves a fifth of the range
+  // and needs at most half as many intervals again as asked for.
+  const AxisTicks fine = axis_with_step(min, max, finer_step(coarse.step), 0.0);
+  const bool tighter = (fine.hi - fine.lo) <= 0.8 * (coarse.hi - coarse.lo);
+  return tighter && 2 * (fine.count - 1) <= 3 * std::max(1, target) ? fine : coarse;
 }
 
-AxisTicks axisWithStep(double min, double max, double step, double pad) {
+double finer_step(double step) {
+  // Round steps are at most 2.5 apart, so the round step just above step / 2.5 is the next one.
+  return round_step(step / 2.5 * 1.001);
+}
+
+AxisTicks axis_with_step(double min, double max, double step, double pad) {
   widen(min, max, pad);
   AxisTicks axis;
   for (;;) {
@@ -50,7 +62,7 @@ AxisTicks axisWithStep(double min, double max, double step, double pad) {
     if (axis.count <= kMaxGridLines) {
       break;
     }
-    step = roundStep(step * 1.01);  // the next round step up
+    step = round_step(step * 1.01);  // the next round step up
   }
   axis.step = step;
   // Enough decimals to tell neighbouring ticks apart; mjr_figure strips trailing zeros.

@@ -17,10 +17,13 @@ struct AxisTicks {
 // The smallest range [lo, hi] that contains [min, max], starts and ends on a multiple of a round
 // step (1, 2, 2.5 or 5 times a power of ten) and has about `target` intervals. `pad` widens the
 // data range by that fraction on each side first, so curves do not run along the frame.
-AxisTicks niceAxis(double min, double max, int target, double pad);
+AxisTicks nice_axis(double min, double max, int target, double pad);
 
-// The same with a given round step (from niceAxis on another axis), for plots whose two axes
+// The next round step below `step` (a round step itself): 1 -> 0.5, 2.5 -> 2, 5 -> 2.5.
+double finer_step(double step);
+
+// The same with a given round step (from nice_axis on another axis), for plots whose two axes
 // share a scale; the step grows if the range would need more than 20 grid lines.
-AxisTicks axisWithStep(double min, double max, double step, double pad);
+AxisTicks axis_with_step(double min, double max, double step, double pad);
 
 }  // namespace mrtsltp::report::detail

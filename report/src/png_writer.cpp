@@ -20,15 +20,15 @@ struct Sink {
   char error[200];
 };
 
-void onError(png_structp png, png_const_charp msg) {
+void on_error(png_structp png, png_const_charp msg) {
   auto* sink = static_cast<Sink*>(png_get_error_ptr(png));
   std::snprintf(sink->error, sizeof(sink->error), "%s", msg);
   png_longjmp(png, 1);
 }
 
-void onWarning(png_structp, png_const_charp) {}
+void on_warning(png_structp, png_const_charp) {}
 
-void onWrite(png_structp png, png_bytep data, png_size_t length) {
+void on_write(png_structp png, png_bytep data, png_size_t length) {
   auto* sink = static_cast<Sink*>(png_get_io_ptr(png));
   try {
     sink->out->insert(sink->out->end(), data, data + length);
@@ -37,12 +37,12 @@ void onWrite(png_structp png, png_bytep data, png_size_t length) {
   }
 }
 
-void onFlush(png_structp) {}
+void on_flush(png_structp) {}
 
 // libpng reports errors by longjmp, which must not skip C++ destructors: this frame holds only
 // plain data, and the caller owns the output vector. Returns false with sink->error set on failure.
-bool encodeInto(const Image& image, int zlib_level, Sink* sink) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, onError, onWarning);
+bool encode_into(const Image& image, int zlib_level, Sink* sink) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, on_error, on_warning);
   if (png == nullptr) {
     std::snprintf(sink->error, sizeof(sink->error), "png_create_write_struct failed");
     return false;
@@ -55,7 +55,7 @@ bool encodeInto(const Image& image, int zlib_level, Sink* sink) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_set_write_fn(png, sink, onWrite, onFlush);
+  png_set_write_fn(png, sink, on_write, on_flush);
   png_set_compression_level(png, zlib_level);
   // SUB and UP together compress rendered scenes and flat plots well; trying all five filters on
   // every row (libpng's default) costs time for little gain.
@@ -74,28 +74,28 @@ bool encodeInto(const Image& image, int zlib_level, Sink* sink) {
 
 }  // namespace
 
-std::vector<std::uint8_t> encodePng(const Image& image, int zlib_level) {
+std::vector<std::uint8_t> encode_png(const Image& image, int zlib_level) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
-    throw std::invalid_argument("encodePng: image is empty or its pixel buffer does not match " +
+    throw std::invalid_argument("encode_png: image is empty or its pixel buffer does not match " +
                                 std::to_string(image.width) + "x" + std::to_string(image.height));
   }
   if (zlib_level < 0 || zlib_level > 9) {
-    throw std::invalid_argument("encodePng: zlib level must be 0..9, got " +
+    throw std::invalid_argument("encode_png: zlib level must be 0..9, got " +
                                 std::to_string(zlib_level));
   }
   std::vector<std::uint8_t> out;
   out.reserve(image.rgb.size() / 4);
   Sink sink{&out, ""};
-  if (!encodeInto(image, zlib_level, &sink)) {
+  if (!encode_into(image, zlib_level, &sink)) {
     throw std::runtime_error(std::string("libpng: ") + sink.error);
   }
   return out;
 }
 
-void writePng(const std::string& path, const Image& image, int zlib_level) {
-  const std::vector<std::uint8_t> png = encodePng(image, zlib_level);
-  writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+void write_png(const std::string& path, const Image& image, int zlib_level) {
+  const std::vector<std::uint8_t> png = encode_png(image, zlib_level);
+  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace mrtsltp::report

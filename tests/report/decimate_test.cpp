@@ -12,8 +12,8 @@ namespace {
 
 TEST(DecimateMinMax, ShortSignalIsKeptWhole) {
   const std::vector<double> y{3, 1, 4, 1, 5};
-  EXPECT_EQ(decimateMinMax(y, 1000), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
-  EXPECT_TRUE(decimateMinMax({}, 1000).empty());
+  EXPECT_EQ(decimate_min_max(y, 1000), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  EXPECT_TRUE(decimate_min_max({}, 1000).empty());
 }
 
 TEST(DecimateMinMax, LongSignalKeepsTrueMinimumAndMaximum) {
@@ -26,7 +26,7 @@ TEST(DecimateMinMax, LongSignalKeepsTrueMinimumAndMaximum) {
   y[123'457] = 42.0;   // a one-sample spike up
   y[876'543] = -17.0;  // and down
 
-  const std::vector<std::size_t> keep = decimateMinMax(y, 1000);
+  const std::vector<std::size_t> keep = decimate_min_max(y, 1000);
   ASSERT_LE(keep.size(), 1000U);
   ASSERT_GE(keep.size(), 900U);  // the budget is used, not squandered
   EXPECT_TRUE(std::is_sorted(keep.begin(), keep.end()));
@@ -59,7 +59,7 @@ TEST(DecimateMinMax, EverySeparatedSpikeSurvives) {
       y[i] = (spikes.size() % 2 == 0) ? 1.0 + (rng() % 100) : -1.0 - (rng() % 100);
       spikes.insert(i);
     }
-    const std::vector<std::size_t> keep = decimateMinMax(y, max_points);
+    const std::vector<std::size_t> keep = decimate_min_max(y, max_points);
     ASSERT_LE(keep.size(), max_points);
     const std::set<std::size_t> kept(keep.begin(), keep.end());
     for (std::size_t s : spikes) {
@@ -70,7 +70,44 @@ TEST(DecimateMinMax, EverySeparatedSpikeSurvives) {
 }
 
 TEST(DecimateMinMax, RejectsABudgetTooSmallForTheEnds) {
-  EXPECT_THROW(decimateMinMax(std::vector<double>(10, 0.0), 3), std::invalid_argument);
+  EXPECT_THROW(decimate_min_max(std::vector<double>(10, 0.0), 3), std::invalid_argument);
+}
+
+// A flat run (noise far below a pixel) becomes one segment; a step and a one-sample spike, a few
+// pixels tall, keep the points that make them.
+TEST(SimplifyInPixels, FlatRunsCollapseAndPeaksStay) {
+  const std::size_t n = 2000;
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = i * 0.001;
+    y[i] = (i < 1000 ? 1.0 : 2.0) + 1e-9 * ((i * 7919) % 13);  // a step at i = 1000
+  }
+  y[1500] = 2.5;  // spike
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    all[i] = i;
+  }
+  // 900 px across 2 s, 300 px across 0..3: the noise is 1e-7 px, the spike 150 px.
+  const std::vector<std::size_t> keep = simplify_in_pixels(x, y, all, 450.0, 100.0, 0.25);
+  EXPECT_LE(keep.size(), 8U);
+  EXPECT_EQ(keep.front(), 0U);
+  EXPECT_EQ(keep.back(), n - 1);
+  const std::set<std::size_t> kept(keep.begin(), keep.end());
+  EXPECT_TRUE(kept.count(1500)) << "the spike was dropped";
+  EXPECT_TRUE(kept.count(999) && kept.count(1000)) << "the step was smoothed";
+  // Every dropped point lies within the tolerance of the kept polyline.
+  for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
+    for (std::size_t i = keep[k] + 1; i < keep[k + 1]; ++i) {
+      const double s = (x[i] - x[keep[k]]) / (x[keep[k + 1]] - x[keep[k]]);
+      const double on_chord = y[keep[k]] + s * (y[keep[k + 1]] - y[keep[k]]);
+      EXPECT_LE(std::abs(y[i] - on_chord) * 100.0, 0.25 + 1e-9) << "point " << i;
+    }
+  }
+}
+
+TEST(SimplifyInPixels, ShortInputIsReturnedAsIs) {
+  const std::vector<double> x{0, 1}, y{0, 1};
+  EXPECT_EQ(simplify_in_pixels(x, y, {0, 1}, 1, 1, 0.25), (std::vector<std::size_t>{0, 1}));
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 namespace mrtsltp::report {
 namespace {
 
-using test::countPixels;
+using test::count_pixels;
 using test::Region;
 using test::whole;
 using ::testing::HasSubstr;
@@ -49,7 +49,7 @@ constexpr const char* kArmXml = R"(<mujoco model="test_arm">
   </worldbody>
 </mujoco>)";
 
-mjModel* loadXml(const std::string& xml) {
+mjModel* load_xml(const std::string& xml) {
   test::ScratchDir dir;
   const std::string path = dir.file("model.xml");
   FILE* f = std::fopen(path.c_str(), "w");
@@ -69,7 +69,7 @@ bool green(int r, int g, int b) { return g > r + 50 && g > b + 50; }
 class FrameRender : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    model_ = loadXml(kArmXml);
+    model_ = load_xml(kArmXml);
     data_ = mj_makeData(model_);
     ctx_ = new OffscreenContext(model_);
   }
@@ -88,7 +88,7 @@ class FrameRender : public ::testing::Test {
   }
 
   // The tool-centre point as q1 sweeps, i.e. an arc the arm really reaches.
-  static Polyline toolArc(const std::string& name, Color c, int n) {
+  static Polyline tool_arc(const std::string& name, Color c, int n) {
     Polyline p{name, c, {}, 0.01};
     const int tcp = mj_name2id(model_, mjOBJ_SITE, "tcp");
     for (int i = 0; i < n; ++i) {
@@ -116,7 +116,7 @@ mjData* FrameRender::data_ = nullptr;
 OffscreenContext* FrameRender::ctx_ = nullptr;
 
 TEST_F(FrameRender, FrameShowsTheSceneAndTheRobot) {
-  const Image img = renderFrame(*ctx_, model_, data_, view(), 640, 480);
+  const Image img = render_frame(*ctx_, model_, data_, view(), 640, 480);
   ASSERT_EQ(img.width, 640);
   ASSERT_EQ(img.height, 480);
   // Not uniform: the luminance varies widely (sky, floor squares, shading).
@@ -129,31 +129,31 @@ TEST_F(FrameRender, FrameShowsTheSceneAndTheRobot) {
   }
   const double n = img.width * img.height;
   EXPECT_GT(std::sqrt(sum2 / n - (sum / n) * (sum / n)), 10.0);
-  EXPECT_GT(countPixels(img, whole(img), green), 300) << "the green link is not visible";
+  EXPECT_GT(count_pixels(img, whole(img), green), 300) << "the green link is not visible";
 }
 
 TEST_F(FrameRender, PathsAreDrawnInTheirColour) {
   FrameSpec spec = view();
-  const Image without = renderFrame(*ctx_, model_, data_, spec, 640, 480);
-  spec.paths = {toolArc("preset", Color{0.9F, 0.1F, 0.9F}, 500)};
-  const Image with = renderFrame(*ctx_, model_, data_, spec, 640, 480);
-  EXPECT_EQ(countPixels(without, whole(without), magenta), 0);
+  const Image without = render_frame(*ctx_, model_, data_, spec, 640, 480);
+  spec.paths = {tool_arc("preset", Color{0.9F, 0.1F, 0.9F}, 500)};
+  const Image with = render_frame(*ctx_, model_, data_, spec, 640, 480);
+  EXPECT_EQ(count_pixels(without, whole(without), magenta), 0);
   // The legend (with its swatch) is in the bottom-left corner; the arc must show right of it.
   const Region scene{with.width * 2 / 5, 0, with.width, with.height};
-  EXPECT_GT(countPixels(with, scene, magenta), 300) << "the path is not visible";
+  EXPECT_GT(count_pixels(with, scene, magenta), 300) << "the path is not visible";
 }
 
 TEST_F(FrameRender, AVeryLongPathIsThinnedNotCutShort) {
   FrameSpec spec = view();
   spec.legend = false;
-  spec.paths = {toolArc("dense", Color{0.9F, 0.1F, 0.9F}, 100'000)};
-  const Image img = renderFrame(*ctx_, model_, data_, spec, 640, 480);
+  spec.paths = {tool_arc("dense", Color{0.9F, 0.1F, 0.9F}, 100'000)};
+  const Image img = render_frame(*ctx_, model_, data_, spec, 640, 480);
   // Both halves of the arc (q1 < 0 and q1 > 0) are drawn.
   FrameSpec first_half = spec;
   first_half.paths[0].points.resize(50'000);
-  const Image half = renderFrame(*ctx_, model_, data_, first_half, 640, 480);
-  const int full_px = countPixels(img, whole(img), magenta);
-  const int half_px = countPixels(half, whole(half), magenta);
+  const Image half = render_frame(*ctx_, model_, data_, first_half, 640, 480);
+  const int full_px = count_pixels(img, whole(img), magenta);
+  const int half_px = count_pixels(half, whole(half), magenta);
   EXPECT_GT(half_px, 150);
   EXPECT_GT(full_px, half_px + 150) << "the end of the path is missing";
 }
@@ -162,8 +162,8 @@ TEST_F(FrameRender, CameraSettingsChangeTheView) {
   FrameSpec a = view();
   FrameSpec b = view();
   b.camera.azimuth = a.camera.azimuth + 90.0;
-  const Image ia = renderFrame(*ctx_, model_, data_, a, 320, 240);
-  const Image ib = renderFrame(*ctx_, model_, data_, b, 320, 240);
+  const Image ia = render_frame(*ctx_, model_, data_, a, 320, 240);
+  const Image ib = render_frame(*ctx_, model_, data_, b, 320, 240);
   int differing = 0;
   for (std::size_t i = 0; i < ia.rgb.size(); ++i) {
     differing += std::abs(ia.rgb[i] - ib.rgb[i]) > 30 ? 1 : 0;
@@ -173,18 +173,19 @@ TEST_F(FrameRender, CameraSettingsChangeTheView) {
 
 TEST_F(FrameRender, RenderingDoesNotChangeTheState) {
   const std::vector<mjtNum> before(data_->qpos, data_->qpos + model_->nq);
-  renderFrame(*ctx_, model_, data_, view(), 320, 240);
+  render_frame(*ctx_, model_, data_, view(), 320, 240);
   EXPECT_EQ(std::vector<mjtNum>(data_->qpos, data_->qpos + model_->nq), before);
 }
 
 TEST_F(FrameRender, LabelIsDrawnTopLeft) {
   FrameSpec spec = view();
-  const Image plain = renderFrame(*ctx_, model_, data_, spec, 640, 480);
+  const Image plain = render_frame(*ctx_, model_, data_, spec, 640, 480);
   spec.label = "t = 1.25 s";
-  const Image labelled = renderFrame(*ctx_, model_, data_, spec, 640, 480);
+  const Image labelled = render_frame(*ctx_, model_, data_, spec, 640, 480);
   const Region corner{0, 0, 200, 60};
   auto white_text = [](int r, int g, int b) { return r > 230 && g > 230 && b > 230; };
-  EXPECT_GT(countPixels(labelled, corner, white_text), countPixels(plain, corner, white_text) + 50);
+  EXPECT_GT(count_pixels(labelled, corner, white_text),
+            count_pixels(plain, corner, white_text) + 50);
 }
 
 TEST_F(FrameRender, ContactSheetTilesLabelledFrames) {
@@ -193,42 +194,42 @@ TEST_F(FrameRender, ContactSheetTilesLabelledFrames) {
     pose(-0.9 + 0.6 * k, 0.4, 0.8);
     FrameSpec spec = view();
     spec.label = "t = " + std::to_string(k) + " s";
-    tiles.push_back(renderFrame(*ctx_, model_, data_, spec, 640, 360));
+    tiles.push_back(render_frame(*ctx_, model_, data_, spec, 640, 360));
   }
-  const Image sheet = contactSheet(tiles, 2, 2, 8);
+  const Image sheet = contact_sheet(tiles, 2, 2, 8);
   ASSERT_EQ(sheet.width, 8 + 2 * (320 + 8));
   ASSERT_EQ(sheet.height, 8 + 2 * (180 + 8));
   for (int k = 0; k < 4; ++k) {
     const int x0 = 8 + (k % 2) * (320 + 8);
     const int y0 = 8 + (k / 2) * (180 + 8);
     const Region tile{x0, y0, x0 + 320, y0 + 180};
-    EXPECT_GT(countPixels(sheet, tile, green), 20) << "tile " << k << " shows no robot";
+    EXPECT_GT(count_pixels(sheet, tile, green), 20) << "tile " << k << " shows no robot";
     // Its label: the overlay's dark box in the tile's top-left corner.
     const Region label{x0, y0, x0 + 60, y0 + 20};
-    EXPECT_GT(countPixels(sheet, label, [](int r, int g, int b) { return r + g + b < 360; }), 100)
+    EXPECT_GT(count_pixels(sheet, label, [](int r, int g, int b) { return r + g + b < 360; }), 100)
         << "tile " << k << " has no label";
   }
   // Tiles differ: the robot moved.
   EXPECT_NE(tiles[0].rgb, tiles[3].rgb);
 
   test::ScratchDir dir;
-  writeContactSheet(tiles, 4, dir.file("sheet.png"));
-  const Image back = test::readPng(dir.file("sheet.png"));
+  write_contact_sheet(tiles, 4, dir.file("sheet.png"));
+  const Image back = test::read_png(dir.file("sheet.png"));
   EXPECT_EQ(back.width, 8 + 4 * (640 + 8));
   EXPECT_EQ(back.height, 8 + 360 + 8);
 }
 
 TEST_F(FrameRender, ContactSheetRejectsMixedSizes) {
-  EXPECT_THROW(contactSheet({Image(10, 10), Image(10, 11)}, 2), std::invalid_argument);
-  EXPECT_THROW(contactSheet({}, 2), std::invalid_argument);
-  EXPECT_THROW(contactSheet({Image(10, 10)}, 0), std::invalid_argument);
+  EXPECT_THROW(contact_sheet({Image(10, 10), Image(10, 11)}, 2), std::invalid_argument);
+  EXPECT_THROW(contact_sheet({}, 2), std::invalid_argument);
+  EXPECT_THROW(contact_sheet({Image(10, 10)}, 0), std::invalid_argument);
 }
 
 TEST_F(FrameRender, BadInputIsRejectedWithAClearMessage) {
   auto expect_invalid = [&](const FrameSpec& spec, const std::string& fragment, int w = 320,
                             int h = 240) {
     try {
-      renderFrame(*ctx_, model_, data_, spec, w, h);
+      render_frame(*ctx_, model_, data_, spec, w, h);
       ADD_FAILURE() << "no exception; expected one mentioning '" << fragment << "'";
     } catch (const std::invalid_argument& e) {
       EXPECT_THAT(e.what(), HasSubstr(fragment));
@@ -244,9 +245,9 @@ TEST_F(FrameRender, BadInputIsRejectedWithAClearMessage) {
 
   expect_invalid(view(), "exceeds the offscreen buffer", 1920, 1080);
 
-  mjModel* other = loadXml(kArmXml);
+  mjModel* other = load_xml(kArmXml);
   try {
-    renderFrame(*ctx_, other, data_, view(), 320, 240);
+    render_frame(*ctx_, other, data_, view(), 320, 240);
     ADD_FAILURE() << "a model the context was not made for was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("not the one the rendering context was made for"));
@@ -267,7 +268,7 @@ TEST(FrameRenderProjectModel, RobotModelRendersWithContent) {
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
   mj_forward(m.get(), d.get());
   OffscreenContext ctx(m.get());
-  const Image img = renderFrame(ctx, m.get(), d.get(), FrameSpec{}, 640, 360);
+  const Image img = render_frame(ctx, m.get(), d.get(), FrameSpec{}, 640, 360);
   std::set<std::uint32_t> colours;
   for (std::size_t i = 0; i < img.rgb.size(); i += 3) {
     colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);

@@ -17,13 +17,13 @@ using test::ScratchDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string readText(const fs::path& path) {
+std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // Decodes the %XX escapes the writer puts into src attributes.
-std::string urlDecode(const std::string& s) {
+std::string url_decode(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '%' && i + 2 < s.size()) {
@@ -37,7 +37,7 @@ std::string urlDecode(const std::string& s) {
 }
 
 // Values of every attr="..." in the page (the writer always quotes with double quotes).
-std::vector<std::string> attributeValues(const std::string& html, const std::string& attr) {
+std::vector<std::string> attribute_values(const std::string& html, const std::string& attr) {
   std::vector<std::string> values;
   const std::string key = " " + attr + "=\"";
   for (std::size_t at = html.find(key); at != std::string::npos; at = html.find(key, at + 1)) {
@@ -54,7 +54,7 @@ class HtmlReportTest : public ::testing::Test {
     fs::create_directories(dir_.path() / "frames");
     for (const char* name :
          {"plots/joint_velocity.png", "plots/joint 1 error.png", "frames/contact_sheet.png"}) {
-      writePng(dir_.file(name), Image(8, 8, colors::blue));
+      write_png(dir_.file(name), Image(8, 8, colors::blue));
     }
   }
 
@@ -76,16 +76,16 @@ class HtmlReportTest : public ::testing::Test {
 
 TEST_F(HtmlReportTest, ReferencesOnlyFilesThatExist) {
   const std::string path = dir_.file("index.html");
-  writeHtmlReport(path, sample());
-  const std::string html = readText(path);
+  write_html_report(path, sample());
+  const std::string html = read_text(path);
 
-  const std::vector<std::string> srcs = attributeValues(html, "src");
+  const std::vector<std::string> srcs = attribute_values(html, "src");
   EXPECT_EQ(srcs.size(), 3U);
   for (const std::string& src : srcs) {
-    EXPECT_TRUE(fs::is_regular_file(dir_.path() / urlDecode(src))) << src;
+    EXPECT_TRUE(fs::is_regular_file(dir_.path() / url_decode(src))) << src;
   }
   // Nothing else is fetched: no links, scripts, or remote URLs, so it opens offline.
-  EXPECT_TRUE(attributeValues(html, "href").empty());
+  EXPECT_TRUE(attribute_values(html, "href").empty());
   EXPECT_THAT(html, Not(HasSubstr("<script")));
   EXPECT_THAT(html, Not(HasSubstr("<link")));
   EXPECT_THAT(html, Not(HasSubstr("http")));
@@ -94,14 +94,14 @@ TEST_F(HtmlReportTest, ReferencesOnlyFilesThatExist) {
 }
 
 TEST_F(HtmlReportTest, FileNamesWithSpacesArePercentEncoded) {
-  writeHtmlReport(dir_.file("index.html"), sample());
-  EXPECT_THAT(readText(dir_.path() / "index.html"),
+  write_html_report(dir_.file("index.html"), sample());
+  EXPECT_THAT(read_text(dir_.path() / "index.html"),
               HasSubstr("src=\"plots/joint%201%20error.png\""));
 }
 
 TEST_F(HtmlReportTest, SummaryTableColoursPassAndFail) {
-  writeHtmlReport(dir_.file("index.html"), sample());
-  const std::string html = readText(dir_.path() / "index.html");
+  write_html_report(dir_.file("index.html"), sample());
+  const std::string html = read_text(dir_.path() / "index.html");
   EXPECT_THAT(html, HasSubstr("<tr class=\"pass\"><td>max joint error</td>"
                               "<td class=\"num\">0.00012 rad</td><td>&lt;=</td>"
                               "<td class=\"num\">0.0005 rad</td><td class=\"status\">PASS</td>"));
@@ -113,8 +113,8 @@ TEST_F(HtmlReportTest, SummaryTableColoursPassAndFail) {
 
   HtmlReport all_pass = sample();
   all_pass.thresholds[1].passed = true;
-  writeHtmlReport(dir_.file("index.html"), all_pass);
-  EXPECT_THAT(readText(dir_.path() / "index.html"),
+  write_html_report(dir_.file("index.html"), all_pass);
+  EXPECT_THAT(read_text(dir_.path() / "index.html"),
               HasSubstr("<span class=\"verdict pass\">PASS</span> 2 of 2 thresholds passed"));
 }
 
@@ -122,8 +122,8 @@ TEST_F(HtmlReportTest, CaptionsAndFactsAppearEscaped) {
   HtmlReport r = sample();
   r.title = "a <b> & \"c\"";
   r.sections[0].images[0].caption = "x < y & z";
-  writeHtmlReport(dir_.file("index.html"), r);
-  const std::string html = readText(dir_.path() / "index.html");
+  write_html_report(dir_.file("index.html"), r);
+  const std::string html = read_text(dir_.path() / "index.html");
   EXPECT_THAT(html, HasSubstr("<h1>a &lt;b&gt; &amp; &quot;c&quot;</h1>"));
   EXPECT_THAT(html, HasSubstr("<figcaption>x &lt; y &amp; z</figcaption>"));
   EXPECT_THAT(html, HasSubstr("<dt>realtime factor</dt><dd>14.2</dd>"));
@@ -134,7 +134,7 @@ TEST_F(HtmlReportTest, AMissingImageIsAnErrorAndNoPageIsWritten) {
   HtmlReport r = sample();
   r.sections[1].images.push_back({"frames/t_0.50.png", "missing"});
   try {
-    writeHtmlReport(dir_.file("index.html"), r);
+    write_html_report(dir_.file("index.html"), r);
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("'frames/t_0.50.png' does not exist"));
@@ -143,14 +143,31 @@ TEST_F(HtmlReportTest, AMissingImageIsAnErrorAndNoPageIsWritten) {
 }
 
 TEST_F(HtmlReportTest, PathsOutsideTheReportDirectoryAreRejected) {
-  writePng(dir_.file("outside.png"), Image(4, 4));
+  write_png(dir_.file("outside.png"), Image(4, 4));
   fs::create_directories(dir_.path() / "sub");
   for (const std::string bad : {"../outside.png", "/etc/passwd", "http://example.com/a.png",
                                 "plots\\joint_velocity.png", ""}) {
     HtmlReport r = sample();
     r.sections[0].images = {{bad, "bad"}};
-    EXPECT_THROW(writeHtmlReport(dir_.file("sub/index.html"), r), std::invalid_argument) << bad;
+    EXPECT_THROW(write_html_report(dir_.file("sub/index.html"), r), std::invalid_argument) << bad;
   }
+}
+
+TEST_F(HtmlReportTest, TablesTextValuesAndAnExplicitVerdict) {
+  HtmlReport r = sample();
+  r.thresholds = {{"expected fault", 0, 0, "", "=", true, "watchdog", "watchdog"}};
+  r.tables = {{"Events", {"command", "at [s]"}, {{"stop", "0.900"}, {"<resume>", "1.200"}}}};
+  r.passed = false;  // e.g. the run timed out with every threshold met
+  const std::string path = dir_.file("index.html");
+  write_html_report(path, r);
+  const std::string html = read_text(path);
+  EXPECT_THAT(html, HasSubstr("<span class=\"verdict fail\">FAIL</span> 1 of 1 thresholds"));
+  EXPECT_THAT(html, HasSubstr("<td class=\"num\">watchdog</td>"));
+  EXPECT_THAT(html, HasSubstr("<h2>Events</h2>"));
+  EXPECT_THAT(html, HasSubstr("<tr><td>&lt;resume&gt;</td><td>1.200</td></tr>"));
+
+  r.tables[0].rows.push_back({"only one cell"});
+  EXPECT_THROW(write_html_report(path, r), std::invalid_argument);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@
 namespace mrtsltp::report::test {
 
 // Reads an 8-bit RGB PNG with libpng's simplified API (independent of the writer's code path).
-inline Image readPng(const std::string& path) {
+inline Image read_png(const std::string& path) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
@@ -38,7 +38,8 @@ struct Region {
 };
 inline Region whole(const Image& img) { return {0, 0, img.width, img.height}; }
 
-inline int countPixels(const Image& img, Region r, const std::function<bool(int, int, int)>& pred) {
+inline int count_pixels(const Image& img, Region r,
+                        const std::function<bool(int, int, int)>& pred) {
   int n = 0;
   for (int y = r.y0; y < r.y1; ++y) {
     for (int x = r.x0; x < r.x1; ++x) {
@@ -59,8 +60,8 @@ inline std::function<bool(int, int, int)> near(Color c, int tol = 40) {
   };
 }
 
-inline int countNear(const Image& img, Color c, Region r, int tol = 40) {
-  return countPixels(img, r, near(c, tol));
+inline int count_near(const Image& img, Color c, Region r, int tol = 40) {
+  return count_pixels(img, r, near(c, tol));
 }
 
 // A fresh, empty directory per call, removed by the destructor.
@@ -87,8 +88,8 @@ class ScratchDir {
 };
 
 // One plot context for the whole binary.
-inline OffscreenContext& plotContext() {
-  static OffscreenContext ctx = OffscreenContext::forPlots(1920, 1080);
+inline OffscreenContext& plot_context() {
+  static OffscreenContext ctx = OffscreenContext::for_plots(1920, 1080);
   return ctx;
 }
 

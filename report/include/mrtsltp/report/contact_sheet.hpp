@@ -1,4 +1,4 @@
-// Several frames (e.g. the robot at chosen times, each labelled with its time by renderFrame) in
+// Several frames (e.g. the robot at chosen times, each labelled with its time by render_frame) in
 // one image.
 #pragma once
 
@@ -15,11 +15,11 @@ namespace mrtsltp::report {
 // of the size (the font is fixed when the context is made, so rendering small would not shrink it).
 // Throws std::invalid_argument for no tiles, tiles of different sizes, columns < 1 or downscale
 // < 1.
-Image contactSheet(const std::vector<Image>& tiles, int columns, int downscale = 1, int gap = 8,
+Image contact_sheet(const std::vector<Image>& tiles, int columns, int downscale = 1, int gap = 8,
                    Color background = colors::white);
 
-// contactSheet, then writePng (atomic, fast zlib level).
-void writeContactSheet(const std::vector<Image>& tiles, int columns, const std::string& path,
+// contact_sheet, then write_png (atomic, fast zlib level).
+void write_contact_sheet(const std::vector<Image>& tiles, int columns, const std::string& path,
                        int downscale = 1, int gap = 8, Color background = colors::white);
 
 }  // namespace mrtsltp::report

@@ -12,6 +12,17 @@ namespace mrtsltp::report {
 // the smallest and the one with the largest value. A spike of one sample therefore survives, so a
 // limit violation stays visible however long the signal. All indices if y.size() <= max_points.
 // Values must be finite (plots check that before decimating).
-std::vector<std::size_t> decimateMinMax(const std::vector<double>& y, std::size_t max_points);
+std::vector<std::size_t> decimate_min_max(const std::vector<double>& y, std::size_t max_points);
+
+// The subset of `indices` (increasing, into x and y) whose polyline stays within `tolerance_px`
+// of every point they skip, measured in pixels with x_px = x * x_scale and y_px = y * y_scale
+// (Douglas-Peucker). Drawn wide, a line strip of sub-pixel segments loses pixels at the joints
+// (llvmpipe rasterises each segment on its own), so flat runs show as dotted lines; after this
+// they are one segment, while every point that stands out by more than the tolerance, a peak
+// included, stays. The first and last index always stay.
+std::vector<std::size_t> simplify_in_pixels(const std::vector<double>& x,
+                                            const std::vector<double>& y,
+                                            const std::vector<std::size_t>& indices,
+                                            double x_scale, double y_scale, double tolerance_px);
 
 }  // namespace mrtsltp::report

@@ -38,6 +38,7 @@ struct EventMarker {
 enum class LegendPlacement {
   outside_right,     // beside the plot: never hides data (the default)
   inside_top_right,  // over the plot: leaves it all the width, for small panels
+  inside_clear,      // over the plot, in the corner its lines leave clearest (top right on a tie)
   none,
 };
 
@@ -61,19 +62,19 @@ inline constexpr int kDefaultPlotHeight = 720;
 // an empty series, x and y of different lengths, a non-finite value or limit, more than 100
 // series, or a size that does not fit the context's offscreen buffer. Text is rendered in ASCII
 // (see the .cpp for the symbols that are transliterated).
-Image renderPlot(OffscreenContext& ctx, const PlotSpec& spec, int width = kDefaultPlotWidth,
+Image render_plot(OffscreenContext& ctx, const PlotSpec& spec, int width = kDefaultPlotWidth,
                  int height = kDefaultPlotHeight);
 
 // Several plots in one image, row-major in a grid of `columns` columns (e.g. six joints as 3x2 or
 // 6x1); each cell is width/columns x height/rows and must fit the offscreen buffer, the whole
 // image need not.
-Image renderPlotGrid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
+Image render_plot_grid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
                      int width, int height);
 
-// renderPlot / renderPlotGrid, then writePng (atomic, fast zlib level).
-void writePlot(OffscreenContext& ctx, const PlotSpec& spec, const std::string& path,
+// render_plot / render_plot_grid, then write_png (atomic, fast zlib level).
+void write_plot(OffscreenContext& ctx, const PlotSpec& spec, const std::string& path,
                int width = kDefaultPlotWidth, int height = kDefaultPlotHeight);
-void writePlotGrid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
+void write_plot_grid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
                    const std::string& path, int width, int height);
 
 }  // namespace mrtsltp::report

@@ -47,11 +47,11 @@ struct FrameSpec {
 // geom budget are simplified (Douglas-Peucker), never cut short. Throws std::invalid_argument for
 // a different model, a path with fewer than 2 points or a non-finite point, or a size the buffer
 // cannot hold; std::runtime_error if MuJoCo fails.
-Image renderFrame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
+Image render_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
                   int width, int height);
 
-// renderFrame, then writePng (atomic, fast zlib level).
-void writeFrame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
+// render_frame, then write_png (atomic, fast zlib level).
+void write_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
                 const std::string& path, int width, int height);
 
 }  // namespace mrtsltp::report

@@ -35,7 +35,7 @@ inline constexpr Color limit{0.60F, 0.0F, 0.0F};
 }  // namespace colors
 
 // The i-th palette colour, cycling after ten.
-Color paletteColor(std::size_t i);
+Color palette_color(std::size_t i);
 
 // 8-bit RGB, rows top to bottom (PNG order), no padding.
 struct Image {
@@ -53,5 +53,11 @@ struct Image {
   // Copies `src` with its top-left corner at (x, y); parts outside this image are clipped.
   void blit(const Image& src, int x, int y);
 };
+
+// The image cut down to the smallest rectangle holding every pixel that differs from
+// `background`, plus `margin` pixels around it (within the image). An image of background only
+// comes back unchanged. For plots drawn to scale, whose pane leaves blank bands in a fixed-size
+// render.
+Image trimmed(const Image& image, Color background = colors::white, int margin = 0);
 
 }  // namespace mrtsltp::report

@@ -21,7 +21,7 @@ class OffscreenContext {
 
   // A context on a built-in empty model with a max_width x max_height offscreen buffer: all that
   // plots need when no robot model is at hand.
-  static OffscreenContext forPlots(int max_width = 1920, int max_height = 1080,
+  static OffscreenContext for_plots(int max_width = 1920, int max_height = 1080,
                                    int fontscale = mjFONTSCALE_200);
 
   OffscreenContext(OffscreenContext&&) noexcept;
@@ -32,20 +32,20 @@ class OffscreenContext {
 
   // Binds this context and its offscreen buffer on the calling thread. Every render call does it,
   // so several contexts can coexist; a context must not be used by two threads at once.
-  void makeCurrent();
+  void make_current();
 
   const mjModel* model() const;
   mjrContext& mujoco();
-  int bufferWidth() const;
-  int bufferHeight() const;
+  int buffer_width() const;
+  int buffer_height() const;
 
   // Throws std::invalid_argument naming `what` when width x height does not fit the buffer
   // (MuJoCo would crop silently).
-  void requireFits(int width, int height, const char* what) const;
+  void require_fits(int width, int height, const char* what) const;
 
   // Reads the width x height rectangle at the buffer's bottom-left corner and returns it top-down
   // (OpenGL rows are bottom-up).
-  Image readPixels(int width, int height);
+  Image read_pixels(int width, int height);
 
  private:
   struct Impl;

@@ -1,0 +1,129 @@
+// Task-space plots of a run, after the paper's Figs. 41-44: the tool path as planned from the
+// input (forward kinematics of input.csv), as preset and as travelled, in two orthogonal views
+// drawn to scale, and the distance between preset and actual tool centre over time.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "mrtsltp/planner/kinematics.hpp"
+#include "run_plots.hpp"
+
+namespace mrtsltp::report::detail {
+
+namespace {
+
+// The input positions through the paper robot's kinematics (the same model as the recorder's
+// cmd_x..z and act_x..z), mm.
+XyzSignals initial_path(const RunInput& in) {
+  XyzSignals xyz;
+  for (std::size_t i = 0; i < in.q[0].size(); ++i) {
+    Vector6d q;
+    for (int j = 0; j < kAxes; ++j) {
+      q[j] = in.q[j][i];
+    }
+    const Eigen::Vector3d p = forward_kinematics(paper_robot(), q).translation();
+    for (int k = 0; k < 3; ++k) {
+      xyz[k].push_back(p[k]);
+    }
+  }
+  return xyz;
+}
+
+const char* const kAxisNames[] = {"x", "y", "z"};
+
+// One view of the three paths: coordinate `h` across, `v` up, one scale for both.
+PlotSpec view(int h, int v, const XyzSignals& initial, const RunTrajectory& tr) {
+  PlotSpec spec;
+  spec.title = std::string("Tool path, ") + kAxisNames[h] + "-" + kAxisNames[v] + " projection";
+  spec.x_label = std::string(kAxisNames[h]) + " [mm]";
+  spec.y_label = std::string(kAxisNames[v]) + " [mm]";
+  spec.equal_aspect = true;
+  spec.series = {{"initial (input)", kInputColor, initial[h], initial[v]},
+                 {"preset", kPresetColor, tr.cmd_xyz[h], tr.cmd_xyz[v]},
+                 {"actual", kActualColor, tr.act_xyz[h], tr.act_xyz[v]}};
+  return spec;
+}
+
+// The coordinates in order of the preset path's extent, largest first. The first two span the
+// plane that shows the path's shape best; the first and the last see it edge-on, where any
+// departure from that plane shows. (A fixed top and front view would show the paper's line,
+// which lies in a y-z plane, as two slivers.)
+std::array<int, 3> by_extent(const RunTrajectory& tr) {
+  std::array<double, 3> extent{};
+  for (int k = 0; k < 3; ++k) {
+    const auto [lo, hi] = std::minmax_element(tr.cmd_xyz[k].begin(), tr.cmd_xyz[k].end());
+    extent[k] = *hi - *lo;
+  }
+  std::array<int, 3> order{0, 1, 2};
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return extent[a] > extent[b]; });
+  return order;
+}
+
+// Two views in one image. Drawn to scale, each view's pane takes the shape of its data, so each
+// is rendered as large as the buffer allows, trimmed to what it drew, and the two are set side by
+// side, or one above the other when they would be too wide for the page. One legend serves both.
+Image tool_path_views(OffscreenContext& ctx, const XyzSignals& initial, const RunTrajectory& tr) {
+  constexpr int kMargin = 12;
+  constexpr int kMaxWidth = 1920;
+  const std::array<int, 3> axes = by_extent(tr);
+  PlotSpec shape = view(axes[0], axes[1], initial, tr);
+  PlotSpec edge_on = view(axes[0], axes[2], initial, tr);
+  shape.legend = LegendPlacement::none;
+  const int w = std::min(1280, ctx.buffer_width());
+  const int h = std::min(720, ctx.buffer_height());
+  const Image a = trimmed(render_plot(ctx, shape, w, h), colors::white, kMargin);
+  const Image b = trimmed(render_plot(ctx, edge_on, w, h), colors::white, kMargin);
+  const bool side_by_side = a.width + b.width <= kMaxWidth;
+  Image out(side_by_side ? a.width + b.width : std::max(a.width, b.width),
+            side_by_side ? std::max(a.height, b.height) : a.height + b.height);
+  out.blit(a, 0, 0);
+  out.blit(b, side_by_side ? a.width : 0, side_by_side ? 0 : a.height);
+  return out;
+}
+
+}  // namespace
+
+ReportSection write_tool_plots(PlotSink& sink, const RunTrajectory& tr, const RunInput& input,
+                               const RunSummary& s) {
+  ReportSection section{"Task space: the tool centre", {}};
+  const XyzSignals initial = initial_path(input);
+  section.images.push_back(sink.image(
+      tool_path_views(sink.ctx, initial, tr), "tool_path",
+      "Figs. 41-43: tool path initial (forward kinematics of the input), preset and actual, "
+      "projected on the plane of its two largest extents and seen edge-on, both to scale"));
+
+  PlotSpec error;
+  error.title = "Tool centre error, actual - preset";
+  error.x_label = "time [s]";
+  error.y_label = "[mm]";
+  std::vector<double> distance(tr.t.size());
+  XyzSignals component;
+  for (std::size_t i = 0; i < tr.t.size(); ++i) {
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = tr.act_xyz[k][i] - tr.cmd_xyz[k][i];
+      component[k].push_back(d);
+      sum += d * d;
+    }
+    distance[i] = std::sqrt(sum);
+  }
+  for (int k = 0; k < 3; ++k) {
+    error.series.push_back({std::string("e") + kAxisNames[k], palette_color(k), tr.t,
+                            component[k]});
+  }
+  error.series.push_back({"distance", colors::black, tr.t, distance});
+  const ThresholdRow* limit = numeric_threshold(s, "max_cartesian_error_mm");
+  if (limit != nullptr) {
+    add_threshold(error, limit->limit, false, "mm");
+  }
+  error.events = run_markers(s);
+  section.images.push_back(sink.plot(
+      error, "cartesian_error",
+      "Fig. 44: Cartesian error of the tool centre, per coordinate and as a distance" +
+          std::string(limit != nullptr ? ", and the threshold max_cartesian_error_mm" : "")));
+  return section;
+}
+
+}  // namespace mrtsltp::report::detail
