@@ -25,5 +25,9 @@ struct CheckFailed : std::runtime_error {
 void add_plan_command(CLI::App& root);
 void add_kinematics_commands(CLI::App& root);  // fk, ik (app/kinematics_commands.cpp)
 void add_path_command(CLI::App& root);         // the paper's cases as planner input
+// With the simulation (MRTSLTP_WITH_SIM):
+void add_run_command(CLI::App& root);
+void add_check_command(CLI::App& root);
+void add_report_command(CLI::App& root);  // re-render a run's report (app/report_command.cpp)
 
 }  // namespace mrtsltp::app

@@ -15,6 +15,11 @@ int main(int argc, char** argv) {
   mrtsltp::app::add_plan_command(root);
   mrtsltp::app::add_kinematics_commands(root);
   mrtsltp::app::add_path_command(root);
+#ifdef MRTSLTP_WITH_SIM
+  mrtsltp::app::add_run_command(root);
+  mrtsltp::app::add_check_command(root);
+  mrtsltp::app::add_report_command(root);
+#endif
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -27,8 +27,10 @@ Controller::Controller(const AxisLimits& limits, const PlannerConfig& config, Jo
       last_sample_(input_.positions.front()) {}
 
 bool Controller::planner_done() const {
+  // Stopped counts as done only while the stop holds and no resume is still to come (a resume
+  // just delivered has not produced a sample yet).
   return last_status_ == PlannerStatus::Finished ||
-         (last_status_ == PlannerStatus::Stopped && !schedule_.resume_pending());
+         (last_status_ == PlannerStatus::Stopped && planner_->stop_requested() && !schedule_.resume_pending());
 }
 
 void Controller::planning_task(double now) {

@@ -4,6 +4,15 @@
 
 namespace mrtsltp::sim {
 
+MujocoAxis::MujocoAxis(Robot& robot, int joint) : robot_(&robot), joint_(joint) {
+  disable();
+}
+
+void MujocoAxis::block() {
+  blocked_ = true;
+  robot_->set_joint_held(joint_, true);
+}
+
 double MujocoAxis::position() const { return robot_->joint_positions()(joint_); }
 
 double MujocoAxis::velocity() const { return robot_->joint_velocities()(joint_); }
@@ -11,6 +20,7 @@ double MujocoAxis::velocity() const { return robot_->joint_velocities()(joint_);
 double MujocoAxis::torque() const { return robot_->actuator_forces()(joint_) + feedforward_torque_; }
 
 void MujocoAxis::command(const ethercat::AxisCommand& command) {
+  if (braked_) robot_->set_joint_held(joint_, blocked_);  // power stage on: the brake releases
   braked_ = false;
   set_point_ = command.position_rad;
   Vector6d ctrl = robot_->ctrl();
@@ -29,7 +39,10 @@ void MujocoAxis::command(const ethercat::AxisCommand& command) {
 
 void MujocoAxis::disable() {
   integral_torque_ = 0;
-  if (!braked_) held_position_ = position();  // the brake holds where the power stage went off
+  if (!braked_) {
+    held_position_ = position();  // the brake holds where the power stage went off
+    robot_->set_joint_held(joint_, true);
+  }
   braked_ = true;
   Vector6d ctrl = robot_->ctrl();
   ctrl(joint_) = held_position_;

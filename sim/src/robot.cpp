@@ -46,6 +46,7 @@ Robot::Robot(const std::string& mjcf_path, int substeps) : path_(mjcf_path), sub
     qpos_adr_[i] = m->jnt_qposadr[j];
     dof_adr_[i] = m->jnt_dofadr[j];
     actuator_[i] = a;
+    model_damping_[i] = m->dof_damping[m->jnt_dofadr[j]];
     model_force_limit_[i] = m->actuator_forcelimited[a]
                                 ? std::min(-m->actuator_forcerange[2 * a], m->actuator_forcerange[2 * a + 1])
                                 : std::numeric_limits<double>::infinity();
@@ -69,10 +70,11 @@ void Robot::set_force_limit(int joint, double limit_nm) {
   model_->actuator_forcerange[2 * a + 1] = limit;
 }
 
-void Robot::block_joint(int joint) {
-  // 1e7 N m s/rad: the servo's few hundred N m move the joint by well under a microradian per
-  // second, while the implicit integrator stays stable.
-  model_->dof_damping[dof_adr_[checked_joint(joint)]] = 1e7;
+void Robot::set_joint_held(int joint, bool held) {
+  // 1e7 N m s/rad: the servo's few hundred N m (or gravity) move the joint by well under a
+  // microradian per second.
+  const int i = checked_joint(joint);
+  model_->dof_damping[dof_adr_[i]] = held ? 1e7 : model_damping_[i];
 }
 
 Vector6d Robot::joint_positions() const {

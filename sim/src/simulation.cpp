@@ -69,8 +69,8 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
   const double period = scenario.planner.interpolation_period_s;
   const int planning_cycles = static_cast<int>(std::lround(scenario.planner.planning_period_s / period));
   Bench b{Robot(scenario.model_file, kSubsteps), {}, nullptr};
-  // The robot stands at the path's start with its brakes holding it there (servo set-points at the
-  // same position), as a real arm does before its drives are enabled.
+  // The robot stands at the path's start, held there by its brakes until the drives are enabled
+  // (MujocoAxis::disable), so the drives latch exactly the start position.
   b.robot.set_joint_positions(Vector6d(input.positions.front()));
   b.robot.set_ctrl(Vector6d(input.positions.front()));
   b.axes.reserve(kAxes);  // the drives keep references: no reallocation
@@ -105,7 +105,7 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
       const FaultInjection& fault = scenario.faults[f];
       if (injected[f] || fault.time_s > t + 0.5 * period) continue;
       injected[f] = true;
-      if (fault.kind == FaultInjection::Kind::BlockJoint) b.robot.block_joint(fault.axis);
+      if (fault.kind == FaultInjection::Kind::BlockJoint) b.axes[fault.axis].block();
       if (fault.kind == FaultInjection::Kind::LoseFrames) {
         b.master->lose_frames(static_cast<std::uint64_t>(std::lround(fault.duration_s / period)));
       }

@@ -37,6 +37,13 @@ TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
   EXPECT_GT(m.max_joint_error_overall_rad, 1e-5) << "the actual comes from the physics, not the command";
   EXPECT_LE(m.max_velocity_ratio.maxCoeff(), 1 + 1e-6);
   EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1 + 1e-3);  // quantisation-free preset
+  // What the drives executed has the preset's limits too: no jump at the hand-over after enable
+  // (the brakes held the start, so the drives latched it to the count). Encoder quantisation adds
+  // up to 4 counts / T^2 = 0.24 rad/s^2 of noise to the second difference.
+  for (std::size_t k = 1; k + 1 < r.command.size(); ++k) {
+    const Vector6d a = (r.command[k + 1] - 2 * r.command[k] + r.command[k - 1]) / 1e-6;
+    ASSERT_LE(a.cwiseAbs().maxCoeff(), 30 + 0.25) << "cycle " << k;
+  }
   // The robot ends where the path ends, at rest.
   const Eigen::VectorXd end = paper_input("5.2-line").positions.back();
   // The run ends when every joint is at rest; the servo's integral is still settling the last

@@ -13,14 +13,17 @@ namespace mrtsltp::sim {
 
 class MujocoAxis final : public ethercat::Axis {
  public:
-  MujocoAxis(Robot& robot, int joint) : robot_(&robot), joint_(joint), set_point_(position()) {}
+  // The axis starts braked where the joint stands (a robot at power-on).
+  MujocoAxis(Robot& robot, int joint);
 
   double position() const override;
   double velocity() const override;
   double torque() const override;
   void command(const ethercat::AxisCommand& command) override;
-  // Power stage off: the holding brake engages, emulated by the servo holding where it is.
+  // Power stage off: the holding brake engages and holds the joint where it is.
   void disable() override;
+  // Fault injection: the joint is blocked for good (a collision), brake or not.
+  void block();
   // The position set-point of the current cycle (what the servo was last told to reach), rad.
   double set_point() const { return set_point_; }
 
@@ -34,6 +37,7 @@ class MujocoAxis final : public ethercat::Axis {
   double integral_torque_ = 0;
   double set_point_ = 0;
   bool braked_ = false;
+  bool blocked_ = false;
   double held_position_ = 0;
 };
 

@@ -69,9 +69,10 @@ class Robot {
   void set_feedforward_torque(int joint, double torque_nm);
   // Limits the servo's force to +-min(limit, the model's forcerange) (the drive's max torque).
   void set_force_limit(int joint, double limit_nm);
-  // Fault injection: the joint is held as by a collision (a very large joint damping), so that its
-  // servo cannot follow and the drive trips on following error.
-  void block_joint(int joint);
+  // A joint held rigidly (a very large joint damping, which the implicit integrator keeps
+  // stable): the motor's holding brake while its drive is off, or, for good, a collision
+  // (fault injection: the servo cannot follow and the drive trips on following error).
+  void set_joint_held(int joint, bool held);
 
   // One control period: `substeps` calls of mj_step, then the kinematics at the final state so that
   // tcp_* describe the state the period ended in. Allocation-free. Throws std::runtime_error if
@@ -103,6 +104,7 @@ class Robot {
   std::array<int, kJoints> dof_adr_{};
   std::array<int, kJoints> actuator_{};
   std::array<double, kJoints> model_force_limit_{};  // the MJCF's forcerange bound, N m
+  std::array<double, kJoints> model_damping_{};      // the MJCF's joint damping, N m s/rad
   int tcp_site_ = -1;
 };
 
