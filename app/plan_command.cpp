@@ -5,6 +5,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -12,9 +13,9 @@
 #include "atomic_file.hpp"
 #include "commands.hpp"
 #include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/planner/position_table.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
-#include "position_csv.hpp"
 
 namespace mrtsltp::app {
 
@@ -122,7 +123,14 @@ void write_row(std::ostream& out, double t, const Eigen::VectorXd& q) {
 }
 
 void run_plan(const PlanArguments& args) {
-  const PositionTable table = read_position_csv(args.input);
+  std::ifstream in(args.input, std::ios::binary);
+  if (!in) throw UsageError(args.input + ": cannot open the file");
+  PositionTable table;
+  try {
+    table = read_position_table(in, args.input);
+  } catch (const PositionTableError& e) {
+    throw UsageError(e.what());
+  }
   AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
                     parse_per_axis("--amax", args.amax, table.axes)};
   PlannerOptions options;

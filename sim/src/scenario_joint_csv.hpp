@@ -1,7 +1,7 @@
 // The joint positions of a scenario's `path.joints.csv`: the CSV that `mrtsltp plan` reads
-// (shared/DESIGN.md), with the robot's six axes and an optional `t` column. The sim library cannot
-// use the app's reader, so this one repeats its rules and its error style; the `vf` column is not
-// accepted, since a scenario's path carries times only (PathConfig::joint_times).
+// (shared/DESIGN.md, planner/position_table.hpp), with the robot's six axes and an optional `t`
+// column; the `vf` column is not accepted, since a scenario's path carries times only
+// (PathConfig::joint_times).
 #pragma once
 
 #include <Eigen/Core>

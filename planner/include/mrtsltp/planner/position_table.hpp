@@ -1,0 +1,49 @@
+// The text form of the planner's input (shared/DESIGN.md, "mrtsltp plan"): a CSV with a header,
+// then one row per position. Columns q1..qN (N from 1 to 32, any order) are the positions; an
+// optional `t` column gives times (the feed of segment i is L_i / (t_{i+1} - t_i)), an optional
+// `vf` column the feed of the segment that starts on that row. Blank lines and lines starting with
+// '#' are skipped. The caller opens the file and passes the stream; this only parses.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <istream>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mrtsltp {
+
+struct PositionTable {
+  int axes = 0;
+  std::vector<Eigen::VectorXd> positions;  // one per data row
+  std::vector<int> lines;                  // the row's line in the text (1-based)
+  std::vector<double> times;               // `t` column, empty when absent
+  std::vector<double> feeds;               // `vf` column, empty when absent
+};
+
+struct PositionTableRules {
+  int axes = 0;              // 0: as many as the header names (1..32); else exactly this many
+  bool feeds_allowed = true;  // accept a `vf` column
+  std::size_t max_rows = std::numeric_limits<std::size_t>::max();
+};
+
+// "NAME:LINE:COLUMN: FIELD: what is wrong" (LINE, COLUMN and FIELD left out where they do not
+// apply), where NAME is what the caller called the text, usually its file's path.
+class PositionTableError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Throws PositionTableError for a missing or malformed header, ragged rows, values that are not
+// finite numbers, times that do not increase, feeds that are not > 0, too many rows, or fewer than
+// 2 distinct positions.
+PositionTable read_position_table(std::istream& in, const std::string& name, const PositionTableRules& rules = {});
+
+// The feed velocity of the segment that ends at row i (i >= 1): from `t` the paper's "distance
+// divided by the sampling period", from `vf` the value on the row where the segment starts,
+// otherwise unlimited (infinity).
+double feed_of_segment_ending_at(const PositionTable& table, std::size_t row);
+
+}  // namespace mrtsltp
