@@ -22,6 +22,13 @@ if(MRTSLTP_BUILD_SIM)
   mrtsltp_add_test_suite(sim_tests sim mrtsltp::sim)
   mrtsltp_add_test_suite(report_tests report mrtsltp::report)
 endif()
+# Every bundled scenario must pass its thresholds (the fault cases: end in their expected fault).
+if(MRTSLTP_BUILD_SIM)
+  add_test(NAME BundledScenariosPassTheirThresholds
+           COMMAND mrtsltp run ${PROJECT_SOURCE_DIR}/scenarios -o ${CMAKE_BINARY_DIR}/scenario-runs --no-render)
+  set_tests_properties(BundledScenariosPassTheirThresholds PROPERTIES TIMEOUT 600)
+endif()
+
 # Suites that run the command-line tool need it built first.
 foreach(suite cli_tests sim_tests report_tests)
   if(TARGET ${suite})

@@ -50,6 +50,25 @@ std::string trajectory_csv(const RunOutput& run) {
   return out;
 }
 
+// The drives' own reports per cycle: statusword (hex), following error (rad), error code (hex).
+std::string drives_csv(const RunOutput& run) {
+  std::string out = "t";
+  for (const char* prefix : {"statusword", "following_error", "error_code"}) {
+    for (int j = 1; j <= 6; ++j) out += std::string(",") + prefix + std::to_string(j);
+  }
+  out += '\n';
+  const auto& r = run.record;
+  char hex[8];
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    number(out, r.t[k]);
+    for (int j = 0; j < 6; ++j) std::snprintf(hex, sizeof hex, ",0x%04X", r.statusword[k][j]), out += hex;
+    for (int j = 0; j < 6; ++j) out += ',', number(out, r.following_error[k](j));
+    for (int j = 0; j < 6; ++j) std::snprintf(hex, sizeof hex, ",0x%04X", r.error_code[k][j]), out += hex;
+    out += '\n';
+  }
+  return out;
+}
+
 std::string input_csv(const sim::JointInput& input) {
   std::string out = "t,q1,q2,q3,q4,q5,q6\n";
   for (std::size_t i = 0; i < input.positions.size(); ++i) {
@@ -144,6 +163,7 @@ void write_run_output(const std::string& directory, const RunOutput& run) {
   std::filesystem::create_directories(directory);
   write_file_atomic(directory + "/trajectory.csv", trajectory_csv(run));
   write_file_atomic(directory + "/input.csv", input_csv(run.input));
+  write_file_atomic(directory + "/drives.csv", drives_csv(run));
   write_file_atomic(directory + "/junit.xml", junit_xml(run));
   write_file_atomic(directory + "/summary.json", summary_json(run));  // last: its presence means complete
 }

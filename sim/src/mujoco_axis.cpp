@@ -29,11 +29,13 @@ void MujocoAxis::command(const ethercat::AxisCommand& command) {
   robot_->set_ctrl(ctrl);
   robot_->set_force_limit(joint_, command.torque_limit_nm);
   // The integral action of the drive's velocity loop (PI in every servo drive): without it gravity
-  // leaves a static sag of a few 1e-4 rad. KI = KP / T_i, clamped to the torque limit (anti-windup).
+  // leaves a static sag of a few 1e-4 rad. KI = KP / T_i. The integral and the feedforward act as
+  // an applied joint torque, outside the actuator's force limit, so they are held to that limit
+  // themselves (anti-windup).
   const double error = command.position_rad - position();
-  const double limit = command.torque_limit_nm;
+  const double limit = robot_->force_limit(joint_);
   integral_torque_ = std::clamp(integral_torque_ + kp * error * Robot::kControlPeriod / kIntegralTime, -limit, limit);
-  feedforward_torque_ = command.torque_ff_nm + integral_torque_;
+  feedforward_torque_ = std::clamp(command.torque_ff_nm + integral_torque_, -limit, limit);
   robot_->set_feedforward_torque(joint_, feedforward_torque_);
 }
 

@@ -70,6 +70,10 @@ void Robot::set_force_limit(int joint, double limit_nm) {
   model_->actuator_forcerange[2 * a + 1] = limit;
 }
 
+double Robot::force_limit(int joint) const {
+  return model_->actuator_forcerange[2 * actuator_[checked_joint(joint)] + 1];
+}
+
 void Robot::set_joint_held(int joint, bool held) {
   // 1e7 N m s/rad: the servo's few hundred N m (or gravity) move the joint by well under a
   // microradian per second.

@@ -88,21 +88,22 @@ std::vector<FaultInjection> read_faults(const std::optional<Value>& section, dou
   if (!section) return {};
   std::vector<FaultInjection> faults;
   for (const Value& entry : section->list()) {
-    const Map map = entry.map({"at_s", "block_joint", "lose_frames_s"});
+    const Map map = entry.map({"at_s", "block_joint", "lose_frames_s", "stall_planner_s"});
     FaultInjection fault;
     fault.time_s = read_time(map, max_sim_time_s);
-    const auto [name, value] = action_of(entry, map, {"block_joint", "lose_frames_s"});
+    const auto [name, value] = action_of(entry, map, {"block_joint", "lose_frames_s", "stall_planner_s"});
     if (name == "block_joint") {
       fault.kind = FaultInjection::Kind::BlockJoint;
       fault.axis = static_cast<int>(value.integer(1, kAxes)) - 1;  // the file counts joints from 1
     } else {
-      fault.kind = FaultInjection::Kind::LoseFrames;
+      fault.kind = name == "lose_frames_s" ? FaultInjection::Kind::LoseFrames : FaultInjection::Kind::StallPlanner;
       fault.duration_s = value.positive();
       if (fault.duration_s < cycle_time_s) {
         value.fail("must be at least one bus cycle (" + number_text(cycle_time_s) + " s), got " + value.text());
       }
       if (fault.time_s + fault.duration_s > max_sim_time_s) {
-        value.fail("the frames are lost until " + number_text(fault.time_s + fault.duration_s) +
+        value.fail(std::string(name == "lose_frames_s" ? "the frames are lost" : "the planner stalls") + " until " +
+                   number_text(fault.time_s + fault.duration_s) +
                    " s, after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
       }
     }

@@ -91,6 +91,7 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
 
   Eigen::VectorXd preset(kAxes), previous_preset = input.positions.front();
   std::vector<bool> injected(scenario.faults.size(), false);
+  double planner_stalled_until = -1;
   bool faulted = false;
   double fault_time = 0;
   int rest_cycles = 0;
@@ -109,9 +110,11 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
       if (fault.kind == FaultInjection::Kind::LoseFrames) {
         b.master->lose_frames(static_cast<std::uint64_t>(std::lround(fault.duration_s / period)));
       }
+      if (fault.kind == FaultInjection::Kind::StallPlanner) planner_stalled_until = fault.time_s + fault.duration_s;
     }
     if (!faulted) {
-      if (k % static_cast<std::size_t>(planning_cycles) == 0) controller.planning_task(t);
+      const bool planner_runs = t >= planner_stalled_until - 0.5 * period;
+      if (k % static_cast<std::size_t>(planning_cycles) == 0 && planner_runs) controller.planning_task(t);
       if (!controller.communication_task(preset)) {
         record.faults.push_back({t, -1, 0, "underrun"});
       }
@@ -136,9 +139,14 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
       actual(i) = ethercat::counts_to_rad(ethercat::to_counts(axis.position(), b.counts_per_rad), b.counts_per_rad);
     }
     b.robot.step();
+    std::array<std::uint16_t, kAxes> statusword{}, error_code{};
+    Vector6d following_error;
     for (int i = 0; i < kAxes; ++i) {
       const ethercat::Drive& drive = b.master->drive(i);
       const MujocoAxis& axis = b.axes[i];
+      statusword[i] = drive.status().statusword;
+      error_code[i] = drive.status().error_code;
+      following_error(i) = drive.status().following_error / b.counts_per_rad;
       at_rest = at_rest && std::abs(axis.velocity()) < kRestSpeed;
       const State state = drive.state();
       if (state != State::kFault && state != State::kFaultReactionActive) continue;
@@ -151,6 +159,9 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
     record.preset.push_back(Vector6d(preset));
     record.command.push_back(command);
     record.actual.push_back(actual);
+    record.statusword.push_back(statusword);
+    record.error_code.push_back(error_code);
+    record.following_error.push_back(following_error);
 
     if (!faulted && !record.faults.empty()) {
       // A fault anywhere ends the motion in a controlled stop: every drive brakes on its quick

@@ -116,3 +116,27 @@ TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
 
 }  // namespace
 }  // namespace mrtsltp::sim
+
+namespace mrtsltp::sim {
+namespace {
+
+TEST(Simulation, PlannerStallIsAnUnderrunEndingInAControlledStop) {
+  Scenario s = paper_scenario();
+  s.faults.push_back({FaultInjection::Kind::StallPlanner, 0.3, 0, 0.1});
+  s.thresholds.expected_fault = "underrun";
+  const RunRecord r = simulate(s, paper_input("5.2-line"));
+  ASSERT_FALSE(r.faults.empty());
+  EXPECT_EQ(r.faults.front().what, "underrun");
+  EXPECT_EQ(r.faults.front().axis, -1);
+  // Buffer 3 held 30 to 50 samples when the stall began: it runs dry within 20 to 70 ms.
+  EXPECT_GT(r.faults.front().time_s, 0.32);
+  EXPECT_LT(r.faults.front().time_s, 0.38);
+  EXPECT_EQ(r.end, "fault");
+  EXPECT_TRUE(evaluate(s, r).passed);
+  // The drives saw the quick stop: statusword of Quick stop active or Switch on disabled after it.
+  const std::size_t k = static_cast<std::size_t>(std::lround(r.faults.front().time_s / 1e-3)) + 5;
+  EXPECT_NE(r.statusword[k][0] & 0x6F, 0x27) << "no longer Operation enabled";
+}
+
+}  // namespace
+}  // namespace mrtsltp::sim

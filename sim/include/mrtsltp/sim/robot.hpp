@@ -67,8 +67,10 @@ class Robot {
 
   // Joint torque added to the servo's in the coming steps (the drive's torque feedforward), N m.
   void set_feedforward_torque(int joint, double torque_nm);
-  // Limits the servo's force to +-min(limit, the model's forcerange) (the drive's max torque).
+  // Limits the servo's force to +-min(limit, the model's forcerange) (the drive's max torque);
+  // force_limit is that bound.
   void set_force_limit(int joint, double limit_nm);
+  double force_limit(int joint) const;
   // A joint held rigidly (a very large joint damping, which the implicit integrator keeps
   // stable): the motor's holding brake while its drive is off, or, for good, a collision
   // (fault injection: the servo cannot follow and the drive trips on following error).

@@ -74,11 +74,12 @@ struct FaultInjection {
   enum class Kind {
     BlockJoint,  // the joint is held mechanically (a collision): its drive must trip on following error
     LoseFrames,  // the bus loses every frame from time_s for duration_s: the drives' watchdog trips
+    StallPlanner,  // the planning task does not run from time_s for duration_s: buffer 3 underruns
   };
   Kind kind = Kind::BlockJoint;
   double time_s = 0;
   int axis = 0;            // 0-based, BlockJoint
-  double duration_s = 0;   // LoseFrames
+  double duration_s = 0;   // LoseFrames, StallPlanner
 };
 
 // Pass/fail limits; an absent one is not checked.

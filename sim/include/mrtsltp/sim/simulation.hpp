@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,10 @@ struct RunRecord {
   std::vector<Vector6d> preset;      // the controller's preset (planned, S-filtered), rad
   std::vector<Vector6d> command;     // the position demand the drive executed, rad (counts)
   std::vector<Vector6d> actual;      // the drive's position actual value, rad (counts)
+  // What each drive reports in its TxPDO in that cycle: statusword, following error (0x60F4,
+  // rad) and error code.
+  std::vector<std::array<std::uint16_t, 6>> statusword, error_code;
+  std::vector<Vector6d> following_error;
   std::vector<FaultRecord> faults;
   std::vector<CommandResponse> events;
   std::string end;                   // "finished", "stopped", "fault", "timeout"
