@@ -56,33 +56,13 @@ std::vector<std::size_t> simplify_in_pixels(const std::vector<double>& x,
   }
   auto px = [&](std::size_t k) { return x[indices[k]] * x_scale; };
   auto py = [&](std::size_t k) { return y[indices[k]] * y_scale; };
-  std::vector<bool> keep(n, false);
-  keep.front() = keep.back() = true;
-  std::vector<std::pair<std::size_t, std::size_t>> spans{{0, n - 1}};
-  while (!spans.empty()) {
-    const auto [first, last] = spans.back();
-    spans.pop_back();
-    const double dx = px(last) - px(first);
-    const double dy = py(last) - py(first);
+  // Distance to the chord's line; to its start point if the chord has no length.
+  const std::vector<bool> keep = douglas_peucker(n, tolerance_px, [&](std::size_t k, std::size_t first, std::size_t last) {
+    const double dx = px(last) - px(first), dy = py(last) - py(first);
+    const double ex = px(k) - px(first), ey = py(k) - py(first);
     const double len = std::hypot(dx, dy);
-    double worst = -1.0;
-    std::size_t worst_k = first;
-    for (std::size_t k = first + 1; k < last; ++k) {
-      const double ex = px(k) - px(first);
-      const double ey = py(k) - py(first);
-      // Distance to the chord's line; to its start point if the chord has no length.
-      const double d = len > 0.0 ? std::abs(ex * dy - ey * dx) / len : std::hypot(ex, ey);
-      if (d > worst) {
-        worst = d;
-        worst_k = k;
-      }
-    }
-    if (worst > tolerance_px) {
-      keep[worst_k] = true;
-      spans.emplace_back(first, worst_k);
-      spans.emplace_back(worst_k, last);
-    }
-  }
+    return len > 0.0 ? std::abs(ex * dy - ey * dx) / len : std::hypot(ex, ey);
+  });
   std::vector<std::size_t> out;
   for (std::size_t k = 0; k < n; ++k) {
     if (keep[k]) {

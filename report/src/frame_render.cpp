@@ -2,12 +2,15 @@
 
 #include "mrtsltp/report/frame_render.hpp"
 
+#include "mrtsltp/report/decimate.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "gl_draw.hpp"
+#include "mrtsltp/report/decimate.hpp"
 #include "mrtsltp/report/png_writer.hpp"
 #include "mujoco_error_trap.hpp"
 
@@ -52,27 +55,10 @@ double distance_to_segment(const Point& p, const Point& a, const Point& b) {
 // Straight runs become one tube segment and arcs a few dozen, which keeps geoms (and render time)
 // low for a path of any sampling rate.
 std::vector<Point> simplify(const std::vector<Point>& points, double tolerance) {
-  std::vector<bool> keep(points.size(), false);
-  keep.front() = keep.back() = true;
-  std::vector<std::pair<std::size_t, std::size_t>> spans{{0, points.size() - 1}};
-  while (!spans.empty()) {
-    const auto [first, last] = spans.back();
-    spans.pop_back();
-    double worst = -1.0;
-    std::size_t worst_i = first;
-    for (std::size_t i = first + 1; i < last; ++i) {
-      const double d = distance_to_segment(points[i], points[first], points[last]);
-      if (d > worst) {
-        worst = d;
-        worst_i = i;
-      }
-    }
-    if (worst > tolerance) {
-      keep[worst_i] = true;
-      spans.emplace_back(first, worst_i);
-      spans.emplace_back(worst_i, last);
-    }
-  }
+  const std::vector<bool> keep =
+      douglas_peucker(points.size(), tolerance, [&](std::size_t i, std::size_t first, std::size_t last) {
+        return distance_to_segment(points[i], points[first], points[last]);
+      });
   std::vector<Point> kept;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (keep[i] && (kept.empty() || distance(points[i], kept.back()) > 0.0)) {

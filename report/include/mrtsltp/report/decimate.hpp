@@ -3,9 +3,39 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace mrtsltp::report {
+
+// Douglas-Peucker over n >= 2 points: which to keep so that every dropped point lies within
+// `tolerance` of the chord between its kept neighbours; the first and the last are kept.
+// distance(i, a, b) is the distance of point i to the chord from point a to point b.
+template <class Distance>
+std::vector<bool> douglas_peucker(std::size_t n, double tolerance, Distance distance) {
+  std::vector<bool> keep(n, false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> spans{{0, n - 1}};
+  while (!spans.empty()) {
+    const auto [first, last] = spans.back();
+    spans.pop_back();
+    double worst = -1.0;
+    std::size_t worst_i = first;
+    for (std::size_t i = first + 1; i < last; ++i) {
+      const double d = distance(i, first, last);
+      if (d > worst) {
+        worst = d;
+        worst_i = i;
+      }
+    }
+    if (worst > tolerance) {
+      keep[worst_i] = true;
+      spans.emplace_back(first, worst_i);
+      spans.emplace_back(worst_i, last);
+    }
+  }
+  return keep;
+}
 
 // Indices of at most `max_points` samples of `y` (max_points >= 4), increasing: the first and
 // the last sample, and in each of (max_points - 2) / 2 buckets of consecutive samples the one with
