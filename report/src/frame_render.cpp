@@ -1,8 +1,4 @@
-
-
 #include "mrtsltp/report/frame_render.hpp"
-
-#include "mrtsltp/report/decimate.hpp"
 
 #include <algorithm>
 #include <cmath>
