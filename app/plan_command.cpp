@@ -27,6 +27,7 @@ struct PlanArguments {
   int lookahead = 100;
   double period = 0.001;
   int filter_taps = 0;
+  std::string max_jerk;  // chooses filter_taps from a jerk limit
   double corner_tolerance = std::numeric_limits<double>::infinity();
   long long max_samples = 20'000'000;
   bool json = false;
@@ -139,6 +140,16 @@ void run_plan(const PlanArguments& args) {
   options.max_corner_deviation = args.corner_tolerance;
   options.measure_replan_time = true;
   if (args.filter_taps < 0) throw UsageError("--filter-taps: must be >= 0, got " + std::to_string(args.filter_taps));
+  int filter_taps = args.filter_taps;
+  if (!args.max_jerk.empty()) {
+    if (filter_taps > 0) throw UsageError("--max-jerk: give either --max-jerk or --filter-taps, not both");
+    try {
+      filter_taps = s_filter_taps_for_jerk(limits.max_acceleration, parse_per_axis("--max-jerk", args.max_jerk, table.axes),
+                                           args.period);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--max-jerk: ") + e.what());
+    }
+  }
 
   CommandSchedule schedule = parse_commands(args);
   std::unique_ptr<RealtimePlanner> planner;
@@ -148,7 +159,7 @@ void run_plan(const PlanArguments& args) {
     throw UsageError(e.what());
   }
   std::unique_ptr<SFilter> filter;
-  if (args.filter_taps > 0) filter = std::make_unique<SFilter>(args.filter_taps, table.positions[0]);
+  if (filter_taps > 0) filter = std::make_unique<SFilter>(filter_taps, table.positions[0]);
 
   AtomicFile file(args.output);
   std::ostream& out = file.stream();
@@ -205,7 +216,7 @@ void run_plan(const PlanArguments& args) {
     std::cout << "{\"duration_s\":" << rest_since << ",\"segments\":" << planner->segments_appended()
               << ",\"points\":" << table.positions.size() << ",\"samples\":" << samples
               << ",\"axes\":" << table.axes << ",\"lookahead\":" << options.lookahead
-              << ",\"period_s\":" << options.period << ",\"filter_taps\":" << args.filter_taps
+              << ",\"period_s\":" << options.period << ",\"filter_taps\":" << filter_taps
               << ",\"replans\":" << stats.count()
               << ",\"plan_us_median\":" << stats.quantile_seconds(0.5) * 1e6
               << ",\"plan_us_max\":" << stats.max_seconds() * 1e6
@@ -238,6 +249,9 @@ void add_plan_command(CLI::App& root) {
   cmd->add_option("--filter-taps", args->filter_taps,
                   "S-filter taps per stage m (0 = off); jerk <= 2 A_max / (m T)")
       ->capture_default_str();
+  cmd->add_option("--max-jerk", args->max_jerk,
+                  "jerk limit per axis, rad/s^3 (one value or J1,...,JN): chooses the S-filter taps\n"
+                  "m = ceil(2 A_max / (J T)) so that the filtered jerk stays within it");
   cmd->add_option("--corner-tolerance", args->corner_tolerance,
                   "max distance of the path from each corner point (joint-space norm, rad); default:\n"
                   "only L_s <= half the shorter segment");

@@ -199,3 +199,23 @@ TEST_F(PlanCommandsCli, BadCommandsAreUsageErrors) {
 
 }  // namespace
 }  // namespace mrtsltp::testing
+
+namespace mrtsltp::testing {
+namespace {
+
+TEST(PlanJerkCli, MaxJerkChoosesTheFilterTaps) {
+  const std::string dir = temporary_directory("jerk");
+  write_file(dir + "/in.csv", "q1,q2\n0,0\n1,0.5\n");
+  // m = ceil(2 * 20 / (4000 * 0.001)) = 10.
+  auto r = run_cli("plan " + dir + "/in.csv -o " + dir + "/out.csv --vmax 2 --amax 20 --max-jerk 4000 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"filter_taps\":10"), std::string::npos) << r.out;
+  r = run_cli("plan " + dir + "/in.csv -o " + dir + "/out.csv --vmax 2 --amax 20 --max-jerk 4000 --filter-taps 3");
+  EXPECT_EQ(r.status, 2);
+  r = run_cli("plan " + dir + "/in.csv -o " + dir + "/out.csv --vmax 2 --amax 20 --max-jerk 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--max-jerk"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace mrtsltp::testing

@@ -8,6 +8,7 @@
 
 #include "mrtsltp/planner/path.hpp"
 #include "mrtsltp/planner/realtime.hpp"
+#include "mrtsltp/planner/s_filter.hpp"
 #include "planner_run.hpp"
 #include "trajectory_check.hpp"
 
@@ -74,6 +75,30 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     const auto run = testing::run_planner(limits, options, points, {}, 5'000'000, commands);
     const auto result = check(limits, options, points, run);
     ASSERT_TRUE(result.failures.empty()) << "seed " << seed << ": " << result.failures.front();
+    if (seed % 4 != 0) continue;
+    // The S-filter's output through the same commands (its tail included): limits, exact end at
+    // rest, and the path within the filter's own corner-cutting bound.
+    const int taps = 1 + static_cast<int>(seed % 30);
+    SFilter filter(taps, run.samples.front());
+    std::vector<Eigen::VectorXd> filtered;
+    Eigen::VectorXd y(n);
+    for (const auto& q : run.samples) {
+      filter.push(q, y);
+      filtered.push_back(y);
+    }
+    while (!filter.settled() || filtered.back() != filtered[filtered.size() - 2]) {
+      filter.push(run.samples.back(), y);
+      filtered.push_back(y);
+    }
+    testing::CheckInput in;
+    in.polyline = testing::distinct_points(points);
+    in.max_velocity = limits.max_velocity;
+    in.max_acceleration = limits.max_acceleration;
+    in.max_corner_deviation = options.max_corner_deviation;
+    in.extra_deviation = s_filter_deviation_bound(limits.max_acceleration, taps, options.period).norm();
+    in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
+    const auto f = testing::check_trajectory(in, filtered);
+    ASSERT_TRUE(f.failures.empty()) << "seed " << seed << " filtered: " << f.failures.front();
   }
 }
 
