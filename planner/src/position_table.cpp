@@ -176,6 +176,7 @@ PositionTable read_position_table(std::istream& in, const std::string& name, con
   int line = 0;
   while (std::getline(in, text)) {
     ++line;
+    if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
     const std::string_view trimmed = trim(text);
     if (trimmed.empty() || trimmed.front() == '#') continue;
     const std::vector<Field> fields = split(text);

@@ -142,6 +142,11 @@ TEST_F(PlanCli, MissingFileAndMissingOptionsAreUsageErrors) {
   EXPECT_NE(r.out.find("plan"), std::string::npos);
 }
 
+TEST_F(PlanCli, AByteOrderMarkAndWindowsLineEndsAreAccepted) {
+  const auto r = plan("\xEF\xBB\xBFq1,q2\r\n0,0\r\n1,1\r\n", "--vmax 1 --amax 10");
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
 TEST_F(PlanCli, RepeatedPointsAreMergedNotRejected) {
   const auto r = plan("q1,q2\n0,0\n0,0\n1,0\n1,0\n1,0\n1,1\n1,1\n", "--vmax 1 --amax 10 --json");
   ASSERT_EQ(r.status, 0) << r.err;
