@@ -65,14 +65,15 @@ std::string read_name(const std::optional<Value>& value, const std::string& file
 
 std::string read_model(const std::optional<Value>& value, const std::string& file, const fs::path& directory) {
   if (value) return resolve_file(*value, directory);
-  // Scenarios live in scenarios/, the models next to it in models/.
-  const fs::path fallback = (directory / "../models/robot6.xml").lexically_normal();
+  // Scenarios live in scenarios/, the models next to it in models/; a scenario elsewhere gets the
+  // robot of the source tree this program was built from.
+  const fs::path beside = (directory / "../models/robot6.xml").lexically_normal();
+  const fs::path built = fs::path(MRTSLTP_MODELS_DIR) / "robot6.xml";
   std::error_code error;
-  if (!fs::is_regular_file(fallback, error)) {
-    fail(file, 0, 0, "model", "not given, and the default ../models/robot6.xml (relative to the scenario) does not exist: " +
-                                  fallback.string());
-  }
-  return fallback.string();
+  if (fs::is_regular_file(beside, error)) return beside.string();
+  if (fs::is_regular_file(built, error)) return built.string();
+  fail(file, 0, 0, "model", "not given, and neither default exists: " + beside.string() + " (../models/robot6.xml " +
+                                "relative to the scenario) nor " + built.string());
 }
 
 }  // namespace

@@ -219,15 +219,10 @@ TEST_F(ScenarioLoadErrors, FileItselfMissingOrAFolder) {
   }
 }
 
-TEST_F(ScenarioLoadErrors, DefaultModelMissingNamesTheResolvedPath) {
+TEST_F(ScenarioLoadErrors, WithoutAModelBesideItAScenarioGetsTheBuiltRobot) {
+  // No ../models/robot6.xml next to this file: the default is the source tree's model.
   const std::string file = write("deeper/s.yaml", kPath);
-  try {
-    load_scenario(file);
-    ADD_FAILURE() << "loaded without a model";
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()), file + ": model: not given, and the default ../models/robot6.xml (relative to the "
-                                            "scenario) does not exist: " + root() + "/scenarios/models/robot6.xml");
-  }
+  EXPECT_EQ(load_scenario(file).model_file, std::string(MRTSLTP_MODELS_DIR) + "/robot6.xml");
 }
 
 }  // namespace
