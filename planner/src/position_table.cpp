@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "mrtsltp/planner/limits.hpp"
+#include "mrtsltp/planner/realtime.hpp"
 
 namespace mrtsltp {
 
@@ -138,7 +139,7 @@ class Reader {
     }
     bool distinct = false;
     for (std::size_t i = 1; i < table_.positions.size() && !distinct; ++i) {
-      distinct = table_.positions[i] != table_.positions[0];
+      distinct = !is_repeated_point(table_.positions[i], table_.positions[0]);
     }
     if (!distinct) {
       fail(0, 0, "", "needs at least 2 distinct positions, found " +

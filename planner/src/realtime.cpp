@@ -27,11 +27,17 @@ void validate(const PlannerOptions& options) {
   }
 }
 
+bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b) {
+  const double scale = 1 + std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());
+  return (a - b).norm() <= RealtimePlanner::kRepeatTolerance * scale;
+}
+
 RealtimePlanner::RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
                                  const Eigen::Ref<const Eigen::VectorXd>& start)
     : limits_(limits),
       options_(options),
       last_point_(start),
+      final_position_(start),
       hold_(start),
       command_effect_time_(std::numeric_limits<double>::quiet_NaN()) {
   validate(limits_);
@@ -63,10 +69,9 @@ void RealtimePlanner::append(const Eigen::Ref<const Eigen::VectorXd>& position, 
   if (std::isnan(feed) || !(feed > 0)) {
     throw std::invalid_argument("feed velocity must be > 0, got " + std::to_string(feed));
   }
-  const double length = (position - last_point_).norm();
-  if (!std::isfinite(length)) throw std::invalid_argument("segment length overflows");
-  const double scale = 1 + std::max(position.cwiseAbs().maxCoeff(), last_point_.cwiseAbs().maxCoeff());
-  if (length <= kRepeatTolerance * scale) return;  // repeated point: merged
+  if (!std::isfinite((position - last_point_).norm())) throw std::invalid_argument("segment length overflows");
+  final_position_ = position;  // the stream ends exactly here, merged or not
+  if (is_repeated_point(position, last_point_)) return;  // merged
 
   Slot& added = slot(count_);
   added.start = last_point_;
@@ -287,8 +292,13 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
     out = hold_;
     return PlannerStatus::Stopped;
   }
-  out = last_point_;
-  if (phase_ == Phase::Idle) return stop_requested_ ? PlannerStatus::Stopped : PlannerStatus::Starved;
+  if (phase_ == Phase::Idle) {
+    out = last_point_;
+    return stop_requested_ ? PlannerStatus::Stopped : PlannerStatus::Starved;
+  }
+  // At the end: exactly the last position given, even when it was merged into the one before
+  // (within kRepeatTolerance of it).
+  out = final_position_;
   ++end_samples_;
   return end_samples_ >= 2 ? PlannerStatus::Finished : PlannerStatus::Working;
 }

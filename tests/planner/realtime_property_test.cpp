@@ -276,3 +276,18 @@ TEST(RealtimePlannerTiming, CollinearPointsDoNotSlowTheMotion) {
 
 }  // namespace
 }  // namespace mrtsltp
+
+namespace mrtsltp {
+namespace {
+
+TEST(RealtimePlannerEnd, EndsExactlyAtTheLastPositionEvenWhenItRepeatsThePreviousOne) {
+  const AxisLimits limits{Eigen::VectorXd::Constant(2, 1.0), Eigen::VectorXd::Constant(2, 10.0)};
+  const Eigen::Vector2d near_end(1 + 1e-14, 1);  // within the repeat tolerance of (1, 1)
+  const auto run = testing::run_planner(limits, PlannerOptions{}, {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), near_end});
+  EXPECT_EQ(run.segments, 1);
+  EXPECT_EQ(run.samples.back(), near_end);
+  EXPECT_EQ(run.samples[run.samples.size() - 2], near_end);
+}
+
+}  // namespace
+}  // namespace mrtsltp

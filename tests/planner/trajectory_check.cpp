@@ -31,6 +31,8 @@ std::vector<Eigen::VectorXd> distinct_points(const std::vector<Eigen::VectorXd>&
     const double scale = 1 + std::max(p.cwiseAbs().maxCoeff(), out.back().cwiseAbs().maxCoeff());
     if ((p - out.back()).norm() > 1e-12 * scale) out.push_back(p);
   }
+  // The trajectory must end exactly at the last position given, even a repeat of the one before.
+  if (!points.empty()) out.back() = points.back();
   return out;
 }
 

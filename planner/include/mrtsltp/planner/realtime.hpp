@@ -58,6 +58,10 @@ struct PlannerOptions {
 // Throws std::invalid_argument naming the option when it is out of range.
 void validate(const PlannerOptions& options);
 
+// Points closer than RealtimePlanner::kRepeatTolerance (relative to 1 + max |q_j|) are repeats:
+// the planner merges them, since a zero-length segment has no direction cosines (eq. 1).
+bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b);
+
 enum class PlannerStatus {
   Working,   // moving, or at rest at the end before the final sample
   Starved,   // at rest at the last known position, waiting for more positions
@@ -67,8 +71,7 @@ enum class PlannerStatus {
 
 class RealtimePlanner {
  public:
-  // Points closer than this (joint-space norm, relative to 1 + max |q_j|) to the previous kept
-  // point are repeated points: a zero-length segment has no direction cosines (eq. 1).
+  // See is_repeated_point.
   static constexpr double kRepeatTolerance = 1e-12;
 
   RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
@@ -150,6 +153,7 @@ class RealtimePlanner {
   int front_ = 0;
   int count_ = 0;                // segments in the ring
   Eigen::VectorXd last_point_;   // end of the last appended segment (the start before any)
+  Eigen::VectorXd final_position_;    // the last position appended, kept even when merged
   bool finished_ = false;
 
   // Absolute index of the last segment of the previous window (-1: none). The reverse pass of the
