@@ -1,6 +1,6 @@
 // `mrtsltp run SCENARIO.yaml|DIR... -o OUTDIR [--no-render]` (shared/DESIGN.md): runs scenarios end
 // to end (controller, EtherCAT drives, MuJoCo physics), writes summary.json, trajectory.csv,
-// input.csv, junit.xml and the report, and exits 1 when a threshold fails.
+// input.csv, drives.csv, junit.xml and the report, and exits 1 when a threshold fails.
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -115,7 +115,8 @@ void add_run_command(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "run",
       "Run scenarios end to end (planner, controller, EtherCAT drives, MuJoCo) and write\n"
-      "summary.json, trajectory.csv, input.csv, junit.xml and the report (docs/run-output.md).\n"
+      "summary.json, trajectory.csv, input.csv, drives.csv, junit.xml and the report\n"
+      "(docs/run-output.md).\n"
       "A folder runs every *.yaml in it, each into OUTDIR/NAME/. Exit 1 if a threshold fails.");
   cmd->add_option("scenarios", args->inputs, "scenario files or folders of them")->required();
   cmd->add_option("-o,--output", args->output, "output directory")->required();
