@@ -206,7 +206,7 @@ void RealtimePlanner::advance_block() {
   if (stops_in_segment_) {
     start_offset_ += straight_.length;
     if (!stop_requested_) {  // resumed while braking to the stop: go on from rest here
-      block_start_time_ += duration;
+      shift_block_start(duration);
       plan_block(0, start_offset_);
       return;
     }
@@ -223,7 +223,7 @@ void RealtimePlanner::advance_block() {
     phase_ = finished_ ? Phase::Done : Phase::Idle;
     return;
   }
-  block_start_time_ += duration;
+  shift_block_start(duration);
   if (stop_requested_ && end_speed == 0) {
     hold_ = slot(0).start;  // stopped exactly at the corner point
     start_offset_ = 0;
@@ -233,12 +233,31 @@ void RealtimePlanner::advance_block() {
   plan_block(end_speed * end_speed, end_radius);
 }
 
-void RealtimePlanner::replan_straight_at(double t) {
-  const double local = t - block_start_time_;
+void RealtimePlanner::replan_straight_at(std::int64_t sample) {
+  const double local = local_time(sample);
   const double offset = start_offset_ + straight_.distance_at(local);
   const double speed = straight_.speed_at(local);
-  block_start_time_ = t;
+  start_block_at(sample);
   plan_block(speed * speed, offset);
+}
+
+// The block's start is kept as a sample index plus a remainder under one period, so that the
+// time within the block keeps full precision however long the trajectory (t = i T itself would
+// lose about 1e-13 s at an hour, a micro-radian's worth in the second differences).
+double RealtimePlanner::local_time(std::int64_t sample) const {
+  return static_cast<double>(sample - block_start_sample_) * options_.period - block_start_offset_;
+}
+
+void RealtimePlanner::start_block_at(std::int64_t sample) {
+  block_start_sample_ = sample;
+  block_start_offset_ = 0;
+}
+
+void RealtimePlanner::shift_block_start(double duration) {
+  block_start_offset_ += duration;
+  const double whole = std::floor(block_start_offset_ / options_.period);
+  block_start_sample_ += static_cast<std::int64_t>(whole);
+  block_start_offset_ -= whole * options_.period;
 }
 
 void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
@@ -255,22 +274,22 @@ void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::Vector
 }
 
 PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
-  const double t = next_sample_time();
+  const std::int64_t sample = sample_index_++;
+  const double t = static_cast<double>(sample) * options_.period;
   current_time_ = t;
-  ++sample_index_;
   if (phase_ == Phase::Idle && count_ == 0 && finished_) phase_ = Phase::Done;
   if ((phase_ == Phase::Idle && count_ > 0 && !stop_requested_) || (phase_ == Phase::Stopped && !stop_requested_)) {
     // Start from rest now (not when the previous block ended): after waiting for positions, or on
     // resume after a stop, from where the robot stands.
-    block_start_time_ = t;
+    start_block_at(sample);
     plan_block(0, phase_ == Phase::Stopped ? start_offset_ : 0.0);
   }
-  const bool in_straight = phase_ == Phase::Straight && t - block_start_time_ < straight_.duration();
+  const bool in_straight = phase_ == Phase::Straight && local_time(sample) < straight_.duration();
   // Re-plan the straight part being executed when more of the path became known than when it was
   // planned (the window's end moved), or a command arrived.
-  if (in_straight && (command_pending_ || (grew_since_plan_ && window_was_short_))) replan_straight_at(t);
+  if (in_straight && (command_pending_ || (grew_since_plan_ && window_was_short_))) replan_straight_at(sample);
   while (phase_ == Phase::Straight || phase_ == Phase::Transition) {
-    const double local = t - block_start_time_;
+    const double local = local_time(sample);
     if (phase_ == Phase::Straight && local >= straight_.duration()) phase_ = Phase::Transition;
     if (phase_ == Phase::Transition && local >= straight_.duration() + transition_time_) {
       advance_block();

@@ -142,8 +142,13 @@ class RealtimePlanner {
   void plan_block(double start_speed_sq, double start_offset);
   // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done).
   void advance_block();
-  // Re-plans the straight part being executed from the position and speed at sample time t.
-  void replan_straight_at(double t);
+  // Re-plans the straight part being executed from the position and speed at a sample.
+  void replan_straight_at(std::int64_t sample);
+  // Time since the block's start at a sample; the block's start moved to a sample, or on by a
+  // block's duration.
+  double local_time(std::int64_t sample) const;
+  void start_block_at(std::int64_t sample);
+  void shift_block_start(double duration);
   void command_issued();
   void write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out);
 
@@ -162,7 +167,8 @@ class RealtimePlanner {
 
   // The block being executed.
   Phase phase_ = Phase::Idle;
-  double block_start_time_ = 0;
+  std::int64_t block_start_sample_ = 0;  // the block starts block_start_offset_ after this sample
+  double block_start_offset_ = 0;
   double start_offset_ = 0;         // distance along the front segment where the straight part starts
   StraightProfile straight_;
   double corner_speed_ = 0;         // v_t at the front segment's end corner
