@@ -202,7 +202,13 @@ void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
 }
 
 void RealtimePlanner::advance_block() {
-  const double duration = straight_.duration() + transition_time_;
+  const double end_speed = corner_speed_;
+  const double end_radius = end_speed > 0 ? transition_radius(slot(0).end_corner, end_speed) : 0.0;
+  advance_block(straight_.duration() + transition_time_, end_speed, end_radius);
+}
+
+void RealtimePlanner::advance_block(double duration, double end_speed, double end_radius) {
+  scaled_ = false;
   if (stops_in_segment_) {
     start_offset_ += straight_.length;
     if (!stop_requested_) {  // resumed while braking to the stop: go on from rest here
@@ -214,8 +220,6 @@ void RealtimePlanner::advance_block() {
     phase_ = Phase::Stopped;
     return;
   }
-  const double end_speed = corner_speed_;
-  const double end_radius = end_speed > 0 ? transition_radius(slot(0).end_corner, end_speed) : 0.0;
   front_ = (front_ + 1) % capacity();
   --count_;
   ++segments_completed_;
@@ -260,6 +264,84 @@ void RealtimePlanner::shift_block_start(double duration) {
   block_start_offset_ -= whole * options_.period;
 }
 
+// Braking (or speeding up again) inside a transition that is under way: the parabola's geometry
+// is kept and traversed with a time scale, tau' = sigma (0 <= sigma <= 1, 1 = as planned). Each
+// axis then moves with p'(tau) sigma and accelerates with A_t sigma^2 + p'(tau) sigma', where
+// p'(tau) = v_t R_i + A_t tau; |A_t,j| sigma^2 <= A_max^j leaves room for a sigma' of either sign,
+// found per axis. sigma goes towards the cap of the corner (0 for a stop) at 90 % of the most the
+// limits allow, in steps of 1/16 of a period (the margin covers the change within a step).
+double RealtimePlanner::corner_cap() const {
+  if (stop_requested_) return 0;
+  return count_ > 1 ? std::min(speed_cap(slot(0)), speed_cap(slot(1))) : 0.0;
+}
+
+void RealtimePlanner::scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const {
+  const Slot& front = slot(0);
+  const Corner& corner = front.end_corner;
+  lo = -std::numeric_limits<double>::infinity();
+  hi = std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < front.geometry.direction.size(); ++j) {
+    const double accel = corner.accel * corner.accel_direction[j];
+    const double slope = corner_speed_ * front.geometry.direction[j] + accel * tau;  // p'_j(tau)
+    if (slope == 0) continue;
+    const double a = (-limits_.max_acceleration[j] - accel * sigma * sigma) / slope;
+    const double b = (limits_.max_acceleration[j] - accel * sigma * sigma) / slope;
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+  }
+  lo = std::min(lo, 0.0);
+  hi = std::max(hi, 0.0);
+}
+
+RealtimePlanner::ScaledEnd RealtimePlanner::advance_scaled(double local) {
+  const double span = local - scaled_local_;
+  if (span <= 0) return ScaledEnd::None;
+  const int steps = std::max(1, static_cast<int>(std::ceil(span / (options_.period / 16))));
+  const double h = span / steps;
+  const double target = std::min(1.0, corner_cap() / corner_speed_);
+  for (int i = 0; i < steps; ++i) {
+    // The rate allowed at the step's start and at its predicted end (the bounds move with tau
+    // and sigma), the smaller of the two, and sigma changing by at most 0.05 per step.
+    auto rate_at = [&](double tau, double sigma) {
+      double lo, hi;
+      scaled_rate_bounds(tau, sigma, lo, hi);
+      const double step_limit = 0.05 / h;
+      if (scaled_sigma_ > target) return std::max({0.9 * lo, (target - scaled_sigma_) / h, -step_limit});
+      if (scaled_sigma_ < target) return std::min({0.9 * hi, (target - scaled_sigma_) / h, step_limit});
+      return 0.0;
+    };
+    const double first = rate_at(scaled_tau_, scaled_sigma_);
+    const double second = rate_at(scaled_tau_ + scaled_sigma_ * h + 0.5 * first * h * h,
+                                  std::clamp(scaled_sigma_ + first * h, 0.0, 1.0));
+    const double rate = std::abs(second) < std::abs(first) ? second : first;
+    double dt = h;
+    ScaledEnd end = ScaledEnd::None;
+    if (rate < 0 && scaled_sigma_ + rate * h <= 0) {  // at rest within this step
+      dt = -scaled_sigma_ / rate;
+      end = ScaledEnd::AtRest;
+    }
+    const double advance = scaled_sigma_ * dt + 0.5 * rate * dt * dt;
+    if (scaled_tau_ + advance >= transition_time_) {  // the parabola ends within this step
+      const double left = transition_time_ - scaled_tau_;
+      // The root of sigma dt + rate dt^2 / 2 = left, in the form that does not cancel.
+      dt = 2 * left / (scaled_sigma_ + std::sqrt(std::max(0.0, scaled_sigma_ * scaled_sigma_ + 2 * rate * left)));
+      scaled_tau_ = transition_time_;
+      scaled_sigma_ = std::max(0.0, scaled_sigma_ + rate * dt);
+      scaled_local_ += i * h + dt;
+      return ScaledEnd::Transition;
+    }
+    scaled_tau_ += advance;
+    scaled_sigma_ = std::max(0.0, scaled_sigma_ + rate * dt);
+    if (end == ScaledEnd::AtRest) {
+      scaled_sigma_ = 0;
+      scaled_local_ += i * h + dt;
+      return end;
+    }
+  }
+  scaled_local_ = local;
+  return ScaledEnd::None;
+}
+
 void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
   const Slot& front = slot(0);
   if (phase_ == Phase::Straight) {
@@ -267,8 +349,8 @@ void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::Vector
     out = front.start + front.geometry.direction * s;
     path_speed_ = straight_.speed_at(local_time);
   } else {
-    path_speed_ = corner_speed_;
-    const double tau = std::min(local_time - straight_.duration(), transition_time_);
+    path_speed_ = corner_speed_ * (scaled_ ? scaled_sigma_ : 1.0);
+    const double tau = scaled_ ? scaled_tau_ : std::min(local_time - straight_.duration(), transition_time_);
     transition_position(end_point(0), front.geometry, front.end_corner, corner_speed_, tau, out);
   }
 }
@@ -278,6 +360,10 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
   const double t = static_cast<double>(sample) * options_.period;
   current_time_ = t;
   if (phase_ == Phase::Idle && count_ == 0 && finished_) phase_ = Phase::Done;
+  if (phase_ == Phase::Stopped && !stop_requested_ && scaled_) {
+    phase_ = Phase::Transition;  // resume inside the transition it stopped in
+    scaled_local_ = local_time(sample);
+  }
   if ((phase_ == Phase::Idle && count_ > 0 && !stop_requested_) || (phase_ == Phase::Stopped && !stop_requested_)) {
     // Start from rest now (not when the previous block ended): after waiting for positions, or on
     // resume after a stop, from where the robot stands.
@@ -291,7 +377,32 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
   while (phase_ == Phase::Straight || phase_ == Phase::Transition) {
     const double local = local_time(sample);
     if (phase_ == Phase::Straight && local >= straight_.duration()) phase_ = Phase::Transition;
-    if (phase_ == Phase::Transition && local >= straight_.duration() + transition_time_) {
+    if (phase_ == Phase::Transition && !scaled_ && command_pending_ && corner_speed_ > 0 &&
+        corner_cap() < corner_speed_ && local < straight_.duration() + transition_time_) {
+      // A command that lowers the speed arrived during the transition: brake on its parabola.
+      scaled_ = true;
+      scaled_tau_ = local - straight_.duration();
+      scaled_sigma_ = 1;
+      scaled_local_ = local;
+    }
+    if (phase_ == Phase::Transition && scaled_) {
+      if (command_pending_) {
+        command_pending_ = false;
+        command_effect_time_ = t;
+      }
+      const ScaledEnd end = advance_scaled(local);
+      if (end == ScaledEnd::Transition) {
+        const double radius = transition_radius(slot(0).end_corner, corner_speed_);  // as committed
+        advance_block(scaled_local_, corner_speed_ * scaled_sigma_, radius);
+        continue;
+      }
+      if (end == ScaledEnd::AtRest) {
+        transition_position(end_point(0), slot(0).geometry, slot(0).end_corner, corner_speed_, scaled_tau_, hold_);
+        phase_ = Phase::Stopped;
+        continue;
+      }
+    }
+    if (phase_ == Phase::Transition && !scaled_ && local >= straight_.duration() + transition_time_) {
       advance_block();
       continue;
     }

@@ -235,3 +235,36 @@ TEST(RealtimeCommands, PaperSection43ArcWithVelocityTuning) {
 
 }  // namespace
 }  // namespace mrtsltp
+
+namespace mrtsltp {
+namespace {
+
+TEST(RealtimeCommands, StopDuringATransitionBrakesOnItsParabola) {
+  // A 45-degree turn between long segments, taken fast: its transition lasts tens of samples, and
+  // the axis its lateral acceleration saturates moves the way that acceleration points, so
+  // braking frees that axis instead of overloading it. A stop arriving in the middle of it brakes
+  // along the parabola (time-scaled) instead of waiting for its end, on the path and within the
+  // limits. (At a symmetric 90-degree corner both axes are saturated and one of them opposes any
+  // braking until the transition ends: there the limits do not allow it earlier.)
+  const AxisLimits limits{Eigen::Vector2d(2, 2), Eigen::Vector2d(10, 10)};
+  const std::vector<Eigen::VectorXd> points{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(2, 1)};
+  const auto free_run = testing::run_planner(limits, PlannerOptions{}, points);
+  // The samples off both segments are the transition's.
+  std::vector<std::size_t> inside;
+  for (std::size_t k = 0; k < free_run.samples.size(); ++k) {
+    const Eigen::VectorXd& q = free_run.samples[k];
+    if (q[1] > 1e-9 && std::abs(q[1] - (q[0] - 1)) > 1e-9) inside.push_back(k);
+  }
+  ASSERT_GT(inside.size(), 40u) << "the transition must be long enough to test";
+  const std::size_t at = inside[inside.size() / 2];
+  const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000, {{Command::Stop, at * 1e-3}});
+  EXPECT_EQ(run.statuses.back(), PlannerStatus::Stopped);
+  EXPECT_TRUE(check(limits, PlannerOptions{}, points, run).failures.empty());
+  const auto v_free = speeds(free_run.samples, 1e-3), v_stop = speeds(run.samples, 1e-3);
+  bool braked_in_transition = false;
+  for (std::size_t k = at; k <= inside.back(); ++k) braked_in_transition |= v_stop[k] < v_free[k] * 0.99;
+  EXPECT_TRUE(braked_in_transition) << "the speed falls before the transition's planned end";
+}
+
+}  // namespace
+}  // namespace mrtsltp

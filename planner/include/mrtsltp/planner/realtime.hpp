@@ -19,8 +19,11 @@
 //     v^2 / (2 A_max,i);
 //   - resume (feed hold / cycle start, beyond the paper): re-plan from rest where it stopped, to
 //     the same end.
-// A transition already being executed is finished first (its parabola is committed), so a command
-// takes effect at the next sample in a straight part, or at the end of the current transition.
+// A command takes effect at the next sample. In a straight part the rest of it is re-planned; in a
+// transition under way the parabola's geometry is kept and, when the command lowers the speed,
+// traversed with a time scale that brakes (or, on resume, speeds up again) as fast as every axis
+// allows; where the lateral acceleration of the parabola leaves an axis no room (a symmetric
+// 90-degree corner taken at its limit) braking starts when the transition ends.
 //
 // The caller drives it one sample per interpolation period (Ruckig-style): next_sample() returns
 // the position at t = i T for i = 0, 1, 2, ... The first sample is the first position; once the
@@ -140,8 +143,15 @@ class RealtimePlanner {
   double reverse_pass_to_front(int k);
   // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
   void plan_block(double start_speed_sq, double start_offset);
-  // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done).
+  // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done):
+  // after the block as planned, or after `duration` ending at `end_speed` (a scaled transition).
   void advance_block();
+  void advance_block(double duration, double end_speed, double end_radius);
+  // The scaled traversal of a transition under way (see realtime.cpp).
+  enum class ScaledEnd { None, Transition, AtRest };
+  double corner_cap() const;
+  void scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const;
+  ScaledEnd advance_scaled(double local);
   // Re-plans the straight part being executed from the position and speed at a sample.
   void replan_straight_at(std::int64_t sample);
   // Time since the block's start at a sample; the block's start moved to a sample, or on by a
@@ -176,6 +186,10 @@ class RealtimePlanner {
   bool window_was_short_ = false;   // planned with fewer than k segments known
   bool grew_since_plan_ = false;
   bool stops_in_segment_ = false;   // the straight part ends at rest before the segment's end
+  bool scaled_ = false;             // the transition is being traversed with a time scale
+  double scaled_tau_ = 0;           // its nominal time reached
+  double scaled_sigma_ = 1;         // its time scale
+  double scaled_local_ = 0;         // the block's local time at which tau and sigma hold
   Eigen::VectorXd hold_;            // position while Stopped
 
   double feed_override_ = 1;
