@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "mrtsltp/planner/s_filter.hpp"
+
 namespace mrtsltp::testing {
 
 PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
@@ -48,6 +50,21 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
   EXPECT_LT(run.samples.size(), max_samples) << "the planner did not finish";
   run.segments = planner.segments_appended();
   return run;
+}
+
+std::vector<Eigen::VectorXd> filter_until_settled(const std::vector<Eigen::VectorXd>& samples, int taps) {
+  SFilter filter(taps, samples.front());
+  std::vector<Eigen::VectorXd> out;
+  Eigen::VectorXd y(samples.front().size());
+  for (const auto& q : samples) {
+    filter.push(q, y);
+    out.push_back(y);
+  }
+  while (!filter.settled() || out.back() != out[out.size() - 2]) {
+    filter.push(samples.back(), y);
+    out.push_back(y);
+  }
+  return out;
 }
 
 }  // namespace mrtsltp::testing

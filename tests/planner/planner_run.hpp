@@ -28,4 +28,8 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
                        const std::vector<Eigen::VectorXd>& points, const std::vector<double>& feeds = {},
                        std::size_t max_samples = 5'000'000, const std::vector<Command>& commands = {});
 
+// The samples through an S-filter of `taps` taps per stage, held at the last sample until the
+// output has settled there (the last two outputs equal).
+std::vector<Eigen::VectorXd> filter_until_settled(const std::vector<Eigen::VectorXd>& samples, int taps);
+
 }  // namespace mrtsltp::testing

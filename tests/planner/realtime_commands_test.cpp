@@ -79,17 +79,7 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     // The S-filter's output through the same commands (its tail included): limits, exact end at
     // rest, and the path within the filter's own corner-cutting bound.
     const int taps = 1 + static_cast<int>(seed % 30);
-    SFilter filter(taps, run.samples.front());
-    std::vector<Eigen::VectorXd> filtered;
-    Eigen::VectorXd y(n);
-    for (const auto& q : run.samples) {
-      filter.push(q, y);
-      filtered.push_back(y);
-    }
-    while (!filter.settled() || filtered.back() != filtered[filtered.size() - 2]) {
-      filter.push(run.samples.back(), y);
-      filtered.push_back(y);
-    }
+    const std::vector<Eigen::VectorXd> filtered = testing::filter_until_settled(run.samples, taps);
     testing::CheckInput in;
     in.polyline = testing::distinct_points(points);
     in.max_velocity = limits.max_velocity;

@@ -59,17 +59,7 @@ TEST(SFilter, FilteredPlansKeepLimitsJerkBoundAndExactEnd) {
       points.push_back(p);
     }
     const auto run = testing::run_planner(limits, options, points);
-    SFilter filter(m, points.front());
-    std::vector<Eigen::VectorXd> out;
-    Eigen::VectorXd y(n);
-    for (const auto& q : run.samples) {
-      filter.push(q, y);
-      out.push_back(y);
-    }
-    while (!filter.settled() || out.back() != out[out.size() - 2]) {
-      filter.push(run.samples.back(), y);
-      out.push_back(y);
-    }
+    const std::vector<Eigen::VectorXd> out = testing::filter_until_settled(run.samples, m);
     const double T = options.period;
     // Velocity, acceleration, exact end at rest, and the path within the filter's own allowance.
     testing::CheckInput in;
