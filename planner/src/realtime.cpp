@@ -410,15 +410,11 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
     return PlannerStatus::Working;
   }
   path_speed_ = 0;
-  if (command_pending_ && phase_ != Phase::Stopped) {
-    command_pending_ = false;  // at rest: nothing to re-plan until there is a block again
+  if (command_pending_) {
+    command_pending_ = false;  // at rest: nothing to re-plan until a block starts again
     command_effect_time_ = t;
   }
   if (phase_ == Phase::Stopped) {
-    if (command_pending_) {
-      command_pending_ = false;
-      command_effect_time_ = t;
-    }
     out = hold_;
     return PlannerStatus::Stopped;
   }
