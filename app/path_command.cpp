@@ -3,22 +3,16 @@
 // a CSV that `mrtsltp plan` reads (t gives the paper's feed: distance / rough period).
 #include <CLI/CLI.hpp>
 
-#include <charconv>
 #include <memory>
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
+#include "csv_rows.hpp"
 #include "mrtsltp/planner/path.hpp"
 
 namespace mrtsltp::app {
 
 namespace {
-
-void write_number(std::ostream& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.write(buffer, result.ptr - buffer);
-}
 
 void run_path(const std::string& name, const std::string& output) {
   JointPath path;
@@ -30,14 +24,7 @@ void run_path(const std::string& name, const std::string& output) {
   AtomicFile file(output);
   std::ostream& out = file.stream();
   out << "t,q1,q2,q3,q4,q5,q6\n";
-  for (std::size_t i = 0; i < path.q.size(); ++i) {
-    write_number(out, path.times_s[i]);
-    for (Eigen::Index j = 0; j < path.q[i].size(); ++j) {
-      out.put(',');
-      write_number(out, path.q[i][j]);
-    }
-    out.put('\n');
-  }
+  for (std::size_t i = 0; i < path.q.size(); ++i) write_row(out, path.times_s[i], path.q[i]);
   file.commit();
 }
 

@@ -12,6 +12,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
+#include "csv_rows.hpp"
 #include "mrtsltp/planner/command_schedule.hpp"
 #include "mrtsltp/planner/position_table.hpp"
 #include "mrtsltp/planner/realtime.hpp"
@@ -106,21 +107,6 @@ Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& tex
                      std::to_string(values.size()));
   }
   return Eigen::Map<const Eigen::VectorXd>(values.data(), axes);
-}
-
-void write_number(std::ostream& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);  // shortest round trip
-  out.write(buffer, result.ptr - buffer);
-}
-
-void write_row(std::ostream& out, double t, const Eigen::VectorXd& q) {
-  write_number(out, t);
-  for (Eigen::Index j = 0; j < q.size(); ++j) {
-    out.put(',');
-    write_number(out, q[j]);
-  }
-  out.put('\n');
 }
 
 void run_plan(const PlanArguments& args) {
