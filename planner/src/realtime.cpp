@@ -419,7 +419,9 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
     return PlannerStatus::Stopped;
   }
   if (phase_ == Phase::Idle) {
-    out = last_point_;
+    // At rest where the front segment starts: the first position before any motion (a stop at
+    // t = 0 holds it), or the last known position while starved (then the ring is empty).
+    out = count_ > 0 ? slot(0).start : last_point_;
     return stop_requested_ ? PlannerStatus::Stopped : PlannerStatus::Starved;
   }
   // At the end: exactly the last position given, even when it was merged into the one before

@@ -193,6 +193,15 @@ TEST_F(PlanCommandsCli, AStopWithoutResumeEndsAtRestWhereItStopped) {
   EXPECT_EQ(csv.find(",2,2\n"), std::string::npos) << "stopped before the end";
 }
 
+TEST_F(PlanCommandsCli, AStopBeforeTheFirstSampleHoldsTheFirstPosition) {
+  for (const char* at : {"0", "0.0005"}) {
+    const auto r = plan(std::string("--stop-at ") + at);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string csv = read_file(dir_ + "/out.csv");
+    EXPECT_EQ(csv, "t,q1,q2\n0,0,0\n0.001,0,0\n") << "stop at " << at;
+  }
+}
+
 TEST_F(PlanCommandsCli, BadCommandsAreUsageErrors) {
   for (const char* bad : {"--override 1", "--override x:1", "--override 1:0", "--override 1:nan", "--resume-at 1",
                           "--stop-at -1"}) {

@@ -15,14 +15,19 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
   RealtimePlanner planner(limits, options, points.front());
   std::size_t next = 1;
   Eigen::VectorXd q(limits.axes());
+  std::vector<bool> delivered(commands.size(), false);
   while (run.samples.size() < max_samples) {
     while (next < points.size() && planner.can_append()) {
       planner.append(points[next], feeds.empty() ? std::numeric_limits<double>::infinity() : feeds[next]);
       if (++next == points.size()) planner.finish();
     }
     if (points.size() == 1) planner.finish();
-    for (const Command& c : commands) {
-      if (std::abs(c.time - planner.next_sample_time()) > 0.5 * options.period) continue;
+    // Each command once, before the first sample at or after its time (within half a period), as
+    // CommandSchedule delivers them: a command at t = 0 or within the first period acts at once.
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      const Command& c = commands[i];
+      if (delivered[i] || c.time > planner.next_sample_time() + 0.5 * options.period) continue;
+      delivered[i] = true;
       if (c.kind == Command::Override) planner.set_feed_override(c.factor);
       if (c.kind == Command::Stop) planner.stop();
       if (c.kind == Command::Resume) planner.resume();
@@ -37,7 +42,7 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
     }
     if (status == PlannerStatus::Stopped && run.samples.size() >= 2 && run.samples.back() == run.samples[run.samples.size() - 2]) {
       bool resume_ahead = false;
-      for (const Command& c : commands) resume_ahead |= c.kind == Command::Resume && c.time >= planner.next_sample_time();
+      for (std::size_t i = 0; i < commands.size(); ++i) resume_ahead |= commands[i].kind == Command::Resume && !delivered[i];
       if (!resume_ahead) break;  // stopped for good: the run ends at rest where it stopped
     }
     // Starved is legitimate when the window's k segments were all used up within one period

@@ -54,12 +54,15 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
       else if (kind < 0.2) points.push_back(points.back() + random_vector(rng, n, 1e-4));
       else points.push_back(points.back() + random_vector(rng, n, 0.6));
     }
-    // Commands at random times (anywhere: straight parts, transitions, accelerating, braking).
+    // Commands at random times from t = 0 (anywhere: before the first motion, within the first
+    // period, straight parts, transitions, accelerating, braking), on and off the sample grid.
     std::vector<Command> commands;
     double t = 0;
     bool stopped = false;
     for (int c = 0; c < 8; ++c) {
-      t += 0.001 * std::floor(1 + 600 * u(rng));
+      const double when = u(rng);
+      if (c > 0 || when >= 0.4) t += 0.001 * std::floor(600 * u(rng));
+      if (when < 0.2 || when >= 0.7) t += 0.001 * u(rng);  // off the grid, sub-period
       const double kind = u(rng);
       if (kind < 0.6) {
         commands.push_back({Command::Override, t, std::pow(10.0, -2 + 3 * u(rng))});
@@ -89,6 +92,32 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
     const auto f = testing::check_trajectory(in, filtered);
     ASSERT_TRUE(f.failures.empty()) << "seed " << seed << " filtered: " << f.failures.front();
+  }
+}
+
+TEST(RealtimeCommands, StopBeforeTheFirstMotionHoldsTheFirstPosition) {
+  // A stop at t = 0 or within the first half period arrives before any motion: every sample is
+  // the first position (never the end of the look-ahead window), and a resume plans the whole path.
+  const AxisLimits limits{Eigen::Vector2d(2, 3), Eigen::Vector2d(10, 20)};
+  std::vector<Eigen::VectorXd> points;
+  for (int i = 0; i < 12; ++i) points.push_back(Eigen::Vector2d(0.3 * i, i % 2 ? 0.2 : -0.1));
+  PlannerOptions options;
+  options.lookahead = 4;
+  const auto free_run = testing::run_planner(limits, options, points);
+  for (double stop_time : {0.0, 0.0002, 0.0005}) {
+    const auto held = testing::run_planner(limits, options, points, {}, 5'000'000, {{Command::Stop, stop_time}});
+    ASSERT_GE(held.samples.size(), 2u);
+    for (const auto& q : held.samples) ASSERT_EQ(q, points.front()) << "stop at " << stop_time;
+    EXPECT_EQ(held.statuses.back(), PlannerStatus::Stopped);
+
+    const auto resumed = testing::run_planner(limits, options, points, {}, 5'000'000,
+                                              {{Command::Stop, stop_time}, {Command::Resume, 0.25}});
+    const auto result = check(limits, options, points, resumed);
+    ASSERT_TRUE(result.failures.empty()) << "stop at " << stop_time << ": " << result.failures.front();
+    EXPECT_EQ(resumed.samples.back(), points.back());
+    for (std::size_t k = 0; k < 250; ++k) ASSERT_EQ(resumed.samples[k], points.front()) << k;
+    // Held for 250 samples, then the same motion as without the stop.
+    EXPECT_EQ(resumed.samples.size(), free_run.samples.size() + 250);
   }
 }
 
