@@ -57,6 +57,24 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
   return run;
 }
 
+CheckResult check_run(const AxisLimits& limits, const PlannerOptions& options,
+                      const std::vector<Eigen::VectorXd>& points, const PlannedRun& run) {
+  CheckInput in;
+  in.polyline = distinct_points(points);
+  in.max_velocity = limits.max_velocity;
+  in.max_acceleration = limits.max_acceleration;
+  in.period = options.period;
+  in.max_corner_deviation = options.max_corner_deviation;
+  in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
+  return check_trajectory(in, run.samples);
+}
+
+std::vector<double> speeds(const std::vector<Eigen::VectorXd>& q, double period) {
+  std::vector<double> v;
+  for (std::size_t k = 1; k < q.size(); ++k) v.push_back((q[k] - q[k - 1]).norm() / period);
+  return v;
+}
+
 std::vector<Eigen::VectorXd> filter_until_settled(const std::vector<Eigen::VectorXd>& samples, int taps) {
   SFilter filter(taps, samples.front());
   std::vector<Eigen::VectorXd> out;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mrtsltp/planner/realtime.hpp"
+#include "trajectory_check.hpp"
 
 namespace mrtsltp::testing {
 
@@ -27,6 +28,14 @@ struct Command {
 PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
                        const std::vector<Eigen::VectorXd>& points, const std::vector<double>& feeds = {},
                        std::size_t max_samples = 5'000'000, const std::vector<Command>& commands = {});
+
+// The run checked by the independent checker against the limits and the points it was given (a
+// run that ends stopped must end at rest on the path instead of at the last position).
+CheckResult check_run(const AxisLimits& limits, const PlannerOptions& options,
+                      const std::vector<Eigen::VectorXd>& points, const PlannedRun& run);
+
+// Generalized speed by finite differences of the samples.
+std::vector<double> speeds(const std::vector<Eigen::VectorXd>& q, double period);
 
 // The samples through an S-filter of `taps` taps per stage, held at the last sample until the
 // output has settled there (the last two outputs equal).

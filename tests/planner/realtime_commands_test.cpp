@@ -1,12 +1,11 @@
 // Real-time commands of the streaming planner (sections 3.1 and 3.2, and resume): random feed
 // overrides, stops and resumes at random times on random polylines keep every invariant; the
-// stopping distance is v^2 / (2 A); the paper's velocity-tuning case has its expected shape.
+// stopping distance is v^2 / (2 A); velocity tuning as in the paper's section 4.3 has its shape.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "mrtsltp/planner/path.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 #include "planner_run.hpp"
@@ -15,26 +14,15 @@
 namespace mrtsltp {
 namespace {
 
+using testing::check_run;
 using testing::Command;
+using testing::speeds;
 
 Eigen::VectorXd random_vector(std::mt19937_64& rng, int n, double scale) {
   std::uniform_real_distribution<double> u(-scale, scale);
   Eigen::VectorXd v(n);
   for (int j = 0; j < n; ++j) v[j] = u(rng);
   return v;
-}
-
-testing::CheckResult check(const AxisLimits& limits, const PlannerOptions& options,
-                           const std::vector<Eigen::VectorXd>& points, const testing::PlannedRun& run) {
-  // (a run that ends stopped must end at rest on the path instead of at the last position)
-  testing::CheckInput in;
-  in.polyline = testing::distinct_points(points);
-  in.max_velocity = limits.max_velocity;
-  in.max_acceleration = limits.max_acceleration;
-  in.period = options.period;
-  in.max_corner_deviation = options.max_corner_deviation;
-  in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
-  return testing::check_trajectory(in, run.samples);
 }
 
 TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
@@ -76,7 +64,7 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     }
     if (stopped) commands.push_back({Command::Resume, t + 0.5});
     const auto run = testing::run_planner(limits, options, points, {}, 5'000'000, commands);
-    const auto result = check(limits, options, points, run);
+    const auto result = check_run(limits, options, points, run);
     ASSERT_TRUE(result.failures.empty()) << "seed " << seed << ": " << result.failures.front();
     if (seed % 4 != 0) continue;
     // The S-filter's output through the same commands (its tail included): limits, exact end at
@@ -112,7 +100,7 @@ TEST(RealtimeCommands, StopBeforeTheFirstMotionHoldsTheFirstPosition) {
 
     const auto resumed = testing::run_planner(limits, options, points, {}, 5'000'000,
                                               {{Command::Stop, stop_time}, {Command::Resume, 0.25}});
-    const auto result = check(limits, options, points, resumed);
+    const auto result = check_run(limits, options, points, resumed);
     ASSERT_TRUE(result.failures.empty()) << "stop at " << stop_time << ": " << result.failures.front();
     EXPECT_EQ(resumed.samples.back(), points.back());
     for (std::size_t k = 0; k < 250; ++k) ASSERT_EQ(resumed.samples[k], points.front()) << k;
@@ -148,7 +136,7 @@ TEST(RealtimeCommands, StopAcrossCornersWhenOneSegmentIsNotEnough) {
   const double stop_time = 0.5 * free_run.samples.size() * 1e-3;
   const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000, {{Command::Stop, stop_time}});
   ASSERT_EQ(run.statuses.back(), PlannerStatus::Stopped);
-  const auto result = check(limits, PlannerOptions{}, points, run);
+  const auto result = check_run(limits, PlannerOptions{}, points, run);
   EXPECT_TRUE(result.failures.empty()) << result.failures.front();
   const std::size_t k = static_cast<std::size_t>(stop_time / 1e-3);
   EXPECT_GT(run.samples.back()[0] - run.samples[k][0], 0.1) << "the stop spans more than one segment";
@@ -162,17 +150,10 @@ TEST(RealtimeCommands, ResumeReachesTheSameEnd) {
                                         {{Command::Stop, 0.6}, {Command::Resume, 1.5}});
   EXPECT_EQ(run.statuses.back(), PlannerStatus::Finished);
   EXPECT_EQ(run.samples.back(), points.back());
-  EXPECT_TRUE(check(limits, PlannerOptions{}, points, run).failures.empty());
+  EXPECT_TRUE(check_run(limits, PlannerOptions{}, points, run).failures.empty());
   int stopped = 0;
   for (auto s : run.statuses) stopped += s == PlannerStatus::Stopped;
   EXPECT_GT(stopped, 500) << "held at rest between stop and resume";
-}
-
-// Generalized speed by finite differences of the samples.
-std::vector<double> speeds(const std::vector<Eigen::VectorXd>& q, double period) {
-  std::vector<double> v;
-  for (std::size_t k = 1; k < q.size(); ++k) v.push_back((q[k] - q[k - 1]).norm() / period);
-  return v;
 }
 
 TEST(RealtimeCommands, PaperVelocityTuningCaseHasItsShape) {
@@ -196,7 +177,7 @@ TEST(RealtimeCommands, PaperVelocityTuningCaseHasItsShape) {
   EXPECT_LT(v[401], 1.5) << "the first sample after the command already brakes";
   const std::size_t back = 1500 + static_cast<std::size_t>(std::ceil(1.35 / a * 1000)) + 2;
   EXPECT_NEAR(v[back], 1.5, 1e-6);
-  EXPECT_TRUE(check(limits, PlannerOptions{}, points, run).failures.empty());
+  EXPECT_TRUE(check_run(limits, PlannerOptions{}, points, run).failures.empty());
 }
 
 TEST(RealtimeCommands, CommandLatencyIsOnePeriodInAStraightPart) {
@@ -213,43 +194,6 @@ TEST(RealtimeCommands, CommandLatencyIsOnePeriodInAStraightPart) {
   EXPECT_DOUBLE_EQ(planner.last_command_effect_time(), commanded);
   EXPECT_THROW(planner.set_feed_override(0), std::invalid_argument);
   EXPECT_THROW(planner.set_feed_override(NAN), std::invalid_argument);
-}
-
-}  // namespace
-}  // namespace mrtsltp
-
-namespace mrtsltp {
-namespace {
-
-TEST(RealtimeCommands, PaperSection43ArcWithVelocityTuning) {
-  // The paper's case exactly: the 4.3 arc (202 IK points at 2 ms, feeds L / 2 ms), look-ahead
-  // 100, 1 ms; velocity reduced to 1/10 at 400 ms, then ten times the current (override 1) at
-  // 1500 ms. Expected shape (Figs. 22-24): the same path, slower between the commands, the
-  // limits kept throughout, and a longer duration than without tuning.
-  const JointPath arc = paper_joint_path("4.3-arc");
-  const AxisLimits limits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
-  std::vector<double> feeds(arc.q.size(), 0);
-  for (std::size_t i = 1; i < arc.q.size(); ++i) feeds[i] = (arc.q[i] - arc.q[i - 1]).norm() / 0.002;
-  const auto plain = testing::run_planner(limits, PlannerOptions{}, arc.q, feeds);
-  const auto tuned = testing::run_planner(limits, PlannerOptions{}, arc.q, feeds, 5'000'000,
-                                          {{Command::Override, 0.4, 0.1}, {Command::Override, 1.5, 1.0}});
-  EXPECT_TRUE(check(limits, PlannerOptions{}, arc.q, tuned).failures.empty());
-  EXPECT_GT(tuned.samples.size(), plain.samples.size() + 500);
-  const auto v_plain = speeds(plain.samples, 1e-3), v_tuned = speeds(tuned.samples, 1e-3);
-  for (std::size_t k = 0; k < 400; ++k) ASSERT_EQ(v_tuned[k], v_plain[k]) << "identical before the command";
-  // Braking from at most 4 rad/s per axis at 30 rad/s^2 takes < 0.25 s: from 0.65 s to 1.5 s the
-  // generalized speed is within a tenth of the largest segment cap min(V_F, V_max,i) (eq. 3).
-  double largest_cap = 0;
-  for (std::size_t i = 1; i < arc.q.size(); ++i) {
-    const Eigen::VectorXd r = (arc.q[i] - arc.q[i - 1]).normalized();
-    largest_cap = std::max(largest_cap, std::min(feeds[i], 4.0 / r.cwiseAbs().maxCoeff()));
-  }
-  for (std::size_t k = 650; k < 1500; ++k) ASSERT_LE(v_tuned[k], 0.1 * largest_cap + 1e-9) << k;
-  double fastest = 0;
-  for (double v : v_plain) fastest = std::max(fastest, v);
-  double after = 0;
-  for (std::size_t k = 1500; k < v_tuned.size(); ++k) after = std::max(after, v_tuned[k]);
-  EXPECT_GT(after, 0.3 * fastest) << "the speed comes back after the x10 command";
 }
 
 }  // namespace
@@ -278,7 +222,7 @@ TEST(RealtimeCommands, StopDuringATransitionBrakesOnItsParabola) {
   const std::size_t at = inside[inside.size() / 2];
   const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000, {{Command::Stop, at * 1e-3}});
   EXPECT_EQ(run.statuses.back(), PlannerStatus::Stopped);
-  EXPECT_TRUE(check(limits, PlannerOptions{}, points, run).failures.empty());
+  EXPECT_TRUE(check_run(limits, PlannerOptions{}, points, run).failures.empty());
   const auto v_free = speeds(free_run.samples, 1e-3), v_stop = speeds(run.samples, 1e-3);
   bool braked_in_transition = false;
   for (std::size_t k = at; k <= inside.back(); ++k) braked_in_transition |= v_stop[k] < v_free[k] * 0.99;
