@@ -23,6 +23,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(planner)
+add_subdirectory(robot)
 if(MRTSLTP_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(report)

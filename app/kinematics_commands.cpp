@@ -1,5 +1,5 @@
 // `mrtsltp fk Q1,...,Q6` and `mrtsltp ik POSE`: forward and inverse kinematics of the paper's robot
-// (section 4.3, table 1; planner/kinematics). Numbers are printed in the shortest form that reads
+// (section 4.3, table 1; robot/kinematics). Numbers are printed in the shortest form that reads
 // back exactly, so `mrtsltp fk $(mrtsltp ik POSE | head -1)` round-trips.
 #include <CLI/CLI.hpp>
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 
 namespace mrtsltp::app {
 namespace {

@@ -8,7 +8,7 @@
 #include "atomic_file.hpp"
 #include "commands.hpp"
 #include "csv_rows.hpp"
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 
 namespace mrtsltp::app {
 

@@ -3,7 +3,7 @@
 // Run: build/bin/sim_bench --benchmark_filter=Loop
 #include <benchmark/benchmark.h>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/simulation.hpp"
 
 namespace {

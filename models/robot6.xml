@@ -4,7 +4,7 @@
 
   Kinematics. Every body frame is the modified (Craig) DH frame i of table 1, so that the world
   frame is the robot's base frame 0 (shoulder height, z up; the pedestal reaches below it) and the
-  site "tcp" is the tool centre of planner/kinematics (agreement to 1e-9 m is a test). A link
+  site "tcp" is the tool centre of robot/kinematics (agreement to 1e-9 m is a test). A link
   transform RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) TransZ(d_i) with theta_i = q_i + offset_i
   is written as body pos = (a_{i-1}, -sin(alpha_{i-1}) d_i, cos(alpha_{i-1}) d_i) (metres),
   quat = qx(alpha_{i-1}) * qz(offset_i), then a hinge about the body's z axis with q_i as qpos.

@@ -1,4 +1,4 @@
-# The planner library: the paper's algorithm (sections 2, 3, 4.1, 4.2) and the robot's kinematics.
+# The planner library: the paper's algorithm (sections 2, 3, 4.1, 4.2).
 # Eigen only, so another project can add_subdirectory() it and plan without MuJoCo.
 cmake_minimum_required(VERSION 3.18)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)

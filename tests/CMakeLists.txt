@@ -1,10 +1,11 @@
 # GoogleTest suites, one executable per layer so that the planner's can run alone (and under the
-# sanitizers) without MuJoCo.
+# sanitizers) without MuJoCo. A suite is every *_test.cpp of its folder; the helpers beside them
+# are libraries that the suites of the layers above may use too.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(mrtsltp_add_test_suite name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
@@ -16,8 +17,19 @@ function(mrtsltp_add_test_suite name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-mrtsltp_add_test_suite(planner_tests planner mrtsltp::planner)
-mrtsltp_add_test_suite(cli_tests cli mrtsltp::planner)
+# The independent trajectory checker, the run helper and the time-optimal reference.
+add_library(mrtsltp_planner_test_support STATIC
+  planner/planner_run.cpp planner/trajectory_check.cpp planner/time_optimal.cpp)
+target_include_directories(mrtsltp_planner_test_support PUBLIC planner)
+target_link_libraries(mrtsltp_planner_test_support PUBLIC mrtsltp::planner GTest::gtest)
+# Runs the command-line tool and collects its exit status and output.
+add_library(mrtsltp_cli_test_support STATIC cli/cli_run.cpp)
+target_include_directories(mrtsltp_cli_test_support PUBLIC cli)
+target_compile_definitions(mrtsltp_cli_test_support PRIVATE MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
+
+mrtsltp_add_test_suite(planner_tests planner mrtsltp_planner_test_support)
+mrtsltp_add_test_suite(robot_tests robot mrtsltp::robot mrtsltp_planner_test_support)
+mrtsltp_add_test_suite(cli_tests cli mrtsltp_cli_test_support mrtsltp::planner)
 if(MRTSLTP_BUILD_SIM)
   mrtsltp_add_test_suite(sim_tests sim mrtsltp::sim)
   mrtsltp_add_test_suite(report_tests report mrtsltp::report)

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 #include "run_plots.hpp"
 
 namespace mrtsltp::report::detail {

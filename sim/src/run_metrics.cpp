@@ -4,7 +4,7 @@
 #include <limits>
 #include <sstream>
 
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 
 namespace mrtsltp::sim {
 

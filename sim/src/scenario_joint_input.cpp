@@ -1,8 +1,8 @@
 // joint_input: the planner's input of a scenario. Joint paths are used as they are; paper cases and
-// task-space pieces are rough-interpolated and inverted here (planner/path.hpp), so that `mrtsltp
+// task-space pieces are rough-interpolated and inverted here (robot/path.hpp), so that `mrtsltp
 // check` can tell an unreachable pose before anything runs.
-#include "mrtsltp/planner/kinematics.hpp"
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "scenario_sections.hpp"
 
 namespace mrtsltp::sim {

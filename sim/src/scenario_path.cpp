@@ -3,8 +3,8 @@
 // `pieces` lists task-space lines and arcs for joint_input to interpolate and invert.
 #include <cmath>
 
-#include "mrtsltp/planner/kinematics.hpp"
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "scenario_joint_csv.hpp"
 #include "scenario_sections.hpp"
 

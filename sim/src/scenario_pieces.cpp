@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 #include "scenario_sections.hpp"
 
 namespace mrtsltp::sim::scenario_detail {

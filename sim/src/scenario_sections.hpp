@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/scenario.hpp"
 #include "scenario_yaml.hpp"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 
 namespace mrtsltp::report::test {
 

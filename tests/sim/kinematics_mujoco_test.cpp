@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/sim/robot.hpp"
 
 namespace mrtsltp::sim {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "mrtsltp/planner/kinematics.hpp"
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/scenario.hpp"
 #include "scenario_test_support.hpp"
 

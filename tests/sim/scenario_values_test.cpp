@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/ethercat/counts.hpp"
 #include "mrtsltp/sim/scenario.hpp"
 #include "scenario_test_support.hpp"

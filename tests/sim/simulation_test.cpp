@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/run_metrics.hpp"
 #include "mrtsltp/sim/simulation.hpp"
 

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 
 namespace mrtsltp::sim {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "mrtsltp/planner/command_schedule.hpp"
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/planner/limits.hpp"
 #include "mrtsltp/sim/ethercat/parameters.hpp"
 
@@ -56,7 +56,7 @@ struct PathConfig {
   std::vector<TaskPiece> pieces;
   double rough_period_s = 0.002;
   Vector6d ik_seed = Vector6d::Zero();
-  // PaperCase: one of paper_case_names() (planner/path.hpp).
+  // PaperCase: one of paper_case_names() (robot/path.hpp).
   std::string paper_case;
 };
 

@@ -1,10 +1,10 @@
 // The paper's section 4.3 case through the streaming planner: the arc of 202 inverse-kinematics
-// points with velocity tuning (the robot's path, planner/path.hpp, as the planner's input).
+// points with velocity tuning (the robot's path, robot/path.hpp, as the planner's input).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "planner_run.hpp"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 
 namespace mrtsltp {
 namespace {

@@ -1,4 +1,4 @@
-// Task-space paths and rough interpolation (planner/path): sampled points on the geometric line or
+// Task-space paths and rough interpolation (robot/path): sampled points on the geometric line or
 // circle, orientation by slerp through the key poses, speed profiles within their limits, and the
 // paper's cases of sections 4.3 and 5.2 as continuous in-range joint paths of the expected lengths.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 
 namespace mrtsltp {
 namespace {

@@ -1,4 +1,4 @@
-// Forward and inverse kinematics (planner/kinematics): table 1 as data, FK against an independent
+// Forward and inverse kinematics (robot/kinematics): table 1 as data, FK against an independent
 // composition of elementary transforms, IK round trips over thousands of seeded random
 // configurations (of the paper's robot and of random robots of the same structure), the continuity
 // chooser on continuous joint paths, singularities and the error cases.
@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 
 namespace mrtsltp {
 namespace {

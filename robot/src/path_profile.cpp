@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 
 namespace mrtsltp {
 namespace {

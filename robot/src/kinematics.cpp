@@ -1,6 +1,6 @@
 // Forward and analytic inverse kinematics for modified-DH robots with a spherical wrist
 // (the paper's section 4.3, table 1). See kinematics.hpp for the conventions.
-#include "mrtsltp/planner/kinematics.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 
 #include <Eigen/LU>
 

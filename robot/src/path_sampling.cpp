@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mrtsltp/planner/path.hpp"
+#include "mrtsltp/robot/path.hpp"
 
 namespace mrtsltp {
 
