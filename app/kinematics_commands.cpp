@@ -70,14 +70,14 @@ void run_fk(const std::vector<std::string>& tokens, bool json) {
     throw UsageError("fk: expected 6 joint values Q1,...,Q6 in radians, got " +
                      std::to_string(values.size()));
   }
-  const Vector6d q = Eigen::Map<const Vector6d>(values.data());
-  const RobotDescription& robot = paper_robot();
+  const robot::Vector6d q = Eigen::Map<const robot::Vector6d>(values.data());
+  const robot::RobotDescription& arm = robot::paper_robot();
   try {
-    check_in_range(robot, q);
-  } catch (const KinematicsError& e) {
+    robot::check_in_range(arm, q);
+  } catch (const robot::KinematicsError& e) {
     throw UsageError(std::string("fk: ") + e.what());
   }
-  const Eigen::Matrix4d t = forward_kinematics(robot, q).matrix();
+  const Eigen::Matrix4d t = robot::forward_kinematics(arm, q).matrix();
   if (json) {
     std::cout << "{\"q_rad\": [" << joined(q.data(), 6, ", ") << "], \"pose_mm\": " << matrix_json(t)
               << "}\n";
@@ -110,7 +110,7 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
       throw UsageError("ik: the 3x3 part of the pose is not a rotation (max |R^T R - I| = " +
                        number(error) + ", det = " + number(r.determinant()) + ")");
     }
-    pose.linear() = nearest_rotation(r);
+    pose.linear() = robot::nearest_rotation(r);
     if (error > 1e-9) {
       std::cerr << "mrtsltp: note: R is orthonormal only to " << number(error)
                 << "; solving for the nearest rotation\n";
@@ -122,10 +122,10 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
     throw UsageError("ik: expected 12 numbers (3x4 [R|p] row by row, mm) or 6 (x,y,z mm, roll,pitch,yaw "
                      "rad), got " + std::to_string(v.size()));
   }
-  std::vector<Vector6d> solutions;
+  std::vector<robot::Vector6d> solutions;
   try {
-    solutions = inverse_kinematics(paper_robot(), pose);
-  } catch (const KinematicsError& e) {
+    solutions = robot::inverse_kinematics(robot::paper_robot(), pose);
+  } catch (const robot::KinematicsError& e) {
     throw UsageError(std::string("ik: ") + e.what());
   }
   if (json) {
@@ -137,7 +137,7 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
     std::cout << "]}\n";
     return;
   }
-  for (const Vector6d& q : solutions) std::cout << joined(q.data(), 6, ",") << "\n";
+  for (const robot::Vector6d& q : solutions) std::cout << joined(q.data(), 6, ",") << "\n";
 }
 
 }  // namespace

@@ -15,9 +15,9 @@ namespace mrtsltp::app {
 namespace {
 
 void run_path(const std::string& name, const std::string& output) {
-  JointPath path;
+  robot::JointPath path;
   try {
-    path = paper_joint_path(name);
+    path = robot::paper_joint_path(name);
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
@@ -34,7 +34,7 @@ void add_path_command(CLI::App& root) {
   auto name = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   std::string cases;
-  for (const std::string& c : paper_case_names()) cases += (cases.empty() ? "" : ", ") + c;
+  for (const std::string& c : robot::paper_case_names()) cases += (cases.empty() ? "" : ", ") + c;
   CLI::App* cmd = root.add_subcommand(
       "path", "Write one of the paper's cases as joint positions (IK of the rough interpolation): " + cases);
   cmd->add_option("case", *name, "case name: " + cases)->required();

@@ -18,11 +18,11 @@ namespace {
 XyzSignals initial_path(const RunInput& in) {
   XyzSignals xyz;
   for (std::size_t i = 0; i < in.q[0].size(); ++i) {
-    Vector6d q;
+    robot::Vector6d q;
     for (int j = 0; j < kAxes; ++j) {
       q[j] = in.q[j][i];
     }
-    const Eigen::Vector3d p = forward_kinematics(paper_robot(), q).translation();
+    const Eigen::Vector3d p = robot::forward_kinematics(robot::paper_robot(), q).translation();
     for (int k = 0; k < 3; ++k) {
       xyz[k].push_back(p[k]);
     }

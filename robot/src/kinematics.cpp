@@ -9,7 +9,7 @@
 #include <iomanip>
 #include <sstream>
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -399,4 +399,4 @@ Vector6d solve_continuous(const RobotDescription& robot, const Eigen::Isometry3d
   return q;
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

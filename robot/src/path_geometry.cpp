@@ -7,7 +7,7 @@
 
 #include "mrtsltp/robot/path.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -123,4 +123,4 @@ Eigen::Isometry3d TaskPath::pose(double s_mm) const {
   return t;
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

@@ -8,7 +8,7 @@
 
 #include "mrtsltp/robot/path.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 namespace {
 
 // A pose from the paper's 3x4 [R | p] (rows), R projected onto SO(3) since the paper rounds it.
@@ -104,4 +104,4 @@ JointPath paper_joint_path(const std::string& name) {
   return to_joint_path(paper_robot(), sample_path(c.path, c.profile, c.period_s));
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

@@ -8,7 +8,7 @@
 
 #include "mrtsltp/robot/path.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 namespace {
 
 void require_positive(double value, const char* what) {
@@ -140,4 +140,4 @@ double SpeedProfile::acceleration(double t) const {
   return p.a0 + p.jerk * d;
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

@@ -10,7 +10,7 @@
 
 #include "mrtsltp/robot/path.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 
 TaskSamples sample_path(const TaskPath& path, const SpeedProfile& profile, double period_s) {
   if (!(std::isfinite(period_s) && period_s > 0.0)) {
@@ -85,4 +85,4 @@ JointPath to_joint_path(const RobotDescription& robot, const TaskSamples& sample
                         last_failure);
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

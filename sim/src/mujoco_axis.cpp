@@ -23,7 +23,7 @@ void MujocoAxis::command(const ethercat::AxisCommand& command) {
   if (braked_) robot_->set_joint_held(joint_, blocked_);  // power stage on: the brake releases
   braked_ = false;
   set_point_ = command.position_rad;
-  Vector6d ctrl = robot_->ctrl();
+  robot::Vector6d ctrl = robot_->ctrl();
   const double kp = robot_->servo_kp(joint_), kv = robot_->servo_kv(joint_);
   ctrl(joint_) = command.position_rad + (kp > 0 ? kv / kp : 0.0) * command.velocity_ff_rad_s;
   robot_->set_ctrl(ctrl);
@@ -46,7 +46,7 @@ void MujocoAxis::disable() {
     robot_->set_joint_held(joint_, true);
   }
   braked_ = true;
-  Vector6d ctrl = robot_->ctrl();
+  robot::Vector6d ctrl = robot_->ctrl();
   ctrl(joint_) = held_position_;
   set_point_ = held_position_;
   robot_->set_ctrl(ctrl);

@@ -9,7 +9,7 @@
 namespace mrtsltp::sim {
 namespace {
 
-void require_finite(const Vector6d& v, const char* what) {
+void require_finite(const robot::Vector6d& v, const char* what) {
   if (!v.allFinite()) throw std::invalid_argument(std::string("Robot: ") + what + " has a non-finite entry");
 }
 
@@ -81,43 +81,43 @@ void Robot::set_joint_held(int joint, bool held) {
   model_->dof_damping[dof_adr_[i]] = held ? 1e7 : model_damping_[i];
 }
 
-Vector6d Robot::joint_positions() const {
-  Vector6d q;
+robot::Vector6d Robot::joint_positions() const {
+  robot::Vector6d q;
   for (int i = 0; i < kJoints; ++i) q(i) = data_->qpos[qpos_adr_[i]];
   return q;
 }
 
-Vector6d Robot::joint_velocities() const {
-  Vector6d v;
+robot::Vector6d Robot::joint_velocities() const {
+  robot::Vector6d v;
   for (int i = 0; i < kJoints; ++i) v(i) = data_->qvel[dof_adr_[i]];
   return v;
 }
 
-void Robot::set_joint_positions(const Vector6d& q) {
+void Robot::set_joint_positions(const robot::Vector6d& q) {
   require_finite(q, "joint positions");
   for (int i = 0; i < kJoints; ++i) data_->qpos[qpos_adr_[i]] = q(i);
   mj_forward(model_.get(), data_.get());
 }
 
-void Robot::set_joint_velocities(const Vector6d& qdot) {
+void Robot::set_joint_velocities(const robot::Vector6d& qdot) {
   require_finite(qdot, "joint velocities");
   for (int i = 0; i < kJoints; ++i) data_->qvel[dof_adr_[i]] = qdot(i);
   mj_forward(model_.get(), data_.get());
 }
 
-void Robot::set_ctrl(const Vector6d& ctrl) {
+void Robot::set_ctrl(const robot::Vector6d& ctrl) {
   require_finite(ctrl, "ctrl");
   for (int i = 0; i < kJoints; ++i) data_->ctrl[actuator_[i]] = ctrl(i);
 }
 
-Vector6d Robot::ctrl() const {
-  Vector6d c;
+robot::Vector6d Robot::ctrl() const {
+  robot::Vector6d c;
   for (int i = 0; i < kJoints; ++i) c(i) = data_->ctrl[actuator_[i]];
   return c;
 }
 
-Vector6d Robot::actuator_forces() const {
-  Vector6d f;
+robot::Vector6d Robot::actuator_forces() const {
+  robot::Vector6d f;
   for (int i = 0; i < kJoints; ++i) f(i) = data_->actuator_force[actuator_[i]];
   return f;
 }

@@ -42,26 +42,26 @@ ThresholdResult fault_check(const Scenario& scenario, const RunRecord& record) {
 
 RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
   RunMetrics m;
-  const RobotDescription& robot = paper_robot();
+  const robot::RobotDescription& arm = robot::paper_robot();
   const std::size_t n = record.t.size();
   m.command_tcp_mm.reserve(n);
   m.actual_tcp_mm.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     m.max_joint_error_rad = m.max_joint_error_rad.cwiseMax((record.actual[k] - record.command[k]).cwiseAbs());
-    m.command_tcp_mm.push_back(forward_kinematics(robot, record.command[k]).translation());
-    m.actual_tcp_mm.push_back(forward_kinematics(robot, record.actual[k]).translation());
+    m.command_tcp_mm.push_back(robot::forward_kinematics(arm, record.command[k]).translation());
+    m.actual_tcp_mm.push_back(robot::forward_kinematics(arm, record.actual[k]).translation());
     m.max_cartesian_error_mm = std::max(m.max_cartesian_error_mm, (m.actual_tcp_mm[k] - m.command_tcp_mm[k]).norm());
   }
   m.max_joint_error_overall_rad = m.max_joint_error_rad.maxCoeff();
   // Velocity and acceleration of the preset by finite differences at the control period.
   const double T = scenario.planner.interpolation_period_s;
   for (std::size_t k = 1; k < n; ++k) {
-    const Vector6d v = (record.preset[k] - record.preset[k - 1]) / T;
-    m.max_velocity_ratio = m.max_velocity_ratio.cwiseMax(v.cwiseAbs().cwiseQuotient(Vector6d(scenario.limits.max_velocity)));
+    const robot::Vector6d v = (record.preset[k] - record.preset[k - 1]) / T;
+    m.max_velocity_ratio = m.max_velocity_ratio.cwiseMax(v.cwiseAbs().cwiseQuotient(robot::Vector6d(scenario.limits.max_velocity)));
     if (k + 1 == n) break;
-    const Vector6d a = (record.preset[k + 1] - 2 * record.preset[k] + record.preset[k - 1]) / (T * T);
+    const robot::Vector6d a = (record.preset[k + 1] - 2 * record.preset[k] + record.preset[k - 1]) / (T * T);
     m.max_acceleration_ratio =
-        m.max_acceleration_ratio.cwiseMax(a.cwiseAbs().cwiseQuotient(Vector6d(scenario.limits.max_acceleration)));
+        m.max_acceleration_ratio.cwiseMax(a.cwiseAbs().cwiseQuotient(robot::Vector6d(scenario.limits.max_acceleration)));
   }
 
   const Thresholds& th = scenario.thresholds;

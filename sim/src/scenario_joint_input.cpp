@@ -14,18 +14,18 @@ using scenario_detail::number_text;
 // names its piece; the first position of a later piece is the previous one's last and is dropped.
 JointInput task_space_input(const Scenario& scenario) {
   JointInput input;
-  Vector6d seed = scenario.path.ik_seed;
+  robot::Vector6d seed = scenario.path.ik_seed;
   double start_time = 0;
   for (std::size_t i = 0; i < scenario.path.pieces.size(); ++i) {
     const TaskPiece& piece = scenario.path.pieces[i];
     const std::string where =
         scenario.file + ":" + std::to_string(piece.line) + ": path.pieces[" + std::to_string(i) + "]: ";
-    JointPath joints;
+    robot::JointPath joints;
     try {
-      const TaskPath path = scenario_detail::piece_path(piece);
-      const SpeedProfile profile = scenario_detail::piece_profile(piece, path.length_mm());
-      joints = to_joint_path(paper_robot(), sample_path(path, profile, scenario.path.rough_period_s), seed);
-    } catch (const KinematicsError& e) {
+      const robot::TaskPath path = scenario_detail::piece_path(piece);
+      const robot::SpeedProfile profile = scenario_detail::piece_profile(piece, path.length_mm());
+      joints = robot::to_joint_path(robot::paper_robot(), robot::sample_path(path, profile, scenario.path.rough_period_s), seed);
+    } catch (const robot::KinematicsError& e) {
       throw ScenarioError(where + e.what());
     } catch (const std::invalid_argument& e) {
       throw ScenarioError(where + e.what());
@@ -33,7 +33,7 @@ JointInput task_space_input(const Scenario& scenario) {
     if (i > 0) {
       Eigen::Index axis = 0;
       const double jump = (joints.q.front() - input.positions.back()).cwiseAbs().maxCoeff(&axis);
-      if (jump > kDefaultMaxJointStep) {
+      if (jump > robot::kDefaultMaxJointStep) {
         throw ScenarioError(where + "no inverse kinematics solution continues the previous piece's branch: joint " +
                             std::to_string(axis + 1) + " would jump by " + number_text(jump) + " rad where they join");
       }
@@ -55,7 +55,7 @@ JointInput joint_input(const Scenario& scenario) {
     case PathConfig::Source::Joints: return {scenario.path.joint_positions, scenario.path.joint_times};
     case PathConfig::Source::PaperCase:
       try {
-        JointPath path = paper_joint_path(scenario.path.paper_case);
+        robot::JointPath path = robot::paper_joint_path(scenario.path.paper_case);
         return {std::move(path.q), std::move(path.times_s)};
       } catch (const std::exception& e) {  // KinematicsError, or invalid_argument for an unknown case
         throw ScenarioError(scenario.file + ": path.paper_case: " + e.what());

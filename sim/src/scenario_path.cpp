@@ -15,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Joint positions outside table 1's ranges are out of the robot's reach however they are planned.
 std::optional<std::string> range_violation(int axis, double q) {
-  const JointRange& range = paper_robot().ranges[static_cast<std::size_t>(axis)];
+  const robot::JointRange& range = robot::paper_robot().ranges[static_cast<std::size_t>(axis)];
   const double low = range.min_deg * kPi / 180, high = range.max_deg * kPi / 180;
   constexpr double kTolerance = 1e-9;  // as in_range()
   if (q >= low - kTolerance && q <= high + kTolerance) return std::nullopt;
@@ -103,13 +103,13 @@ PathConfig read_path(const Value& section, const std::filesystem::path& director
     read_joints(map.require("joints"), directory, path);
   } else if (source == "paper_case") {
     path.source = PathConfig::Source::PaperCase;
-    path.paper_case = map.require("paper_case").choice(paper_case_names());
+    path.paper_case = map.require("paper_case").choice(robot::paper_case_names());
   } else {
     path.source = PathConfig::Source::TaskSpace;
     if (auto v = map.get("rough_period_s")) path.rough_period_s = v->positive();
     if (auto v = map.get("ik_seed_rad")) {
       const std::vector<double> seed = v->numbers(kAxes);
-      path.ik_seed = Vector6d::Map(seed.data());
+      path.ik_seed = robot::Vector6d::Map(seed.data());
     }
     path.pieces = read_pieces(map.require("pieces"), path.rough_period_s);
   }

@@ -44,7 +44,7 @@ Eigen::Matrix3d read_orientation(const Value& value) {
     value.fail("is not a rotation matrix (max |R^T R - I| = " + number_text(error) +
                ", det = " + number_text(r.determinant()) + ")");
   }
-  return nearest_rotation(r);
+  return robot::nearest_rotation(r);
 }
 
 double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
@@ -149,7 +149,7 @@ void read_profile(const Map& map, TaskPiece& piece) {
 
 }  // namespace
 
-TaskPath piece_path(const TaskPiece& piece) {
+robot::TaskPath piece_path(const TaskPiece& piece) {
   const auto pose = [](const Eigen::Vector3d& p, const Eigen::Matrix3d& r) {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.linear() = r;
@@ -157,20 +157,20 @@ TaskPath piece_path(const TaskPiece& piece) {
     return t;
   };
   if (piece.kind == TaskPiece::Kind::Line) {
-    return TaskPath::line(pose(piece.start, piece.start_orientation), pose(piece.end, piece.end_orientation));
+    return robot::TaskPath::line(pose(piece.start, piece.start_orientation), pose(piece.end, piece.end_orientation));
   }
-  return TaskPath::arc(pose(piece.start, piece.start_orientation), pose(piece.middle, piece.middle_orientation),
+  return robot::TaskPath::arc(pose(piece.start, piece.start_orientation), pose(piece.middle, piece.middle_orientation),
                        pose(piece.end, piece.end_orientation), true);
 }
 
-SpeedProfile piece_profile(const TaskPiece& piece, double length_mm) {
+robot::SpeedProfile piece_profile(const TaskPiece& piece, double length_mm) {
   switch (piece.profile) {
-    case TaskPiece::Profile::Trapezoidal: return SpeedProfile::trapezoidal(length_mm, piece.speed_mm_s, piece.accel_mm_s2);
+    case TaskPiece::Profile::Trapezoidal: return robot::SpeedProfile::trapezoidal(length_mm, piece.speed_mm_s, piece.accel_mm_s2);
     case TaskPiece::Profile::SType:
-      return SpeedProfile::s_type(length_mm, piece.speed_mm_s, piece.accel_mm_s2, piece.jerk_mm_s3);
+      return robot::SpeedProfile::s_type(length_mm, piece.speed_mm_s, piece.accel_mm_s2, piece.jerk_mm_s3);
     case TaskPiece::Profile::Constant: break;
   }
-  return SpeedProfile::constant(length_mm, piece.speed_mm_s);
+  return robot::SpeedProfile::constant(length_mm, piece.speed_mm_s);
 }
 
 std::vector<TaskPiece> read_pieces(const Value& list, double rough_period_s) {

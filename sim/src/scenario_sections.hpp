@@ -45,8 +45,8 @@ PathConfig read_path(const Value& section, const std::filesystem::path& director
 // positions they make), and each piece's geometry and speed profile, as load_scenario checks them
 // and joint_input samples them (both throw std::invalid_argument).
 std::vector<TaskPiece> read_pieces(const Value& list, double rough_period_s);
-TaskPath piece_path(const TaskPiece& piece);
-SpeedProfile piece_profile(const TaskPiece& piece, double length_mm);
+robot::TaskPath piece_path(const TaskPiece& piece);
+robot::SpeedProfile piece_profile(const TaskPiece& piece, double length_mm);
 
 // A file named by the scenario: relative to `directory`, normalised, absolute. Fails at `value`
 // naming the resolved path when it is not an existing regular file.

@@ -71,8 +71,8 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
   Bench b{Robot(scenario.model_file, kSubsteps), {}, nullptr};
   // The robot stands at the path's start, held there by its brakes until the drives are enabled
   // (MujocoAxis::disable), so the drives latch exactly the start position.
-  b.robot.set_joint_positions(Vector6d(input.positions.front()));
-  b.robot.set_ctrl(Vector6d(input.positions.front()));
+  b.robot.set_joint_positions(robot::Vector6d(input.positions.front()));
+  b.robot.set_ctrl(robot::Vector6d(input.positions.front()));
   b.axes.reserve(kAxes);  // the drives keep references: no reallocation
   std::vector<ethercat::Drive> drives;
   for (int i = 0; i < kAxes; ++i) {
@@ -131,7 +131,7 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
     // Record in the drives' own time (CiA 402's following error 0x60F4 compares the two at the same
     // instant): the set-point the drive applied at this cycle's SYNC0 and the position the encoder
     // reads at that SYNC0, both in counts; then the physics runs the cycle.
-    Vector6d command, actual;
+    robot::Vector6d command, actual;
     bool at_rest = true;
     for (int i = 0; i < kAxes; ++i) {
       const MujocoAxis& axis = b.axes[i];
@@ -140,7 +140,7 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
     }
     b.robot.step();
     std::array<std::uint16_t, kAxes> statusword{}, error_code{};
-    Vector6d following_error;
+    robot::Vector6d following_error;
     for (int i = 0; i < kAxes; ++i) {
       const ethercat::Drive& drive = b.master->drive(i);
       const MujocoAxis& axis = b.axes[i];
@@ -156,7 +156,7 @@ RunRecord simulate(const Scenario& scenario, const JointInput& input) {
       if (!known) record.faults.push_back({t, i, code, fault_name(code)});
     }
     record.t.push_back(t);
-    record.preset.push_back(Vector6d(preset));
+    record.preset.push_back(robot::Vector6d(preset));
     record.command.push_back(command);
     record.actual.push_back(actual);
     record.statusword.push_back(statusword);

@@ -52,7 +52,7 @@ inline std::vector<Joints> moving_average(const std::vector<Joints>& in, int tap
 }
 
 inline Eigen::Vector3d tool_mm(const Joints& q) {
-  return forward_kinematics(paper_robot(), Vector6d(q.data())).translation();
+  return robot::forward_kinematics(robot::paper_robot(), robot::Vector6d(q.data())).translation();
 }
 
 }  // namespace synthetic

@@ -10,7 +10,7 @@
 
 #include "mrtsltp/robot/kinematics.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -402,4 +402,4 @@ TEST(Kinematics, ChooserReportsTheEndOfABranch) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

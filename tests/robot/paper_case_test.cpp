@@ -8,7 +8,7 @@
 #include "mrtsltp/planner/realtime.hpp"
 #include "planner_run.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 namespace {
 
 using testing::check_run;
@@ -47,4 +47,4 @@ TEST(RealtimeCommands, PaperSection43ArcWithVelocityTuning) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

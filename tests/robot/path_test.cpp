@@ -9,7 +9,7 @@
 
 #include "mrtsltp/robot/path.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 namespace {
 
 Eigen::Isometry3d pose_at(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
@@ -319,4 +319,4 @@ TEST(Path, JointPathFailuresNameTheSample) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

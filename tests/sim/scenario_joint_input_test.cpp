@@ -29,7 +29,7 @@ const char* const kLineThenArc = R"(path:
       speed_mm_s: 800
 )";
 
-Eigen::Vector3d tool_position(const Eigen::VectorXd& q) { return forward_kinematics(paper_robot(), q).translation(); }
+Eigen::Vector3d tool_position(const Eigen::VectorXd& q) { return robot::forward_kinematics(robot::paper_robot(), q).translation(); }
 
 TEST_F(ScenarioJointInput, ALineIsOnTheLine) {
   const Scenario s = load_scenario(write("line.yaml", R"(path:
@@ -56,7 +56,7 @@ TEST_F(ScenarioJointInput, ALineIsOnTheLine) {
     EXPECT_LT((p - piece.start - along * direction).norm(), 1e-6) << "sample " << k;
     EXPECT_GE(along, previous_s - 1e-9) << "sample " << k;
     EXPECT_LE(along, length + 1e-6);
-    EXPECT_TRUE(forward_kinematics(paper_robot(), input.positions[k]).linear().isApprox(piece.start_orientation, 1e-9));
+    EXPECT_TRUE(robot::forward_kinematics(robot::paper_robot(), input.positions[k]).linear().isApprox(piece.start_orientation, 1e-9));
     previous_s = along;
   }
   EXPECT_LT((tool_position(input.positions.front()) - piece.start).norm(), 1e-6);
@@ -70,7 +70,7 @@ TEST_F(ScenarioJointInput, JoinedPiecesShareTheirJoinOnce) {
   const JointInput input = joint_input(s);
   const TaskPiece& line = s.path.pieces[0];
   const TaskPiece& arc = s.path.pieces[1];
-  const TaskPath line_path = TaskPath::line(Eigen::Translation3d(line.start) * Eigen::Isometry3d(line.start_orientation),
+  const robot::TaskPath line_path = robot::TaskPath::line(Eigen::Translation3d(line.start) * Eigen::Isometry3d(line.start_orientation),
                                             Eigen::Translation3d(line.end) * Eigen::Isometry3d(line.end_orientation));
   // Constant feed, 2 ms: the line's samples, then the arc's without its first (the line's end).
   const std::size_t line_samples = static_cast<std::size_t>(std::ceil(line_path.length_mm() / 1250 / 0.002 - 1e-6)) + 1;
@@ -113,7 +113,7 @@ TEST_F(ScenarioJointInput, AnUnreachablePoseNamesTheFileAndThePiecesLine) {
 
 TEST_F(ScenarioJointInput, APaperCaseIsThePapersJointPath) {
   const JointInput input = joint_input(load_scenario(write("arc.yaml", "path: {paper_case: 4.3-arc}\n")));
-  const JointPath expected = paper_joint_path("4.3-arc");
+  const robot::JointPath expected = robot::paper_joint_path("4.3-arc");
   ASSERT_EQ(input.positions.size(), 202u);
   EXPECT_EQ(input.times, expected.times_s);
   for (std::size_t k = 0; k < input.positions.size(); ++k) EXPECT_EQ(input.positions[k], expected.q[k]);

@@ -216,7 +216,7 @@ TEST_F(ScenarioValues, TaskSpacePiecesAreJoinedAndCompleted) {
   const Scenario s = load_scenario(file);
   EXPECT_EQ(s.path.source, PathConfig::Source::TaskSpace);
   EXPECT_EQ(s.path.rough_period_s, 0.004);
-  EXPECT_EQ(s.path.ik_seed, (Vector6d() << 0, 0.1, 0, 0, 0.2, 0).finished());
+  EXPECT_EQ(s.path.ik_seed, (robot::Vector6d() << 0, 0.1, 0, 0, 0.2, 0).finished());
   ASSERT_EQ(s.path.pieces.size(), 2u);
   const TaskPiece& line = s.path.pieces[0];
   const TaskPiece& arc = s.path.pieces[1];
@@ -238,7 +238,7 @@ TEST_F(ScenarioValues, TaskSpacePiecesAreJoinedAndCompleted) {
   EXPECT_EQ(arc.start, line.end);
   EXPECT_EQ(arc.start_orientation, line.end_orientation);
   EXPECT_EQ(arc.middle, Eigen::Vector3d(161.6, 3.531, -407.3));
-  EXPECT_TRUE(arc.end_orientation.isApprox(paper_5_2_orientation(), 1e-12));
+  EXPECT_TRUE(arc.end_orientation.isApprox(robot::paper_5_2_orientation(), 1e-12));
   // Not given: the middle orientation is on the way from start to end (the rotation from start
   // to middle and on to end has the same axis and adds up).
   const Eigen::AngleAxisd first(arc.start_orientation.transpose() * arc.middle_orientation);

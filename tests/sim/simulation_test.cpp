@@ -22,7 +22,7 @@ Scenario paper_scenario() {
 }
 
 JointInput paper_input(const std::string& name) {
-  const JointPath path = paper_joint_path(name);
+  const robot::JointPath path = robot::paper_joint_path(name);
   return {path.q, path.times_s};
 }
 
@@ -41,14 +41,14 @@ TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
   // (the brakes held the start, so the drives latched it to the count). Encoder quantisation adds
   // up to 4 counts / T^2 = 0.24 rad/s^2 of noise to the second difference.
   for (std::size_t k = 1; k + 1 < r.command.size(); ++k) {
-    const Vector6d a = (r.command[k + 1] - 2 * r.command[k] + r.command[k - 1]) / 1e-6;
+    const robot::Vector6d a = (r.command[k + 1] - 2 * r.command[k] + r.command[k - 1]) / 1e-6;
     ASSERT_LE(a.cwiseAbs().maxCoeff(), 30 + 0.25) << "cycle " << k;
   }
   // The robot ends where the path ends, at rest.
   const Eigen::VectorXd end = paper_input("5.2-line").positions.back();
   // The run ends when every joint is at rest; the servo's integral is still settling the last
   // 1e-4 rad of gravity sag then.
-  EXPECT_LT((r.actual.back() - Vector6d(end)).cwiseAbs().maxCoeff(), 2e-4);
+  EXPECT_LT((r.actual.back() - robot::Vector6d(end)).cwiseAbs().maxCoeff(), 2e-4);
 }
 
 TEST(Simulation, SlowRunsTrackCloser) {

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
@@ -111,4 +111,4 @@ Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m);
 // Human-readable pose for error messages: "p = [x, y, z] mm, R = [[...], [...], [...]]".
 std::string describe_pose(const Eigen::Isometry3d& pose);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

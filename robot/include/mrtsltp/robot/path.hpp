@@ -15,7 +15,7 @@
 
 #include "mrtsltp/robot/kinematics.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::robot {
 
 // A line or a circular arc in task space with an orientation along it. Positions in mm.
 class TaskPath {
@@ -151,4 +151,4 @@ JointPath paper_joint_path(const std::string& name);
 // Section 5.2's fixed tool orientation, projected onto SO(3).
 Eigen::Matrix3d paper_5_2_orientation();
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::robot

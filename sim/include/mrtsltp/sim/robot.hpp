@@ -47,16 +47,16 @@ class Robot {
   // Joint state, radians and rad/s, in the order j1..j6. Setting recomputes the derived
   // quantities (site positions, actuator forces) for the new state. Throws std::invalid_argument
   // for a non-finite value.
-  Vector6d joint_positions() const;
-  Vector6d joint_velocities() const;
-  void set_joint_positions(const Vector6d& q);
-  void set_joint_velocities(const Vector6d& qdot);
+  robot::Vector6d joint_positions() const;
+  robot::Vector6d joint_velocities() const;
+  void set_joint_positions(const robot::Vector6d& q);
+  void set_joint_velocities(const robot::Vector6d& qdot);
 
   // Servo set points act1..act6 (radians) and the torques the actuators applied in the latest
   // physics step (N m; after the force limits).
-  void set_ctrl(const Vector6d& ctrl);
-  Vector6d ctrl() const;
-  Vector6d actuator_forces() const;
+  void set_ctrl(const robot::Vector6d& ctrl);
+  robot::Vector6d ctrl() const;
+  robot::Vector6d actuator_forces() const;
 
   // Position servo gains of joint i (0-based): force = kp (ctrl - q) - kv qdot. Throws
   // std::invalid_argument for a bad index or negative/non-finite gains, ModelError if the actuator

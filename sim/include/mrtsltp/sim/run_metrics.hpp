@@ -21,11 +21,11 @@ struct ThresholdResult {
 };
 
 struct RunMetrics {
-  Vector6d max_joint_error_rad = Vector6d::Zero();  // per axis, |actual - command|
+  robot::Vector6d max_joint_error_rad = robot::Vector6d::Zero();  // per axis, |actual - command|
   double max_joint_error_overall_rad = 0;
   double max_cartesian_error_mm = 0;
-  Vector6d max_velocity_ratio = Vector6d::Zero();      // of the preset, by finite differences
-  Vector6d max_acceleration_ratio = Vector6d::Zero();
+  robot::Vector6d max_velocity_ratio = robot::Vector6d::Zero();      // of the preset, by finite differences
+  robot::Vector6d max_acceleration_ratio = robot::Vector6d::Zero();
   std::vector<Eigen::Vector3d> command_tcp_mm, actual_tcp_mm;  // per cycle, forward kinematics
   std::vector<ThresholdResult> thresholds;
   bool passed = false;

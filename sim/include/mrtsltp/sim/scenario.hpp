@@ -55,7 +55,7 @@ struct PathConfig {
   // rough_period_s and converted by inverse kinematics, starting on the branch nearest ik_seed.
   std::vector<TaskPiece> pieces;
   double rough_period_s = 0.002;
-  Vector6d ik_seed = Vector6d::Zero();
+  robot::Vector6d ik_seed = robot::Vector6d::Zero();
   // PaperCase: one of paper_case_names() (robot/path.hpp).
   std::string paper_case;
 };

@@ -25,13 +25,13 @@ struct FaultRecord {
 
 struct RunRecord {
   std::vector<double> t;             // s, one per control cycle from 0
-  std::vector<Vector6d> preset;      // the controller's preset (planned, S-filtered), rad
-  std::vector<Vector6d> command;     // the position demand the drive executed, rad (counts)
-  std::vector<Vector6d> actual;      // the drive's position actual value, rad (counts)
+  std::vector<robot::Vector6d> preset;      // the controller's preset (planned, S-filtered), rad
+  std::vector<robot::Vector6d> command;     // the position demand the drive executed, rad (counts)
+  std::vector<robot::Vector6d> actual;      // the drive's position actual value, rad (counts)
   // What each drive reports in its TxPDO in that cycle: statusword, following error (0x60F4,
   // rad) and error code.
   std::vector<std::array<std::uint16_t, 6>> statusword, error_code;
-  std::vector<Vector6d> following_error;
+  std::vector<robot::Vector6d> following_error;
   std::vector<FaultRecord> faults;
   std::vector<CommandResponse> events;
   std::string end;                   // "finished", "stopped", "fault", "timeout"
