@@ -24,6 +24,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(planner)
 add_subdirectory(robot)
+add_subdirectory(io)
 if(MRTSLTP_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(report)

@@ -7,7 +7,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
-#include "csv_rows.hpp"
+#include "mrtsltp/io/csv_rows.hpp"
 #include "mrtsltp/robot/path.hpp"
 
 namespace mrtsltp::app {

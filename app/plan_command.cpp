@@ -12,9 +12,9 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
-#include "csv_rows.hpp"
-#include "mrtsltp/planner/command_schedule.hpp"
-#include "mrtsltp/planner/position_table.hpp"
+#include "mrtsltp/io/csv_rows.hpp"
+#include "mrtsltp/io/command_schedule.hpp"
+#include "mrtsltp/io/position_table.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 

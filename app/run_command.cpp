@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "mrtsltp/report/atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/report/run_output.hpp"
 #include "mrtsltp/report/run_report.hpp"
 #include "mrtsltp/sim/run_metrics.hpp"

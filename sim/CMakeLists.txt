@@ -8,6 +8,6 @@ file(GLOB MRTSLTP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_library(mrtsltp_sim STATIC ${MRTSLTP_SIM_SOURCES})
 add_library(mrtsltp::sim ALIAS mrtsltp_sim)
 target_include_directories(mrtsltp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrtsltp_sim PUBLIC mrtsltp::planner mrtsltp::robot mujoco::mujoco)
+target_link_libraries(mrtsltp_sim PUBLIC mrtsltp::planner mrtsltp::robot mrtsltp::io mujoco::mujoco)
 target_link_libraries(mrtsltp_sim PUBLIC yaml-cpp)
 target_compile_definitions(mrtsltp_sim PUBLIC MRTSLTP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

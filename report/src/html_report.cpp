@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mrtsltp/report/atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 
 namespace mrtsltp::report {
 

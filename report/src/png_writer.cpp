@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "mrtsltp/report/atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 
 namespace mrtsltp::report {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "mrtsltp/report/atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 
 namespace mrtsltp::report {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mrtsltp/planner/position_table.hpp"
+#include "mrtsltp/io/position_table.hpp"
 #include "mrtsltp/sim/scenario.hpp"
 
 #include "scenario_yaml.hpp"

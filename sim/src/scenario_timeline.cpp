@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/io/command_schedule.hpp"
 #include "scenario_sections.hpp"
 
 namespace mrtsltp::sim::scenario_detail {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <random>
 
-#include "mrtsltp/report/atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 #include "report_test_support.hpp"
 
 namespace mrtsltp::report {

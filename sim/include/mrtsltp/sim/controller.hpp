@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/io/command_schedule.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 #include "mrtsltp/planner/sample_fifo.hpp"

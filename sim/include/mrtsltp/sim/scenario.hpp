@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/io/command_schedule.hpp"
 #include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/planner/limits.hpp"
 #include "mrtsltp/sim/ethercat/parameters.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/io/command_schedule.hpp"
 #include "mrtsltp/planner/duration_stats.hpp"
 #include "mrtsltp/sim/scenario.hpp"
 

@@ -1,4 +1,4 @@
-#include "mrtsltp/planner/position_table.hpp"
+#include "mrtsltp/io/position_table.hpp"
 
 #include <algorithm>
 #include <charconv>

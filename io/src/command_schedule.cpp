@@ -1,4 +1,4 @@
-#include "mrtsltp/planner/command_schedule.hpp"
+#include "mrtsltp/io/command_schedule.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mrtsltp/report/atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
