@@ -45,18 +45,18 @@ double parse_double(const std::string& option, const std::string& text) {
   return v;
 }
 
-CommandSchedule parse_commands(const PlanArguments& args) {
-  std::vector<TimedCommand> commands;
+io::CommandSchedule parse_commands(const PlanArguments& args) {
+  std::vector<io::TimedCommand> commands;
   for (const std::string& item : args.overrides) {
     const auto colon = item.find(':');
     if (colon == std::string::npos) throw UsageError("--override: expected T:F (time in s, factor), got '" + item + "'");
-    commands.push_back({TimedCommand::Kind::FeedOverride, parse_double("--override", item.substr(0, colon)),
+    commands.push_back({io::TimedCommand::Kind::FeedOverride, parse_double("--override", item.substr(0, colon)),
                         parse_double("--override", item.substr(colon + 1))});
   }
-  for (double t : args.stop_at) commands.push_back({TimedCommand::Kind::Stop, t});
-  for (double t : args.resume_at) commands.push_back({TimedCommand::Kind::Resume, t});
+  for (double t : args.stop_at) commands.push_back({io::TimedCommand::Kind::Stop, t});
+  for (double t : args.resume_at) commands.push_back({io::TimedCommand::Kind::Resume, t});
   try {
-    return CommandSchedule(std::move(commands));
+    return io::CommandSchedule(std::move(commands));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--override/--stop-at/--resume-at: ") + e.what());
   }
@@ -70,15 +70,15 @@ std::string json_time(double seconds) {
   return s.str();
 }
 
-void write_command_responses(std::ostream& out, const CommandSchedule& schedule) {
+void write_command_responses(std::ostream& out, const io::CommandSchedule& schedule) {
   out << ",\"commands\":[";
   double worst_ms = 0;
   bool first = true;
-  for (const CommandResponse& r : schedule.responses()) {
+  for (const io::CommandResponse& r : schedule.responses()) {
     if (!first) out << ",";
     first = false;
-    out << "{\"kind\":\"" << command_kind_name(r.command.kind) << "\",\"time_s\":" << r.command.time;
-    if (r.command.kind == TimedCommand::Kind::FeedOverride) out << ",\"factor\":" << r.command.factor;
+    out << "{\"kind\":\"" << io::command_kind_name(r.command.kind) << "\",\"time_s\":" << r.command.time;
+    if (r.command.kind == io::TimedCommand::Kind::FeedOverride) out << ",\"factor\":" << r.command.factor;
     out << ",\"effect_s\":" << json_time(r.effect_s) << ",\"first_change_s\":" << json_time(r.first_change_s)
         << ",\"new_speed_s\":" << json_time(r.new_speed_s)
         << ",\"response_ms\":" << json_time((r.first_change_s - r.command.time) * 1e3)
@@ -112,10 +112,10 @@ Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& tex
 void run_plan(const PlanArguments& args) {
   std::ifstream in(args.input, std::ios::binary);
   if (!in) throw UsageError(args.input + ": cannot open the file");
-  PositionTable table;
+  io::PositionTable table;
   try {
-    table = read_position_table(in, args.input);
-  } catch (const PositionTableError& e) {
+    table = io::read_position_table(in, args.input);
+  } catch (const io::PositionTableError& e) {
     throw UsageError(e.what());
   }
   AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
@@ -137,7 +137,7 @@ void run_plan(const PlanArguments& args) {
     }
   }
 
-  CommandSchedule schedule = parse_commands(args);
+  io::CommandSchedule schedule = parse_commands(args);
   std::unique_ptr<RealtimePlanner> planner;
   try {
     planner = std::make_unique<RealtimePlanner>(limits, options, table.positions[0]);
@@ -162,7 +162,7 @@ void run_plan(const PlanArguments& args) {
     // Buffer 1 -> buffer 2: keep the window full.
     while (next_row < table.positions.size() && planner->can_append()) {
       try {
-        planner->append(table.positions[next_row], feed_of_segment_ending_at(table, next_row));
+        planner->append(table.positions[next_row], io::feed_of_segment_ending_at(table, next_row));
       } catch (const std::invalid_argument& e) {
         throw UsageError(args.input + ":" + std::to_string(table.lines[next_row]) + ": " + e.what());
       }
@@ -177,7 +177,7 @@ void run_plan(const PlanArguments& args) {
     } else {
       sample = planned;
     }
-    write_row(out, t, sample);
+    io::write_row(out, t, sample);
     if (samples > 0 && sample == previous) {
       if (rest_run++ == 0) rest_since = t - options.period;
     } else {

@@ -102,7 +102,7 @@ void run(const RunArguments& args) {
       list += "  {\"scenario\": \"" + outcomes[i].name + "\", \"passed\": " + (outcomes[i].passed ? "true" : "false") +
               ", \"directory\": \"" + outcomes[i].name + "\"}" + (i + 1 < outcomes.size() ? ",\n" : "\n");
     }
-    report::write_file_atomic(args.output + "/runs.json", list + "]\n");
+    io::write_file_atomic(args.output + "/runs.json", list + "]\n");
     std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
   }
   if (failed > 0) throw CheckFailed(std::to_string(failed) + " of " + std::to_string(outcomes.size()) + " scenarios failed");

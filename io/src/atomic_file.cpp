@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace mrtsltp::report {
+namespace mrtsltp::io {
 
 namespace {
 
@@ -68,4 +68,4 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
   }
 }
 
-}  // namespace mrtsltp::report
+}  // namespace mrtsltp::io

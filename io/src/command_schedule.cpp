@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mrtsltp {
+namespace mrtsltp::io {
 
 const char* command_kind_name(TimedCommand::Kind kind) {
   switch (kind) {
@@ -79,4 +79,4 @@ bool CommandSchedule::resume_pending() const {
   return false;
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::io

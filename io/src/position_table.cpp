@@ -9,7 +9,7 @@
 #include "mrtsltp/planner/limits.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::io {
 
 namespace {
 
@@ -200,4 +200,4 @@ double feed_of_segment_ending_at(const PositionTable& table, std::size_t row) {
   return std::numeric_limits<double>::infinity();
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::io

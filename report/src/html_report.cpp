@@ -189,7 +189,7 @@ void write_html_report(const std::string& path, const HtmlReport& report) {
     }
   }
   html << "</body>\n</html>\n";
-  write_file_atomic(path, html.str());
+  io::write_file_atomic(path, html.str());
 }
 
 }  // namespace mrtsltp::report

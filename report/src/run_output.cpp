@@ -137,9 +137,9 @@ std::string summary_json(const RunOutput& run) {
   s["thresholds"] = thresholds;
   json events = json::array();
   for (const auto& e : r.events) {
-    json j = {{"kind", command_kind_name(e.command.kind)}, {"time_s", e.command.time}, {"effect_s", maybe(e.effect_s)},
+    json j = {{"kind", io::command_kind_name(e.command.kind)}, {"time_s", e.command.time}, {"effect_s", maybe(e.effect_s)},
               {"first_change_s", maybe(e.first_change_s)}, {"new_speed_s", maybe(e.new_speed_s)}};
-    if (e.command.kind == TimedCommand::Kind::FeedOverride) j["factor"] = e.command.factor;
+    if (e.command.kind == io::TimedCommand::Kind::FeedOverride) j["factor"] = e.command.factor;
     events.push_back(j);
   }
   s["events"] = events;
@@ -161,11 +161,11 @@ std::string summary_json(const RunOutput& run) {
 
 void write_run_output(const std::string& directory, const RunOutput& run) {
   std::filesystem::create_directories(directory);
-  write_file_atomic(directory + "/trajectory.csv", trajectory_csv(run));
-  write_file_atomic(directory + "/input.csv", input_csv(run.input));
-  write_file_atomic(directory + "/drives.csv", drives_csv(run));
-  write_file_atomic(directory + "/junit.xml", junit_xml(run));
-  write_file_atomic(directory + "/summary.json", summary_json(run));  // last: its presence means complete
+  io::write_file_atomic(directory + "/trajectory.csv", trajectory_csv(run));
+  io::write_file_atomic(directory + "/input.csv", input_csv(run.input));
+  io::write_file_atomic(directory + "/drives.csv", drives_csv(run));
+  io::write_file_atomic(directory + "/junit.xml", junit_xml(run));
+  io::write_file_atomic(directory + "/summary.json", summary_json(run));  // last: its presence means complete
 }
 
 }  // namespace mrtsltp::report

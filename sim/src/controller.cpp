@@ -16,7 +16,7 @@ PlannerOptions planner_options(const PlannerConfig& config) {
 }  // namespace
 
 Controller::Controller(const AxisLimits& limits, const PlannerConfig& config, JointInput input,
-                       std::vector<TimedCommand> commands)
+                       std::vector<io::TimedCommand> commands)
     : config_(config),
       input_(std::move(input)),
       planner_(std::make_unique<RealtimePlanner>(limits, planner_options(config), input_.positions.front())),

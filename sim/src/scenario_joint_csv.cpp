@@ -23,14 +23,14 @@ JointCsv read_joint_csv(const std::string& path, int axes, std::size_t max_rows)
   if (!error && bytes > kMaxFileBytes) fail(path, 0, 0, "", "the file is larger than 256 MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, 0, 0, "", "cannot open the file");
-  PositionTableRules rules;
+  io::PositionTableRules rules;
   rules.axes = axes;
   rules.feeds_allowed = false;  // a scenario's path carries times only (PathConfig::joint_times)
   rules.max_rows = max_rows;
   try {
-    PositionTable table = read_position_table(in, path, rules);
+    io::PositionTable table = io::read_position_table(in, path, rules);
     return {std::move(table.positions), std::move(table.times), std::move(table.lines)};
-  } catch (const PositionTableError& e) {
+  } catch (const io::PositionTableError& e) {
     throw ScenarioError(e.what());
   }
 }

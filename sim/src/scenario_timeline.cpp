@@ -26,7 +26,7 @@ double read_time(const Map& map, double max_sim_time_s) {
   const Value at = map.require("at_s");
   const double t = at.number();
   // The command schedule's own rule for times, on a schedule of one stop at t.
-  check_with_library(at, [&] { CommandSchedule({{TimedCommand::Kind::Stop, t, 1}}); });
+  check_with_library(at, [&] { io::CommandSchedule({{io::TimedCommand::Kind::Stop, t, 1}}); });
   if (t > max_sim_time_s) {
     at.fail("at " + at.text() + " s is after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
   }
@@ -47,34 +47,34 @@ std::vector<std::size_t> order_by_time(const std::vector<double>& times) {
 
 }  // namespace
 
-std::vector<TimedCommand> read_events(const std::optional<Value>& section, double max_sim_time_s) {
+std::vector<io::TimedCommand> read_events(const std::optional<Value>& section, double max_sim_time_s) {
   if (!section) return {};
-  std::vector<TimedCommand> events;
+  std::vector<io::TimedCommand> events;
   std::vector<Value> actions;
   for (const Value& entry : section->list()) {
     const Map map = entry.map({"at_s", "override", "stop", "resume"});
-    TimedCommand command;
+    io::TimedCommand command;
     command.time = read_time(map, max_sim_time_s);
     const auto [name, value] = action_of(entry, map, {"override", "stop", "resume"});
     if (name == "override") {
-      command.kind = TimedCommand::Kind::FeedOverride;
+      command.kind = io::TimedCommand::Kind::FeedOverride;
       command.factor = value.number();
-      check_with_library(value, [&] { CommandSchedule({command}); });
+      check_with_library(value, [&] { io::CommandSchedule({command}); });
     } else {
-      command.kind = name == "stop" ? TimedCommand::Kind::Stop : TimedCommand::Kind::Resume;
+      command.kind = name == "stop" ? io::TimedCommand::Kind::Stop : io::TimedCommand::Kind::Resume;
       require_true(value);
     }
     events.push_back(command);
     actions.push_back(value);
   }
   std::vector<double> times;
-  for (const TimedCommand& c : events) times.push_back(c.time);
-  std::vector<TimedCommand> sorted;
+  for (const io::TimedCommand& c : events) times.push_back(c.time);
+  std::vector<io::TimedCommand> sorted;
   bool stopped = false;
   for (const std::size_t i : order_by_time(times)) {
-    const TimedCommand& c = events[i];
-    if (c.kind == TimedCommand::Kind::Stop) stopped = true;
-    if (c.kind == TimedCommand::Kind::Resume) {
+    const io::TimedCommand& c = events[i];
+    if (c.kind == io::TimedCommand::Kind::Stop) stopped = true;
+    if (c.kind == io::TimedCommand::Kind::Resume) {
       if (!stopped) actions[i].fail("resume at " + number_text(c.time) + " s without an earlier stop");
       stopped = false;
     }

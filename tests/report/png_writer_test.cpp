@@ -96,7 +96,7 @@ TEST(PngWriter, RejectsBadImagesAndLevels) {
 TEST(AtomicFile, WritesExactBytes) {
   ScratchDir dir;
   const std::string bytes("line 1\n\0binary\xff", 15);
-  write_file_atomic(dir.file("f.bin"), bytes);
+  io::write_file_atomic(dir.file("f.bin"), bytes);
   std::ifstream in(dir.file("f.bin"), std::ios::binary);
   const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(back, bytes);

@@ -127,12 +127,12 @@ render:
   EXPECT_TRUE(s.path.joint_csv.empty());
   // Sorted by time.
   ASSERT_EQ(s.events.size(), 3u);
-  EXPECT_EQ(s.events[0].kind, TimedCommand::Kind::FeedOverride);
+  EXPECT_EQ(s.events[0].kind, io::TimedCommand::Kind::FeedOverride);
   EXPECT_EQ(s.events[0].time, 0.4);
   EXPECT_EQ(s.events[0].factor, 0.1);
-  EXPECT_EQ(s.events[1].kind, TimedCommand::Kind::Stop);
+  EXPECT_EQ(s.events[1].kind, io::TimedCommand::Kind::Stop);
   EXPECT_EQ(s.events[1].time, 2.0);
-  EXPECT_EQ(s.events[2].kind, TimedCommand::Kind::Resume);
+  EXPECT_EQ(s.events[2].kind, io::TimedCommand::Kind::Resume);
   EXPECT_EQ(s.events[2].time, 2.5);
   EXPECT_FALSE(s.drive.use_velocity_offset);
   EXPECT_FALSE(s.drive.use_torque_offset);

@@ -8,7 +8,7 @@
 
 #include "mrtsltp/planner/realtime.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::io {
 
 struct TimedCommand {
   enum class Kind { FeedOverride, Stop, Resume };
@@ -54,4 +54,4 @@ class CommandSchedule {
   double speed_at_delivery_ = 0;
 };
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::io

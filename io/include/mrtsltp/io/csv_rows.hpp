@@ -6,7 +6,7 @@
 #include <charconv>
 #include <ostream>
 
-namespace mrtsltp::app {
+namespace mrtsltp::io {
 
 inline void write_number(std::ostream& out, double value) {
   char buffer[32];
@@ -23,4 +23,4 @@ inline void write_row(std::ostream& out, double t, const Eigen::Ref<const Eigen:
   out.put('\n');
 }
 
-}  // namespace mrtsltp::app
+}  // namespace mrtsltp::io

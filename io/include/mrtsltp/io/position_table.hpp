@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace mrtsltp {
+namespace mrtsltp::io {
 
 struct PositionTable {
   int axes = 0;
@@ -46,4 +46,4 @@ PositionTable read_position_table(std::istream& in, const std::string& name, con
 // otherwise unlimited (infinity).
 double feed_of_segment_ending_at(const PositionTable& table, std::size_t row);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::io

@@ -24,7 +24,7 @@ class Controller {
  public:
   // Throws std::invalid_argument for settings the planner rejects.
   Controller(const AxisLimits& limits, const PlannerConfig& config, JointInput input,
-             std::vector<TimedCommand> commands);
+             std::vector<io::TimedCommand> commands);
 
   // The planning task at robot time `now`: commands due, buffer 1 -> buffer 2, planner -> buffer 3
   // until it holds config.buffer_samples samples (or the planner has nothing more to give).
@@ -36,7 +36,7 @@ class Controller {
   // The whole path has been sent and the filter has settled (or a stop without resume holds).
   bool done() const;
   const RealtimePlanner& planner() const { return *planner_; }
-  const CommandSchedule& commands() const { return schedule_; }
+  const io::CommandSchedule& commands() const { return schedule_; }
   int buffered() const { return fifo_.size(); }
 
  private:
@@ -46,7 +46,7 @@ class Controller {
   JointInput input_;
   std::size_t next_input_ = 1;
   std::unique_ptr<RealtimePlanner> planner_;
-  CommandSchedule schedule_;
+  io::CommandSchedule schedule_;
   SampleFifo fifo_;
   SFilter filter_;
   PlannerStatus last_status_ = PlannerStatus::Working;

@@ -109,7 +109,7 @@ struct Scenario {
   AxisLimits limits;        // 6 axes
   PlannerConfig planner;
   PathConfig path;
-  std::vector<TimedCommand> events;  // velocity tuning, stop, resume at given times
+  std::vector<io::TimedCommand> events;  // velocity tuning, stop, resume at given times
   ethercat::DriveParameters drive;
   ethercat::BusParameters bus;
   std::vector<FaultInjection> faults;

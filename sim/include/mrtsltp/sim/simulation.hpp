@@ -33,7 +33,7 @@ struct RunRecord {
   std::vector<std::array<std::uint16_t, 6>> statusword, error_code;
   std::vector<robot::Vector6d> following_error;
   std::vector<FaultRecord> faults;
-  std::vector<CommandResponse> events;
+  std::vector<io::CommandResponse> events;
   std::string end;                   // "finished", "stopped", "fault", "timeout"
   double duration_s = 0;             // time at which the end was reached (at rest)
   double wall_s = 0;                 // wall time of the cycle loop (no rendering)
