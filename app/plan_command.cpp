@@ -118,9 +118,9 @@ void run_plan(const PlanArguments& args) {
   } catch (const io::PositionTableError& e) {
     throw UsageError(e.what());
   }
-  AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
+  planner::AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
                     parse_per_axis("--amax", args.amax, table.axes)};
-  PlannerOptions options;
+  planner::PlannerOptions options;
   options.lookahead = args.lookahead;
   options.period = args.period;
   options.max_corner_deviation = args.corner_tolerance;
@@ -130,7 +130,7 @@ void run_plan(const PlanArguments& args) {
   if (!args.max_jerk.empty()) {
     if (filter_taps > 0) throw UsageError("--max-jerk: give either --max-jerk or --filter-taps, not both");
     try {
-      filter_taps = s_filter_taps_for_jerk(limits.max_acceleration, parse_per_axis("--max-jerk", args.max_jerk, table.axes),
+      filter_taps = planner::s_filter_taps_for_jerk(limits.max_acceleration, parse_per_axis("--max-jerk", args.max_jerk, table.axes),
                                            args.period);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--max-jerk: ") + e.what());
@@ -138,14 +138,14 @@ void run_plan(const PlanArguments& args) {
   }
 
   io::CommandSchedule schedule = parse_commands(args);
-  std::unique_ptr<RealtimePlanner> planner;
+  std::unique_ptr<planner::RealtimePlanner> planner;
   try {
-    planner = std::make_unique<RealtimePlanner>(limits, options, table.positions[0]);
+    planner = std::make_unique<planner::RealtimePlanner>(limits, options, table.positions[0]);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  std::unique_ptr<SFilter> filter;
-  if (filter_taps > 0) filter = std::make_unique<SFilter>(filter_taps, table.positions[0]);
+  std::unique_ptr<planner::SFilter> filter;
+  if (filter_taps > 0) filter = std::make_unique<planner::SFilter>(filter_taps, table.positions[0]);
 
   AtomicFile file(args.output);
   std::ostream& out = file.stream();
@@ -170,7 +170,7 @@ void run_plan(const PlanArguments& args) {
     }
     const double t = planner->next_sample_time();
     schedule.deliver(*planner);
-    const PlannerStatus status = planner->next_sample(planned);
+    const planner::PlannerStatus status = planner->next_sample(planned);
     schedule.observe(*planner, status, t);
     if (filter) {
       filter->push(planned, sample);
@@ -186,8 +186,8 @@ void run_plan(const PlanArguments& args) {
     previous = sample;
     ++samples;
     const bool filter_done = !filter || filter->settled();
-    const bool at_end = status == PlannerStatus::Finished ||
-                        (status == PlannerStatus::Stopped && !schedule.resume_pending());
+    const bool at_end = status == planner::PlannerStatus::Finished ||
+                        (status == planner::PlannerStatus::Stopped && !schedule.resume_pending());
     if (at_end && filter_done && rest_run >= 1) break;
     if (samples >= args.max_samples) {
       throw UsageError("the trajectory needs more than " + std::to_string(args.max_samples) +
@@ -198,7 +198,7 @@ void run_plan(const PlanArguments& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   if (args.json) {
-    const DurationStats& stats = planner->replan_stats();
+    const planner::DurationStats& stats = planner->replan_stats();
     std::cout << "{\"duration_s\":" << rest_since << ",\"segments\":" << planner->segments_appended()
               << ",\"points\":" << table.positions.size() << ",\"samples\":" << samples
               << ",\"axes\":" << table.axes << ",\"lookahead\":" << options.lookahead

@@ -14,7 +14,7 @@
 
 namespace {
 
-using namespace mrtsltp;
+using namespace mrtsltp::planner;
 
 const AxisLimits kPaperLimits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
 

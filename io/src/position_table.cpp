@@ -88,7 +88,7 @@ class Reader {
           fail(line, f.column, name, "the robot has " + std::to_string(rules_.axes) + " axes (q1..q" +
                                          std::to_string(rules_.axes) + ")");
         }
-        if (role >= kMaxAxes) fail(line, f.column, name, "at most " + std::to_string(kMaxAxes) + " axes are supported");
+        if (role >= planner::kMaxAxes) fail(line, f.column, name, "at most " + std::to_string(planner::kMaxAxes) + " axes are supported");
         highest = std::max(highest, role + 1);
       } else {
         fail(line, f.column, name, "unknown column (expected q1..qN, and optionally t" +
@@ -139,7 +139,7 @@ class Reader {
     }
     bool distinct = false;
     for (std::size_t i = 1; i < table_.positions.size() && !distinct; ++i) {
-      distinct = !is_repeated_point(table_.positions[i], table_.positions[0]);
+      distinct = !planner::is_repeated_point(table_.positions[i], table_.positions[0]);
     }
     if (!distinct) {
       fail(0, 0, "", "needs at least 2 distinct positions, found " +

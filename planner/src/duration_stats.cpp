@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 void DurationStats::add(double seconds) {
   const double clamped = std::max(seconds, kMinSeconds);
@@ -29,4 +29,4 @@ double DurationStats::quantile_seconds(double q) const {
   return max_;
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

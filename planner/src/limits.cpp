@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 namespace {
 void validate_values(const Eigen::VectorXd& values, const char* what) {
@@ -33,4 +33,4 @@ void validate(const AxisLimits& limits) {
   validate_values(limits.max_acceleration, "max acceleration");
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

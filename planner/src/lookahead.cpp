@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 // With x = w at the start corner, y = w at the end corner, D = 2 A L and
 //   alpha = 1 + 2 A c_end, beta = 1 - 2 A c_end, gamma = 1 + 2 A c_start, delta = 1 - 2 A c_start,
@@ -71,4 +71,4 @@ void plan_window(const WindowSegment* segments, int count, double start_speed_sq
   }
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 namespace {
 constexpr int kMaxLookahead = 1 << 20;
@@ -431,4 +431,4 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
   return end_samples_ >= 2 ? PlannerStatus::Finished : PlannerStatus::Working;
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 SFilter::SFilter(int taps, const Eigen::Ref<const Eigen::VectorXd>& initial)
     : taps_(taps), identical_run_(2 * taps - 1) {
@@ -67,4 +67,4 @@ Eigen::VectorXd s_filter_deviation_bound(const Eigen::VectorXd& max_acceleration
   return max_acceleration * (period * period * (static_cast<double>(taps) * taps - 1) / 12);
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

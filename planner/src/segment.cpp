@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 double largest_scale_within(const Eigen::Ref<const Eigen::VectorXd>& unit_vector,
                             const Eigen::VectorXd& per_axis_bound) {
@@ -25,4 +25,4 @@ void describe_segment(const Eigen::Ref<const Eigen::VectorXd>& from,
   out.max_acceleration = largest_scale_within(out.direction, limits.max_acceleration);
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

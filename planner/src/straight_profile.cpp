@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 namespace {
 // Time to change speed from v0 to v1 over distance d at constant rate: d / mean speed (robust
@@ -96,4 +96,4 @@ double StraightProfile::speed_at(double t) const {
   return std::max(cruise_speed + last_rate * t, 0.0);
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 void describe_corner(const Segment& in, const Segment& out_segment, const AxisLimits& limits,
                      double max_deviation, Corner& out) {
@@ -37,4 +37,4 @@ void transition_position(const Eigen::Ref<const Eigen::VectorXd>& corner_point,
   out = corner_point + in.direction * (speed * tau - radius) + corner.accel_direction * half_a_tau_sq;
 }
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

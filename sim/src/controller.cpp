@@ -5,8 +5,8 @@
 namespace mrtsltp::sim {
 
 namespace {
-PlannerOptions planner_options(const PlannerConfig& config) {
-  PlannerOptions options;
+planner::PlannerOptions planner_options(const PlannerConfig& config) {
+  planner::PlannerOptions options;
   options.lookahead = config.lookahead;
   options.period = config.interpolation_period_s;
   options.max_corner_deviation = config.corner_tolerance;
@@ -15,11 +15,11 @@ PlannerOptions planner_options(const PlannerConfig& config) {
 }
 }  // namespace
 
-Controller::Controller(const AxisLimits& limits, const PlannerConfig& config, JointInput input,
+Controller::Controller(const planner::AxisLimits& limits, const PlannerConfig& config, JointInput input,
                        std::vector<io::TimedCommand> commands)
     : config_(config),
       input_(std::move(input)),
-      planner_(std::make_unique<RealtimePlanner>(limits, planner_options(config), input_.positions.front())),
+      planner_(std::make_unique<planner::RealtimePlanner>(limits, planner_options(config), input_.positions.front())),
       schedule_(std::move(commands)),
       fifo_(limits.axes(), config.buffer_samples),
       filter_(std::max(config.filter_taps, 1), input_.positions.front()),
@@ -29,8 +29,8 @@ Controller::Controller(const AxisLimits& limits, const PlannerConfig& config, Jo
 bool Controller::planner_done() const {
   // Stopped counts as done only while the stop holds and no resume is still to come (a resume
   // just delivered has not produced a sample yet).
-  return last_status_ == PlannerStatus::Finished ||
-         (last_status_ == PlannerStatus::Stopped && planner_->stop_requested() && !schedule_.resume_pending());
+  return last_status_ == planner::PlannerStatus::Finished ||
+         (last_status_ == planner::PlannerStatus::Stopped && planner_->stop_requested() && !schedule_.resume_pending());
 }
 
 void Controller::planning_task(double now) {

@@ -25,7 +25,7 @@ constexpr double kPaperMaxVelocity = 4;
 constexpr double kPaperMaxAcceleration = 30;
 
 // scenario_settings.cpp
-AxisLimits read_limits(const std::optional<Value>& section);
+planner::AxisLimits read_limits(const std::optional<Value>& section);
 PlannerConfig read_planner(const std::optional<Value>& section);
 ethercat::DriveParameters read_drive(const std::optional<Value>& section);
 ethercat::BusParameters read_bus(const std::optional<Value>& section, double max_sim_time_s,

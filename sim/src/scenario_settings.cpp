@@ -19,18 +19,18 @@ constexpr std::uint64_t kMaxU64 = std::numeric_limits<std::uint64_t>::max();
 // Buffer 3's size bound: 1000 s of samples at 1 ms, far beyond any planning period.
 constexpr int kMaxBufferSamples = 1'000'000;
 
-AxisLimits paper_limits() {
+planner::AxisLimits paper_limits() {
   return {Eigen::VectorXd::Constant(kAxes, kPaperMaxVelocity), Eigen::VectorXd::Constant(kAxes, kPaperMaxAcceleration)};
 }
 
 // One number for all axes, or a list of one per axis; each checked by validate(AxisLimits).
-void read_axis_values(const Value& value, Eigen::VectorXd AxisLimits::*member, AxisLimits& limits) {
+void read_axis_values(const Value& value, Eigen::VectorXd planner::AxisLimits::*member, planner::AxisLimits& limits) {
   const std::vector<Value> elements = value.is_list() ? value.list(kAxes) : std::vector<Value>(kAxes, value);
   for (int j = 0; j < kAxes; ++j) {
     const double x = elements[static_cast<std::size_t>(j)].number();
-    AxisLimits probe = paper_limits();
+    planner::AxisLimits probe = paper_limits();
     (probe.*member)[j] = x;
-    check_with_library(elements[static_cast<std::size_t>(j)], [&] { validate(probe); });
+    check_with_library(elements[static_cast<std::size_t>(j)], [&] { planner::validate(probe); });
     (limits.*member)[j] = x;
   }
 }
@@ -42,12 +42,12 @@ std::optional<Map> section_map(const std::optional<Value>& section, std::initial
 
 }  // namespace
 
-AxisLimits read_limits(const std::optional<Value>& section) {
-  AxisLimits limits = paper_limits();
+planner::AxisLimits read_limits(const std::optional<Value>& section) {
+  planner::AxisLimits limits = paper_limits();
   const auto map = section_map(section, {"max_velocity_rad_s", "max_acceleration_rad_s2"});
   if (!map) return limits;
-  if (auto v = map->get("max_velocity_rad_s")) read_axis_values(*v, &AxisLimits::max_velocity, limits);
-  if (auto v = map->get("max_acceleration_rad_s2")) read_axis_values(*v, &AxisLimits::max_acceleration, limits);
+  if (auto v = map->get("max_velocity_rad_s")) read_axis_values(*v, &planner::AxisLimits::max_velocity, limits);
+  if (auto v = map->get("max_acceleration_rad_s2")) read_axis_values(*v, &planner::AxisLimits::max_acceleration, limits);
   return limits;
 }
 
@@ -57,15 +57,15 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
                                          "buffer_samples", "filter_taps", "corner_tolerance_rad"});
   if (!map) return config;
   if (auto v = map->get("lookahead")) {
-    PlannerOptions probe;
+    planner::PlannerOptions probe;
     probe.lookahead = static_cast<int>(v->integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-    check_with_library(*v, [&] { validate(probe); });
+    check_with_library(*v, [&] { planner::validate(probe); });
     config.lookahead = probe.lookahead;
   }
   if (auto v = map->get("interpolation_period_s")) {
-    PlannerOptions probe;
+    planner::PlannerOptions probe;
     probe.period = v->number();
-    check_with_library(*v, [&] { validate(probe); });
+    check_with_library(*v, [&] { planner::validate(probe); });
     // The communication task feeds the drives one sample per bus cycle (the paper's 1 ms).
     if (std::abs(probe.period - ethercat::DriveParameters{}.cycle_time_s) > 1e-12) {
       v->fail("must equal the drives' cycle of " + number_text(ethercat::DriveParameters{}.cycle_time_s) +
@@ -74,9 +74,9 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
     config.interpolation_period_s = probe.period;
   }
   if (auto v = map->get("corner_tolerance_rad")) {
-    PlannerOptions probe;
+    planner::PlannerOptions probe;
     probe.max_corner_deviation = v->number();
-    check_with_library(*v, [&] { validate(probe); });
+    check_with_library(*v, [&] { planner::validate(probe); });
     config.corner_tolerance = probe.max_corner_deviation;
   }
   // The planning task runs every n-th communication cycle, so its period is a whole multiple.

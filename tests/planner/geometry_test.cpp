@@ -8,7 +8,7 @@
 #include "mrtsltp/planner/segment.hpp"
 #include "mrtsltp/planner/transition.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 Eigen::VectorXd uniform(std::mt19937_64& rng, int n, double lo, double hi) {
@@ -163,4 +163,4 @@ TEST(Transition, CornerToleranceCapsTheDeviation) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -9,7 +9,7 @@
 
 #include "mrtsltp/planner/lookahead.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 struct Interval {
@@ -131,4 +131,4 @@ TEST(ReversePass, SharpCornerBlendCannotBeTakenAtTheGreedySpeed) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

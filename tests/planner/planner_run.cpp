@@ -6,7 +6,7 @@
 
 #include "mrtsltp/planner/s_filter.hpp"
 
-namespace mrtsltp::testing {
+namespace mrtsltp::planner::testing {
 
 PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
                        const std::vector<Eigen::VectorXd>& points, const std::vector<double>& feeds,
@@ -90,4 +90,4 @@ std::vector<Eigen::VectorXd> filter_until_settled(const std::vector<Eigen::Vecto
   return out;
 }
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::planner::testing

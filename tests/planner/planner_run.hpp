@@ -8,7 +8,7 @@
 #include "mrtsltp/planner/realtime.hpp"
 #include "trajectory_check.hpp"
 
-namespace mrtsltp::testing {
+namespace mrtsltp::planner::testing {
 
 struct PlannedRun {
   std::vector<Eigen::VectorXd> samples;
@@ -41,4 +41,4 @@ std::vector<double> speeds(const std::vector<Eigen::VectorXd>& q, double period)
 // output has settled there (the last two outputs equal).
 std::vector<Eigen::VectorXd> filter_until_settled(const std::vector<Eigen::VectorXd>& samples, int taps);
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::planner::testing

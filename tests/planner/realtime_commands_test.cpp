@@ -11,7 +11,7 @@
 #include "planner_run.hpp"
 #include "trajectory_check.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 using testing::check_run;
@@ -197,9 +197,9 @@ TEST(RealtimeCommands, CommandLatencyIsOnePeriodInAStraightPart) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 TEST(RealtimeCommands, StopDuringATransitionBrakesOnItsParabola) {
@@ -230,4 +230,4 @@ TEST(RealtimeCommands, StopDuringATransitionBrakesOnItsParabola) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

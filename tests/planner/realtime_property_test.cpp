@@ -9,7 +9,7 @@
 #include "planner_run.hpp"
 #include "trajectory_check.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 using testing::CheckInput;
@@ -170,9 +170,9 @@ TEST(RealtimePlannerProperty, HugeSegmentsWithLargeLimits) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 TEST(RealtimePlannerStreaming, PositionsArrivingWhileMovingKeepEveryInvariant) {
@@ -275,9 +275,9 @@ TEST(RealtimePlannerTiming, CollinearPointsDoNotSlowTheMotion) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 TEST(RealtimePlannerEnd, EndsExactlyAtTheLastPositionEvenWhenItRepeatsThePreviousOne) {
@@ -290,4 +290,4 @@ TEST(RealtimePlannerEnd, EndsExactlyAtTheLastPositionEvenWhenItRepeatsThePreviou
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -8,7 +8,7 @@
 #include "planner_run.hpp"
 #include "trajectory_check.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 TEST(SFilter, StepResponseIsTheConvolutionOfTwoBoxes) {
@@ -88,4 +88,4 @@ TEST(SFilter, FilteredPlansKeepLimitsJerkBoundAndExactEnd) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -7,7 +7,7 @@
 
 #include "mrtsltp/planner/straight_profile.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 TEST(StraightProfile, ReachesTheEndAtTheEndSpeedWithinTheRate) {
@@ -74,4 +74,4 @@ TEST(StraightProfile, StopEndsAtRestAfterTheBrakingDistance) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace mrtsltp::testing {
+namespace mrtsltp::planner::testing {
 
 namespace {
 
@@ -112,4 +112,4 @@ double time_optimal_duration(const std::vector<Eigen::VectorXd>& path, const Eig
   return time;
 }
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::planner::testing

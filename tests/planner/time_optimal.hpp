@@ -8,11 +8,11 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace mrtsltp::testing {
+namespace mrtsltp::planner::testing {
 
 // `path`: points of the geometric path in order (e.g. the samples of a trajectory; repeated
 // points are ignored). Returns the minimum time from rest to rest along it.
 double time_optimal_duration(const std::vector<Eigen::VectorXd>& path, const Eigen::VectorXd& max_velocity,
                              const Eigen::VectorXd& max_acceleration, double grid_step);
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::planner::testing

@@ -9,7 +9,7 @@
 #include "planner_run.hpp"
 #include "time_optimal.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 double ratio_to_optimal(const AxisLimits& limits, const std::vector<Eigen::VectorXd>& points, PlannerOptions options = {}) {
@@ -52,4 +52,4 @@ TEST(TimeOptimality, SharpRandomPolylines) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-namespace mrtsltp::testing {
+namespace mrtsltp::planner::testing {
 
 namespace {
 
@@ -147,4 +147,4 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
   return r;
 }
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::planner::testing

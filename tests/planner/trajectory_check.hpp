@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace mrtsltp::testing {
+namespace mrtsltp::planner::testing {
 
 struct CheckInput {
   std::vector<Eigen::VectorXd> polyline;  // distinct consecutive points (repeats removed)
@@ -32,4 +32,4 @@ std::vector<Eigen::VectorXd> distinct_points(const std::vector<Eigen::VectorXd>&
 
 CheckResult check_trajectory(const CheckInput& input, const std::vector<Eigen::VectorXd>& samples);
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::planner::testing

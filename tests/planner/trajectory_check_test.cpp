@@ -4,7 +4,7 @@
 #include "planner_run.hpp"
 #include "trajectory_check.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 namespace {
 
 struct Fixture {
@@ -58,4 +58,4 @@ TEST(TrajectoryCheck, CatchesCornerCuttingAndGoingBack) {
 }
 
 }  // namespace
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -11,9 +11,9 @@
 namespace mrtsltp::robot {
 namespace {
 
-using testing::check_run;
-using testing::Command;
-using testing::speeds;
+using planner::testing::check_run;
+using planner::testing::Command;
+using planner::testing::speeds;
 
 TEST(RealtimeCommands, PaperSection43ArcWithVelocityTuning) {
   // The paper's case exactly: the 4.3 arc (202 IK points at 2 ms, feeds L / 2 ms), look-ahead
@@ -21,13 +21,13 @@ TEST(RealtimeCommands, PaperSection43ArcWithVelocityTuning) {
   // 1500 ms. Expected shape (Figs. 22-24): the same path, slower between the commands, the
   // limits kept throughout, and a longer duration than without tuning.
   const JointPath arc = paper_joint_path("4.3-arc");
-  const AxisLimits limits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+  const planner::AxisLimits limits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
   std::vector<double> feeds(arc.q.size(), 0);
   for (std::size_t i = 1; i < arc.q.size(); ++i) feeds[i] = (arc.q[i] - arc.q[i - 1]).norm() / 0.002;
-  const auto plain = testing::run_planner(limits, PlannerOptions{}, arc.q, feeds);
-  const auto tuned = testing::run_planner(limits, PlannerOptions{}, arc.q, feeds, 5'000'000,
+  const auto plain = planner::testing::run_planner(limits, planner::PlannerOptions{}, arc.q, feeds);
+  const auto tuned = planner::testing::run_planner(limits, planner::PlannerOptions{}, arc.q, feeds, 5'000'000,
                                           {{Command::Override, 0.4, 0.1}, {Command::Override, 1.5, 1.0}});
-  EXPECT_TRUE(check_run(limits, PlannerOptions{}, arc.q, tuned).failures.empty());
+  EXPECT_TRUE(check_run(limits, planner::PlannerOptions{}, arc.q, tuned).failures.empty());
   EXPECT_GT(tuned.samples.size(), plain.samples.size() + 500);
   const auto v_plain = speeds(plain.samples, 1e-3), v_tuned = speeds(tuned.samples, 1e-3);
   for (std::size_t k = 0; k < 400; ++k) ASSERT_EQ(v_tuned[k], v_plain[k]) << "identical before the command";

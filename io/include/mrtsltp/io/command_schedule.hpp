@@ -38,12 +38,12 @@ class CommandSchedule {
   explicit CommandSchedule(std::vector<TimedCommand> commands);
 
   // Call before planner.next_sample(): delivers every command due at that sample (time <= t + T/2).
-  void deliver(RealtimePlanner& planner) { deliver(planner, planner.next_sample_time()); }
+  void deliver(planner::RealtimePlanner& planner) { deliver(planner, planner.next_sample_time()); }
   // Delivers every command due by `now` (time <= now + T/2): for a controller whose planner runs
   // ahead of the robot by a buffer, `now` is the robot's time, not the planner's.
-  void deliver(RealtimePlanner& planner, double now);
+  void deliver(planner::RealtimePlanner& planner, double now);
   // Call after planner.next_sample() with its status and the sample's time.
-  void observe(const RealtimePlanner& planner, PlannerStatus status, double sample_time);
+  void observe(const planner::RealtimePlanner& planner, planner::PlannerStatus status, double sample_time);
   // True while a resume is still to come (a Stopped planner will move again).
   bool resume_pending() const;
   const std::vector<CommandResponse>& responses() const { return responses_; }

@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 class DurationStats {
  public:
@@ -27,4 +27,4 @@ class DurationStats {
   double total_ = 0;
 };
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 struct AxisLimits {
   Eigen::VectorXd max_velocity;      // V_max^j, joint units per second (rad/s), > 0
@@ -19,4 +19,4 @@ constexpr int kMaxAxes = 32;
 // sizes differ, no axis or more than kMaxAxes, a value that is not finite or not > 0.
 void validate(const AxisLimits& limits);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -30,7 +30,7 @@
 // later window: the planner never needs more than the next k segments to be known.
 #pragma once
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 // The scalars the two passes need of one segment of the window.
 struct WindowSegment {
@@ -65,4 +65,4 @@ void reverse_pass(const WindowSegment* segments, int count, double* bounds);
 void plan_window(const WindowSegment* segments, int count, double start_speed_sq,
                  double start_radius, double* corner_speed_sq);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -44,7 +44,7 @@
 #include "mrtsltp/planner/straight_profile.hpp"
 #include "mrtsltp/planner/transition.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 struct PlannerOptions {
   int lookahead = 100;    // k, segments in the window including the one being executed (>= 1)
@@ -206,4 +206,4 @@ class RealtimePlanner {
   DurationStats replan_stats_;
 };
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

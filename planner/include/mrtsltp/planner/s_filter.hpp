@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 class SFilter {
  public:
@@ -53,4 +53,4 @@ int s_filter_taps_for_jerk(const Eigen::VectorXd& max_acceleration, const Eigen:
 Eigen::VectorXd s_filter_deviation_bound(const Eigen::VectorXd& max_acceleration, int taps,
                                          double period);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <stdexcept>
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 class SampleFifo {
  public:
@@ -37,4 +37,4 @@ class SampleFifo {
   int head_ = 0, size_ = 0;
 };
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

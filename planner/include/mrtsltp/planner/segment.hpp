@@ -6,7 +6,7 @@
 
 #include "mrtsltp/planner/limits.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 struct Segment {
   double length = 0;          // L_i = ||q_{i+1} - q_i||, joint-space Euclidean norm
@@ -30,4 +30,4 @@ void describe_segment(const Eigen::Ref<const Eigen::VectorXd>& from,
 double largest_scale_within(const Eigen::Ref<const Eigen::VectorXd>& unit_vector,
                             const Eigen::VectorXd& per_axis_bound);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -11,7 +11,7 @@
 // |a R_ij| <= A_max^j (eq. 3).
 #pragma once
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 struct StraightProfile {
   double length = 0;        // distance covered, L_c (or the stopping distance, see above)
@@ -37,4 +37,4 @@ struct StraightProfile {
 StraightProfile plan_straight(double length, double start_speed_sq, double end_speed_sq,
                               double speed_cap, double accel);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

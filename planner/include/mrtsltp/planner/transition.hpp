@@ -24,7 +24,7 @@
 #include "mrtsltp/planner/limits.hpp"
 #include "mrtsltp/planner/segment.hpp"
 
-namespace mrtsltp {
+namespace mrtsltp::planner {
 
 struct Corner {
   double dr_norm = 0;                // ||dR||; 0 when both segments have the same direction
@@ -58,4 +58,4 @@ void transition_position(const Eigen::Ref<const Eigen::VectorXd>& corner_point,
                          const Segment& in, const Corner& corner, double speed, double tau,
                          Eigen::Ref<Eigen::VectorXd> out);
 
-}  // namespace mrtsltp
+}  // namespace mrtsltp::planner

@@ -23,7 +23,7 @@ namespace mrtsltp::sim {
 class Controller {
  public:
   // Throws std::invalid_argument for settings the planner rejects.
-  Controller(const AxisLimits& limits, const PlannerConfig& config, JointInput input,
+  Controller(const planner::AxisLimits& limits, const PlannerConfig& config, JointInput input,
              std::vector<io::TimedCommand> commands);
 
   // The planning task at robot time `now`: commands due, buffer 1 -> buffer 2, planner -> buffer 3
@@ -35,7 +35,7 @@ class Controller {
 
   // The whole path has been sent and the filter has settled (or a stop without resume holds).
   bool done() const;
-  const RealtimePlanner& planner() const { return *planner_; }
+  const planner::RealtimePlanner& planner() const { return *planner_; }
   const io::CommandSchedule& commands() const { return schedule_; }
   int buffered() const { return fifo_.size(); }
 
@@ -45,11 +45,11 @@ class Controller {
   PlannerConfig config_;
   JointInput input_;
   std::size_t next_input_ = 1;
-  std::unique_ptr<RealtimePlanner> planner_;
+  std::unique_ptr<planner::RealtimePlanner> planner_;
   io::CommandSchedule schedule_;
-  SampleFifo fifo_;
-  SFilter filter_;
-  PlannerStatus last_status_ = PlannerStatus::Working;
+  planner::SampleFifo fifo_;
+  planner::SFilter filter_;
+  planner::PlannerStatus last_status_ = planner::PlannerStatus::Working;
   Eigen::VectorXd sample_, last_sample_;
 };
 

@@ -106,7 +106,7 @@ struct Scenario {
   std::string description;
   std::string file;         // absolute path of the YAML file
   std::string model_file;   // absolute path of the MJCF
-  AxisLimits limits;        // 6 axes
+  planner::AxisLimits limits;        // 6 axes
   PlannerConfig planner;
   PathConfig path;
   std::vector<io::TimedCommand> events;  // velocity tuning, stop, resume at given times

@@ -37,7 +37,7 @@ struct RunRecord {
   std::string end;                   // "finished", "stopped", "fault", "timeout"
   double duration_s = 0;             // time at which the end was reached (at rest)
   double wall_s = 0;                 // wall time of the cycle loop (no rendering)
-  DurationStats replans;
+  planner::DurationStats replans;
   int round_trip_cycles = 0;         // the bus's output + input delay
   std::uint64_t lost_frames = 0;
 };
