@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace mrtsltp::testing {
+namespace mrtsltp::app::testing {
 
 std::string temporary_directory(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("mrtsltp-cli-" + name + "-" + std::to_string(::getpid()));
@@ -41,4 +41,4 @@ CliResult run_cli(const std::string& arguments) {
   return r;
 }
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::app::testing

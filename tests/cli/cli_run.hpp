@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace mrtsltp::testing {
+namespace mrtsltp::app::testing {
 
 struct CliResult {
   int status = -1;
@@ -19,4 +19,4 @@ void write_file(const std::string& path, const std::string& content);
 std::string read_file(const std::string& path);
 bool file_exists(const std::string& path);
 
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::app::testing

@@ -8,7 +8,7 @@
 
 #include "cli_run.hpp"
 
-namespace mrtsltp::testing {
+namespace mrtsltp::app::testing {
 namespace {
 
 struct Rows {
@@ -154,9 +154,9 @@ TEST_F(PlanCli, RepeatedPointsAreMergedNotRejected) {
 }
 
 }  // namespace
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::app::testing
 
-namespace mrtsltp::testing {
+namespace mrtsltp::app::testing {
 namespace {
 
 class PlanCommandsCli : public ::testing::Test {
@@ -212,9 +212,9 @@ TEST_F(PlanCommandsCli, BadCommandsAreUsageErrors) {
 }
 
 }  // namespace
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::app::testing
 
-namespace mrtsltp::testing {
+namespace mrtsltp::app::testing {
 namespace {
 
 TEST(PlanJerkCli, MaxJerkChoosesTheFilterTaps) {
@@ -232,4 +232,4 @@ TEST(PlanJerkCli, MaxJerkChoosesTheFilterTaps) {
 }
 
 }  // namespace
-}  // namespace mrtsltp::testing
+}  // namespace mrtsltp::app::testing
