@@ -1,5 +1,12 @@
 #include "mrtsltp/planner/realtime.hpp"
 
+#include <vector>
+
+#include "mrtsltp/planner/lookahead.hpp"
+#include "mrtsltp/planner/segment.hpp"
+#include "mrtsltp/planner/straight_profile.hpp"
+#include "mrtsltp/planner/transition.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,7 +39,111 @@ bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::
   return (a - b).norm() <= RealtimePlanner::kRepeatTolerance * scale;
 }
 
-RealtimePlanner::RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
+// Everything behind the interface: the window of segments, the block being executed and the
+// commands' state.
+class RealtimePlanner::Impl {
+ public:
+  Impl(const AxisLimits& limits, const PlannerOptions& options, const Eigen::Ref<const Eigen::VectorXd>& start);
+
+  bool can_append() const;
+  void append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed);
+  void finish();
+  void set_feed_override(double factor);
+  void stop();
+  void resume();
+  PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out);
+  int axes() const { return static_cast<int>(last_point_.size()); }
+
+ private:
+  friend class RealtimePlanner;
+
+  struct Slot {
+    Eigen::VectorXd start;  // position at the segment's start
+    Segment geometry;
+    double feed = 0;        // V_F
+    Corner end_corner;      // the corner with the next segment (valid if there is one)
+    double end_bound = 0;   // U at end_corner from the last reverse pass that reached it
+  };
+  enum class Phase { Idle, Straight, Transition, Stopped, Done };
+
+  Slot& slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
+  const Slot& slot(int i) const {
+    return slots_[static_cast<std::size_t>((front_ + i) % capacity())];
+  }
+  int capacity() const { return static_cast<int>(slots_.size()); }
+  double speed_cap(const Slot& s) const;
+  const Eigen::VectorXd& end_point(int i) const;
+
+  // The scalars MSLTP needs of window segment j of a window of k segments.
+  WindowSegment window_segment(int j, int k) const;
+  // Reverse pass (2.4) over the window of k segments; returns U at the front segment's end corner.
+  double reverse_pass_to_front(int k);
+  // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
+  void plan_block(double start_speed_sq, double start_offset);
+  // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done):
+  // after the block as planned, or after `duration` ending at `end_speed` (a scaled transition).
+  void advance_block();
+  void advance_block(double duration, double end_speed, double end_radius);
+  // The scaled traversal of a transition under way (see corner_cap below).
+  enum class ScaledEnd { None, Transition, AtRest };
+  double corner_cap() const;
+  void scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const;
+  ScaledEnd advance_scaled(double local);
+  // Re-plans the straight part being executed from the position and speed at a sample.
+  void replan_straight_at(std::int64_t sample);
+  // Time since the block's start at a sample; the block's start moved to a sample, or on by a
+  // block's duration.
+  double local_time(std::int64_t sample) const;
+  void start_block_at(std::int64_t sample);
+  void shift_block_start(double duration);
+  void command_issued();
+  void write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out);
+
+  AxisLimits limits_;
+  PlannerOptions options_;
+  std::vector<Slot> slots_;      // ring of capacity k + 1: the front segment and k ahead
+  int front_ = 0;
+  int count_ = 0;                // segments in the ring
+  Eigen::VectorXd last_point_;   // end of the last appended segment (the start before any)
+  Eigen::VectorXd final_position_;    // the last position appended, kept even when merged
+  bool finished_ = false;
+
+  // Absolute index of the last segment of the previous window (-1: none). The reverse pass of the
+  // next window stops where it reproduces a bound of the previous one (see reverse_pass_to_front).
+  std::int64_t previous_window_end_ = -1;
+
+  // The block being executed.
+  Phase phase_ = Phase::Idle;
+  std::int64_t block_start_sample_ = 0;  // the block starts block_start_offset_ after this sample
+  double block_start_offset_ = 0;
+  double start_offset_ = 0;         // distance along the front segment where the straight part starts
+  StraightProfile straight_;
+  double corner_speed_ = 0;         // v_t at the front segment's end corner
+  double transition_time_ = 0;      // t_m of that transition (0: none)
+  bool window_was_short_ = false;   // planned with fewer than k segments known
+  bool grew_since_plan_ = false;
+  bool stops_in_segment_ = false;   // the straight part ends at rest before the segment's end
+  bool scaled_ = false;             // the transition is being traversed with a time scale
+  double scaled_tau_ = 0;           // its nominal time reached
+  double scaled_sigma_ = 1;         // its time scale
+  double scaled_local_ = 0;         // the block's local time at which tau and sigma hold
+  Eigen::VectorXd hold_;            // position while Stopped
+
+  double feed_override_ = 1;
+  bool stop_requested_ = false;
+  bool command_pending_ = false;    // a command arrived after the current block was planned
+  double command_effect_time_;
+  double current_time_ = 0;         // time of the sample being computed
+  double path_speed_ = 0;
+
+  std::int64_t sample_index_ = 0;
+  int end_samples_ = 0;
+  std::int64_t segments_appended_ = 0;
+  std::int64_t segments_completed_ = 0;
+  DurationStats replan_stats_;
+};
+
+RealtimePlanner::Impl::Impl(const AxisLimits& limits, const PlannerOptions& options,
                                  const Eigen::Ref<const Eigen::VectorXd>& start)
     : limits_(limits),
       options_(options),
@@ -56,9 +167,9 @@ RealtimePlanner::RealtimePlanner(const AxisLimits& limits, const PlannerOptions&
   }
 }
 
-bool RealtimePlanner::can_append() const { return !finished_ && count_ < capacity(); }
+bool RealtimePlanner::Impl::can_append() const { return !finished_ && count_ < capacity(); }
 
-void RealtimePlanner::append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed) {
+void RealtimePlanner::Impl::append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed) {
   if (finished_) throw std::logic_error("append() after finish()");
   if (count_ == capacity()) throw std::logic_error("append() on a full window; check can_append()");
   if (position.size() != axes()) {
@@ -88,15 +199,15 @@ void RealtimePlanner::append(const Eigen::Ref<const Eigen::VectorXd>& position, 
   grew_since_plan_ = true;
 }
 
-void RealtimePlanner::finish() { finished_ = true; }
+void RealtimePlanner::Impl::finish() { finished_ = true; }
 
-void RealtimePlanner::command_issued() {
+void RealtimePlanner::Impl::command_issued() {
   command_pending_ = true;
   command_effect_time_ = std::numeric_limits<double>::quiet_NaN();
   previous_window_end_ = -1;  // every cap may have changed: the next reverse pass runs in full
 }
 
-void RealtimePlanner::set_feed_override(double factor) {
+void RealtimePlanner::Impl::set_feed_override(double factor) {
   if (!(factor >= kMinFeedOverride && factor <= kMaxFeedOverride)) {
     throw std::invalid_argument("feed override must be between " + std::to_string(kMinFeedOverride) +
                                 " and " + std::to_string(kMaxFeedOverride) + ", got " + std::to_string(factor));
@@ -105,28 +216,28 @@ void RealtimePlanner::set_feed_override(double factor) {
   command_issued();
 }
 
-void RealtimePlanner::stop() {
+void RealtimePlanner::Impl::stop() {
   stop_requested_ = true;
   command_issued();
 }
 
-void RealtimePlanner::resume() {
+void RealtimePlanner::Impl::resume() {
   stop_requested_ = false;
   command_issued();
 }
 
-double RealtimePlanner::speed_cap(const Slot& s) const {
+double RealtimePlanner::Impl::speed_cap(const Slot& s) const {
   if (stop_requested_) return 0;
   // V_F scaled by the override, capped by V_max,i (eq. 3); an override below 1 also scales V_max,i
   // so that it slows segments whose feed is unlimited.
   return std::min(feed_override_ * s.feed, std::min(1.0, feed_override_) * s.geometry.max_velocity);
 }
 
-const Eigen::VectorXd& RealtimePlanner::end_point(int i) const {
+const Eigen::VectorXd& RealtimePlanner::Impl::end_point(int i) const {
   return i + 1 < count_ ? slot(i + 1).start : last_point_;
 }
 
-WindowSegment RealtimePlanner::window_segment(int j, int k) const {
+WindowSegment RealtimePlanner::Impl::window_segment(int j, int k) const {
   const Slot& s = slot(j);
   WindowSegment w;
   w.length = s.geometry.length;
@@ -145,7 +256,7 @@ WindowSegment RealtimePlanner::window_segment(int j, int k) const {
 // bound at a corner a <= previous_window_end_ - 1 equals the one stored there, every bound before
 // it is unchanged too, and the pass stops (grbl's planner makes the same observation): a re-plan
 // per segment then costs a few steps instead of k, with bit-identical results.
-double RealtimePlanner::reverse_pass_to_front(int k) {
+double RealtimePlanner::Impl::reverse_pass_to_front(int k) {
   double bound = 0;  // at rest at the window's end
   WindowSegment after = window_segment(k - 1, k);
   for (int j = k - 1; j >= 1; --j) {
@@ -162,7 +273,7 @@ double RealtimePlanner::reverse_pass_to_front(int k) {
   return bound;
 }
 
-void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
+void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offset) {
   if (stop_requested_ && start_speed_sq == 0) {
     // Already at rest: a stop holds here (a zero-speed profile would skip the segment).
     start_offset_ = start_offset;
@@ -201,13 +312,13 @@ void RealtimePlanner::plan_block(double start_speed_sq, double start_offset) {
   }
 }
 
-void RealtimePlanner::advance_block() {
+void RealtimePlanner::Impl::advance_block() {
   const double end_speed = corner_speed_;
   const double end_radius = end_speed > 0 ? transition_radius(slot(0).end_corner, end_speed) : 0.0;
   advance_block(straight_.duration() + transition_time_, end_speed, end_radius);
 }
 
-void RealtimePlanner::advance_block(double duration, double end_speed, double end_radius) {
+void RealtimePlanner::Impl::advance_block(double duration, double end_speed, double end_radius) {
   scaled_ = false;
   if (stops_in_segment_) {
     start_offset_ += straight_.length;
@@ -237,7 +348,7 @@ void RealtimePlanner::advance_block(double duration, double end_speed, double en
   plan_block(end_speed * end_speed, end_radius);
 }
 
-void RealtimePlanner::replan_straight_at(std::int64_t sample) {
+void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
   const double local = local_time(sample);
   const double offset = start_offset_ + straight_.distance_at(local);
   const double speed = straight_.speed_at(local);
@@ -248,16 +359,16 @@ void RealtimePlanner::replan_straight_at(std::int64_t sample) {
 // The block's start is kept as a sample index plus a remainder under one period, so that the
 // time within the block keeps full precision however long the trajectory (t = i T itself would
 // lose about 1e-13 s at an hour, a micro-radian's worth in the second differences).
-double RealtimePlanner::local_time(std::int64_t sample) const {
+double RealtimePlanner::Impl::local_time(std::int64_t sample) const {
   return static_cast<double>(sample - block_start_sample_) * options_.period - block_start_offset_;
 }
 
-void RealtimePlanner::start_block_at(std::int64_t sample) {
+void RealtimePlanner::Impl::start_block_at(std::int64_t sample) {
   block_start_sample_ = sample;
   block_start_offset_ = 0;
 }
 
-void RealtimePlanner::shift_block_start(double duration) {
+void RealtimePlanner::Impl::shift_block_start(double duration) {
   block_start_offset_ += duration;
   const double whole = std::floor(block_start_offset_ / options_.period);
   block_start_sample_ += static_cast<std::int64_t>(whole);
@@ -270,12 +381,12 @@ void RealtimePlanner::shift_block_start(double duration) {
 // p'(tau) = v_t R_i + A_t tau; |A_t,j| sigma^2 <= A_max^j leaves room for a sigma' of either sign,
 // found per axis. sigma goes towards the cap of the corner (0 for a stop) at 90 % of the most the
 // limits allow, in steps of 1/16 of a period (the margin covers the change within a step).
-double RealtimePlanner::corner_cap() const {
+double RealtimePlanner::Impl::corner_cap() const {
   if (stop_requested_) return 0;
   return count_ > 1 ? std::min(speed_cap(slot(0)), speed_cap(slot(1))) : 0.0;
 }
 
-void RealtimePlanner::scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const {
+void RealtimePlanner::Impl::scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const {
   const Slot& front = slot(0);
   const Corner& corner = front.end_corner;
   lo = -std::numeric_limits<double>::infinity();
@@ -293,7 +404,7 @@ void RealtimePlanner::scaled_rate_bounds(double tau, double sigma, double& lo, d
   hi = std::max(hi, 0.0);
 }
 
-RealtimePlanner::ScaledEnd RealtimePlanner::advance_scaled(double local) {
+RealtimePlanner::Impl::ScaledEnd RealtimePlanner::Impl::advance_scaled(double local) {
   const double span = local - scaled_local_;
   if (span <= 0) return ScaledEnd::None;
   const int steps = std::max(1, static_cast<int>(std::ceil(span / (options_.period / 16))));
@@ -342,7 +453,7 @@ RealtimePlanner::ScaledEnd RealtimePlanner::advance_scaled(double local) {
   return ScaledEnd::None;
 }
 
-void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
+void RealtimePlanner::Impl::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
   const Slot& front = slot(0);
   if (phase_ == Phase::Straight) {
     const double s = start_offset_ + straight_.distance_at(local_time);
@@ -355,7 +466,7 @@ void RealtimePlanner::write_position(double local_time, Eigen::Ref<Eigen::Vector
   }
 }
 
-PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
+PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
   const std::int64_t sample = sample_index_++;
   const double t = static_cast<double>(sample) * options_.period;
   current_time_ = t;
@@ -430,5 +541,37 @@ PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
   ++end_samples_;
   return end_samples_ >= 2 ? PlannerStatus::Finished : PlannerStatus::Working;
 }
+
+RealtimePlanner::RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
+                                 const Eigen::Ref<const Eigen::VectorXd>& start)
+    : impl_(std::make_unique<Impl>(limits, options, start)) {}
+RealtimePlanner::~RealtimePlanner() = default;
+RealtimePlanner::RealtimePlanner(RealtimePlanner&&) noexcept = default;
+RealtimePlanner& RealtimePlanner::operator=(RealtimePlanner&&) noexcept = default;
+
+int RealtimePlanner::axes() const { return impl_->axes(); }
+const PlannerOptions& RealtimePlanner::options() const { return impl_->options_; }
+bool RealtimePlanner::can_append() const { return impl_->can_append(); }
+void RealtimePlanner::append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed) {
+  impl_->append(position, feed);
+}
+void RealtimePlanner::finish() { impl_->finish(); }
+void RealtimePlanner::set_feed_override(double factor) { impl_->set_feed_override(factor); }
+double RealtimePlanner::feed_override() const { return impl_->feed_override_; }
+void RealtimePlanner::stop() { impl_->stop(); }
+void RealtimePlanner::resume() { impl_->resume(); }
+bool RealtimePlanner::stop_requested() const { return impl_->stop_requested_; }
+double RealtimePlanner::last_command_effect_time() const { return impl_->command_effect_time_; }
+double RealtimePlanner::path_speed() const { return impl_->path_speed_; }
+double RealtimePlanner::current_speed_cap() const {
+  return impl_->count_ > 0 ? impl_->speed_cap(impl_->slot(0)) : 0.0;
+}
+PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) { return impl_->next_sample(out); }
+double RealtimePlanner::next_sample_time() const {
+  return static_cast<double>(impl_->sample_index_) * impl_->options_.period;
+}
+std::int64_t RealtimePlanner::segments_appended() const { return impl_->segments_appended_; }
+std::int64_t RealtimePlanner::segments_completed() const { return impl_->segments_completed_; }
+const DurationStats& RealtimePlanner::replan_stats() const { return impl_->replan_stats_; }
 
 }  // namespace mrtsltp::planner

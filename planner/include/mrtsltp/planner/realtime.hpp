@@ -35,14 +35,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
-#include <vector>
+#include <memory>
 
 #include "mrtsltp/planner/duration_stats.hpp"
 #include "mrtsltp/planner/limits.hpp"
-#include "mrtsltp/planner/lookahead.hpp"
-#include "mrtsltp/planner/segment.hpp"
-#include "mrtsltp/planner/straight_profile.hpp"
-#include "mrtsltp/planner/transition.hpp"
 
 namespace mrtsltp::planner {
 
@@ -79,9 +75,12 @@ class RealtimePlanner {
 
   RealtimePlanner(const AxisLimits& limits, const PlannerOptions& options,
                   const Eigen::Ref<const Eigen::VectorXd>& start);
+  ~RealtimePlanner();
+  RealtimePlanner(RealtimePlanner&&) noexcept;
+  RealtimePlanner& operator=(RealtimePlanner&&) noexcept;
 
-  int axes() const { return static_cast<int>(last_point_.size()); }
-  const PlannerOptions& options() const { return options_; }
+  int axes() const;
+  const PlannerOptions& options() const;
 
   // True when append() can take another position (the window is not full).
   bool can_append() const;
@@ -96,16 +95,16 @@ class RealtimePlanner {
   // Feed override factor F (3.1), kMinFeedOverride <= F <= kMaxFeedOverride; throws
   // std::invalid_argument otherwise. Takes effect as described above.
   void set_feed_override(double factor);
-  double feed_override() const { return feed_override_; }
+  double feed_override() const;
   void stop();    // stop command (3.2)
   void resume();  // after stop(): continue from rest to the same end
-  bool stop_requested() const { return stop_requested_; }
+  bool stop_requested() const;
   // Sample time at which the latest command took effect (the first re-plan after it); NaN while
   // it is pending or when there was none. The first sample that differs follows one period later.
-  double last_command_effect_time() const { return command_effect_time_; }
+  double last_command_effect_time() const;
   // Generalized path speed at the last sample, and the current segment's speed cap.
-  double path_speed() const { return path_speed_; }
-  double current_speed_cap() const { return count_ > 0 ? speed_cap(slot(0)) : 0.0; }
+  double path_speed() const;
+  double current_speed_cap() const;
 
   static constexpr double kMinFeedOverride = 1e-3;
   static constexpr double kMaxFeedOverride = 100;
@@ -114,96 +113,16 @@ class RealtimePlanner {
   PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out);
 
   // Time of the sample the next call to next_sample() returns.
-  double next_sample_time() const { return static_cast<double>(sample_index_) * options_.period; }
-  std::int64_t segments_appended() const { return segments_appended_; }
-  std::int64_t segments_completed() const { return segments_completed_; }
-  const DurationStats& replan_stats() const { return replan_stats_; }
+  double next_sample_time() const;
+  std::int64_t segments_appended() const;
+  std::int64_t segments_completed() const;
+  const DurationStats& replan_stats() const;
 
  private:
-  struct Slot {
-    Eigen::VectorXd start;  // position at the segment's start
-    Segment geometry;
-    double feed = 0;        // V_F
-    Corner end_corner;      // the corner with the next segment (valid if there is one)
-    double end_bound = 0;   // U at end_corner from the last reverse pass that reached it
-  };
-  enum class Phase { Idle, Straight, Transition, Stopped, Done };
-
-  Slot& slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
-  const Slot& slot(int i) const {
-    return slots_[static_cast<std::size_t>((front_ + i) % capacity())];
-  }
-  int capacity() const { return static_cast<int>(slots_.size()); }
-  double speed_cap(const Slot& s) const;
-  const Eigen::VectorXd& end_point(int i) const;
-
-  // The scalars MSLTP needs of window segment j of a window of k segments.
-  WindowSegment window_segment(int j, int k) const;
-  // Reverse pass (2.4) over the window of k segments; returns U at the front segment's end corner.
-  double reverse_pass_to_front(int k);
-  // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
-  void plan_block(double start_speed_sq, double start_offset);
-  // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done):
-  // after the block as planned, or after `duration` ending at `end_speed` (a scaled transition).
-  void advance_block();
-  void advance_block(double duration, double end_speed, double end_radius);
-  // The scaled traversal of a transition under way (see realtime.cpp).
-  enum class ScaledEnd { None, Transition, AtRest };
-  double corner_cap() const;
-  void scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const;
-  ScaledEnd advance_scaled(double local);
-  // Re-plans the straight part being executed from the position and speed at a sample.
-  void replan_straight_at(std::int64_t sample);
-  // Time since the block's start at a sample; the block's start moved to a sample, or on by a
-  // block's duration.
-  double local_time(std::int64_t sample) const;
-  void start_block_at(std::int64_t sample);
-  void shift_block_start(double duration);
-  void command_issued();
-  void write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out);
-
-  AxisLimits limits_;
-  PlannerOptions options_;
-  std::vector<Slot> slots_;      // ring of capacity k + 1: the front segment and k ahead
-  int front_ = 0;
-  int count_ = 0;                // segments in the ring
-  Eigen::VectorXd last_point_;   // end of the last appended segment (the start before any)
-  Eigen::VectorXd final_position_;    // the last position appended, kept even when merged
-  bool finished_ = false;
-
-  // Absolute index of the last segment of the previous window (-1: none). The reverse pass of the
-  // next window stops where it reproduces a bound of the previous one (see reverse_pass_to_front).
-  std::int64_t previous_window_end_ = -1;
-
-  // The block being executed.
-  Phase phase_ = Phase::Idle;
-  std::int64_t block_start_sample_ = 0;  // the block starts block_start_offset_ after this sample
-  double block_start_offset_ = 0;
-  double start_offset_ = 0;         // distance along the front segment where the straight part starts
-  StraightProfile straight_;
-  double corner_speed_ = 0;         // v_t at the front segment's end corner
-  double transition_time_ = 0;      // t_m of that transition (0: none)
-  bool window_was_short_ = false;   // planned with fewer than k segments known
-  bool grew_since_plan_ = false;
-  bool stops_in_segment_ = false;   // the straight part ends at rest before the segment's end
-  bool scaled_ = false;             // the transition is being traversed with a time scale
-  double scaled_tau_ = 0;           // its nominal time reached
-  double scaled_sigma_ = 1;         // its time scale
-  double scaled_local_ = 0;         // the block's local time at which tau and sigma hold
-  Eigen::VectorXd hold_;            // position while Stopped
-
-  double feed_override_ = 1;
-  bool stop_requested_ = false;
-  bool command_pending_ = false;    // a command arrived after the current block was planned
-  double command_effect_time_;
-  double current_time_ = 0;         // time of the sample being computed
-  double path_speed_ = 0;
-
-  std::int64_t sample_index_ = 0;
-  int end_samples_ = 0;
-  std::int64_t segments_appended_ = 0;
-  std::int64_t segments_completed_ = 0;
-  DurationStats replan_stats_;
+  // The window, the block being executed and the commands (realtime.cpp), allocated once by the
+  // constructor so that this header holds the interface alone.
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace mrtsltp::planner
