@@ -4,6 +4,8 @@ file(GLOB MRTSLTP_PLANNER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 if(MRTSLTP_PLANNER_BENCH_SOURCES)
   add_executable(planner_bench ${MRTSLTP_PLANNER_BENCH_SOURCES})
   target_link_libraries(planner_bench PRIVATE mrtsltp::planner benchmark::benchmark benchmark::benchmark_main)
+  # The look-ahead alone is measured too, through the library's private headers.
+  target_include_directories(planner_bench PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 endif()
 if(MRTSLTP_BUILD_SIM)
   file(GLOB MRTSLTP_SIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*.cpp)

@@ -7,10 +7,10 @@
 #include <random>
 #include <vector>
 
-#include "mrtsltp/planner/lookahead.hpp"
+#include "lookahead.hpp"
 #include "mrtsltp/planner/realtime.hpp"
-#include "mrtsltp/planner/segment.hpp"
-#include "mrtsltp/planner/transition.hpp"
+#include "segment.hpp"
+#include "transition.hpp"
 
 namespace {
 

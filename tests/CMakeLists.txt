@@ -28,6 +28,9 @@ target_include_directories(mrtsltp_cli_test_support PUBLIC cli)
 target_compile_definitions(mrtsltp_cli_test_support PRIVATE MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
 
 mrtsltp_add_test_suite(planner_tests planner mrtsltp_planner_test_support)
+# The planner's unit tests also test its internals (segment, transition, straight profile,
+# look-ahead), whose headers are private to the library.
+target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 mrtsltp_add_test_suite(robot_tests robot mrtsltp::robot mrtsltp_planner_test_support)
 mrtsltp_add_test_suite(cli_tests cli mrtsltp_cli_test_support mrtsltp::planner)
 if(MRTSLTP_BUILD_SIM)

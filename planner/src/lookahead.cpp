@@ -1,4 +1,4 @@
-#include "mrtsltp/planner/lookahead.hpp"
+#include "lookahead.hpp"
 
 #include <algorithm>
 

@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "mrtsltp/planner/lookahead.hpp"
-#include "mrtsltp/planner/segment.hpp"
-#include "mrtsltp/planner/straight_profile.hpp"
-#include "mrtsltp/planner/transition.hpp"
+#include "lookahead.hpp"
+#include "segment.hpp"
+#include "straight_profile.hpp"
+#include "transition.hpp"
 
 #include <algorithm>
 #include <chrono>

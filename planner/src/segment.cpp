@@ -1,4 +1,4 @@
-#include "mrtsltp/planner/segment.hpp"
+#include "segment.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "mrtsltp/planner/straight_profile.hpp"
+#include "straight_profile.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mrtsltp/planner/transition.hpp"
+#include "transition.hpp"
 
 #include <cmath>
 #include <limits>

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "mrtsltp/planner/segment.hpp"
-#include "mrtsltp/planner/transition.hpp"
+#include "segment.hpp"
+#include "transition.hpp"
 
 namespace mrtsltp::planner {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "mrtsltp/planner/lookahead.hpp"
+#include "lookahead.hpp"
 
 namespace mrtsltp::planner {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "mrtsltp/planner/straight_profile.hpp"
+#include "straight_profile.hpp"
 
 namespace mrtsltp::planner {
 namespace {

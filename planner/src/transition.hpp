@@ -22,7 +22,7 @@
 #include <Eigen/Core>
 
 #include "mrtsltp/planner/limits.hpp"
-#include "mrtsltp/planner/segment.hpp"
+#include "segment.hpp"
 
 namespace mrtsltp::planner {
 
