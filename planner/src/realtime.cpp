@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "block_clock.hpp"
 #include "lookahead.hpp"
 #include "segment.hpp"
 #include "straight_profile.hpp"
@@ -91,11 +92,6 @@ class RealtimePlanner::Impl {
   ScaledEnd advance_scaled(double local);
   // Re-plans the straight part being executed from the position and speed at a sample.
   void replan_straight_at(std::int64_t sample);
-  // Time since the block's start at a sample; the block's start moved to a sample, or on by a
-  // block's duration.
-  double local_time(std::int64_t sample) const;
-  void start_block_at(std::int64_t sample);
-  void shift_block_start(double duration);
   void command_issued();
   void write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out);
 
@@ -114,8 +110,7 @@ class RealtimePlanner::Impl {
 
   // The block being executed.
   Phase phase_ = Phase::Idle;
-  std::int64_t block_start_sample_ = 0;  // the block starts block_start_offset_ after this sample
-  double block_start_offset_ = 0;
+  BlockClock clock_;
   double start_offset_ = 0;         // distance along the front segment where the straight part starts
   StraightProfile straight_;
   double corner_speed_ = 0;         // v_t at the front segment's end corner
@@ -144,11 +139,12 @@ class RealtimePlanner::Impl {
 };
 
 RealtimePlanner::Impl::Impl(const AxisLimits& limits, const PlannerOptions& options,
-                                 const Eigen::Ref<const Eigen::VectorXd>& start)
+                            const Eigen::Ref<const Eigen::VectorXd>& start)
     : limits_(limits),
       options_(options),
       last_point_(start),
       final_position_(start),
+      clock_(options.period),
       hold_(start),
       command_effect_time_(std::numeric_limits<double>::quiet_NaN()) {
   validate(limits_);
@@ -323,7 +319,7 @@ void RealtimePlanner::Impl::advance_block(double duration, double end_speed, dou
   if (stops_in_segment_) {
     start_offset_ += straight_.length;
     if (!stop_requested_) {  // resumed while braking to the stop: go on from rest here
-      shift_block_start(duration);
+      clock_.shift(duration);
       plan_block(0, start_offset_);
       return;
     }
@@ -338,7 +334,7 @@ void RealtimePlanner::Impl::advance_block(double duration, double end_speed, dou
     phase_ = finished_ ? Phase::Done : Phase::Idle;
     return;
   }
-  shift_block_start(duration);
+  clock_.shift(duration);
   if (stop_requested_ && end_speed == 0) {
     hold_ = slot(0).start;  // stopped exactly at the corner point
     start_offset_ = 0;
@@ -349,30 +345,11 @@ void RealtimePlanner::Impl::advance_block(double duration, double end_speed, dou
 }
 
 void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
-  const double local = local_time(sample);
+  const double local = clock_.local_time(sample);
   const double offset = start_offset_ + straight_.distance_at(local);
   const double speed = straight_.speed_at(local);
-  start_block_at(sample);
+  clock_.start_at(sample);
   plan_block(speed * speed, offset);
-}
-
-// The block's start is kept as a sample index plus a remainder under one period, so that the
-// time within the block keeps full precision however long the trajectory (t = i T itself would
-// lose about 1e-13 s at an hour, a micro-radian's worth in the second differences).
-double RealtimePlanner::Impl::local_time(std::int64_t sample) const {
-  return static_cast<double>(sample - block_start_sample_) * options_.period - block_start_offset_;
-}
-
-void RealtimePlanner::Impl::start_block_at(std::int64_t sample) {
-  block_start_sample_ = sample;
-  block_start_offset_ = 0;
-}
-
-void RealtimePlanner::Impl::shift_block_start(double duration) {
-  block_start_offset_ += duration;
-  const double whole = std::floor(block_start_offset_ / options_.period);
-  block_start_sample_ += static_cast<std::int64_t>(whole);
-  block_start_offset_ -= whole * options_.period;
 }
 
 // Braking (or speeding up again) inside a transition that is under way: the parabola's geometry
@@ -473,20 +450,20 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   if (phase_ == Phase::Idle && count_ == 0 && finished_) phase_ = Phase::Done;
   if (phase_ == Phase::Stopped && !stop_requested_ && scaled_) {
     phase_ = Phase::Transition;  // resume inside the transition it stopped in
-    scaled_local_ = local_time(sample);
+    scaled_local_ = clock_.local_time(sample);
   }
   if ((phase_ == Phase::Idle && count_ > 0 && !stop_requested_) || (phase_ == Phase::Stopped && !stop_requested_)) {
     // Start from rest now (not when the previous block ended): after waiting for positions, or on
     // resume after a stop, from where the robot stands.
-    start_block_at(sample);
+    clock_.start_at(sample);
     plan_block(0, phase_ == Phase::Stopped ? start_offset_ : 0.0);
   }
-  const bool in_straight = phase_ == Phase::Straight && local_time(sample) < straight_.duration();
+  const bool in_straight = phase_ == Phase::Straight && clock_.local_time(sample) < straight_.duration();
   // Re-plan the straight part being executed when more of the path became known than when it was
   // planned (the window's end moved), or a command arrived.
   if (in_straight && (command_pending_ || (grew_since_plan_ && window_was_short_))) replan_straight_at(sample);
   while (phase_ == Phase::Straight || phase_ == Phase::Transition) {
-    const double local = local_time(sample);
+    const double local = clock_.local_time(sample);
     if (phase_ == Phase::Straight && local >= straight_.duration()) phase_ = Phase::Transition;
     if (phase_ == Phase::Transition && !scaled_ && command_pending_ && corner_speed_ > 0 &&
         corner_cap() < corner_speed_ && local < straight_.duration() + transition_time_) {
