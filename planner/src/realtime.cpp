@@ -4,6 +4,7 @@
 
 #include "block_clock.hpp"
 #include "lookahead.hpp"
+#include "scaled_transition.hpp"
 #include "segment.hpp"
 #include "straight_profile.hpp"
 #include "transition.hpp"
@@ -85,11 +86,10 @@ class RealtimePlanner::Impl {
   // after the block as planned, or after `duration` ending at `end_speed` (a scaled transition).
   void advance_block();
   void advance_block(double duration, double end_speed, double end_radius);
-  // The scaled traversal of a transition under way (see corner_cap below).
-  enum class ScaledEnd { None, Transition, AtRest };
+  // The cap on v_t of the front segment's end corner after the latest command.
   double corner_cap() const;
-  void scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const;
-  ScaledEnd advance_scaled(double local);
+  // Advances the scaled traversal of the transition under way to the block's local time.
+  ScaledTransition::End advance_scaled(double local);
   // Re-plans the straight part being executed from the position and speed at a sample.
   void replan_straight_at(std::int64_t sample);
   void command_issued();
@@ -119,9 +119,7 @@ class RealtimePlanner::Impl {
   bool grew_since_plan_ = false;
   bool stops_in_segment_ = false;   // the straight part ends at rest before the segment's end
   bool scaled_ = false;             // the transition is being traversed with a time scale
-  double scaled_tau_ = 0;           // its nominal time reached
-  double scaled_sigma_ = 1;         // its time scale
-  double scaled_local_ = 0;         // the block's local time at which tau and sigma hold
+  ScaledTransition scaled_transition_;
   Eigen::VectorXd hold_;            // position while Stopped
 
   double feed_override_ = 1;
@@ -352,82 +350,16 @@ void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
   plan_block(speed * speed, offset);
 }
 
-// Braking (or speeding up again) inside a transition that is under way: the parabola's geometry
-// is kept and traversed with a time scale, tau' = sigma (0 <= sigma <= 1, 1 = as planned). Each
-// axis then moves with p'(tau) sigma and accelerates with A_t sigma^2 + p'(tau) sigma', where
-// p'(tau) = v_t R_i + A_t tau; |A_t,j| sigma^2 <= A_max^j leaves room for a sigma' of either sign,
-// found per axis. sigma goes towards the cap of the corner (0 for a stop) at 90 % of the most the
-// limits allow, in steps of 1/16 of a period (the margin covers the change within a step).
 double RealtimePlanner::Impl::corner_cap() const {
   if (stop_requested_) return 0;
   return count_ > 1 ? std::min(speed_cap(slot(0)), speed_cap(slot(1))) : 0.0;
 }
 
-void RealtimePlanner::Impl::scaled_rate_bounds(double tau, double sigma, double& lo, double& hi) const {
+ScaledTransition::End RealtimePlanner::Impl::advance_scaled(double local) {
   const Slot& front = slot(0);
-  const Corner& corner = front.end_corner;
-  lo = -std::numeric_limits<double>::infinity();
-  hi = std::numeric_limits<double>::infinity();
-  for (Eigen::Index j = 0; j < front.geometry.direction.size(); ++j) {
-    const double accel = corner.accel * corner.accel_direction[j];
-    const double slope = corner_speed_ * front.geometry.direction[j] + accel * tau;  // p'_j(tau)
-    if (slope == 0) continue;
-    const double a = (-limits_.max_acceleration[j] - accel * sigma * sigma) / slope;
-    const double b = (limits_.max_acceleration[j] - accel * sigma * sigma) / slope;
-    lo = std::max(lo, std::min(a, b));
-    hi = std::min(hi, std::max(a, b));
-  }
-  lo = std::min(lo, 0.0);
-  hi = std::max(hi, 0.0);
-}
-
-RealtimePlanner::Impl::ScaledEnd RealtimePlanner::Impl::advance_scaled(double local) {
-  const double span = local - scaled_local_;
-  if (span <= 0) return ScaledEnd::None;
-  const int steps = std::max(1, static_cast<int>(std::ceil(span / (options_.period / 16))));
-  const double h = span / steps;
+  const ScaledTransition::Parabola parabola{front.geometry, front.end_corner, corner_speed_, transition_time_};
   const double target = std::min(1.0, corner_cap() / corner_speed_);
-  for (int i = 0; i < steps; ++i) {
-    // The rate allowed at the step's start and at its predicted end (the bounds move with tau
-    // and sigma), the smaller of the two, and sigma changing by at most 0.05 per step.
-    auto rate_at = [&](double tau, double sigma) {
-      double lo, hi;
-      scaled_rate_bounds(tau, sigma, lo, hi);
-      const double step_limit = 0.05 / h;
-      if (scaled_sigma_ > target) return std::max({0.9 * lo, (target - scaled_sigma_) / h, -step_limit});
-      if (scaled_sigma_ < target) return std::min({0.9 * hi, (target - scaled_sigma_) / h, step_limit});
-      return 0.0;
-    };
-    const double first = rate_at(scaled_tau_, scaled_sigma_);
-    const double second = rate_at(scaled_tau_ + scaled_sigma_ * h + 0.5 * first * h * h,
-                                  std::clamp(scaled_sigma_ + first * h, 0.0, 1.0));
-    const double rate = std::abs(second) < std::abs(first) ? second : first;
-    double dt = h;
-    ScaledEnd end = ScaledEnd::None;
-    if (rate < 0 && scaled_sigma_ + rate * h <= 0) {  // at rest within this step
-      dt = -scaled_sigma_ / rate;
-      end = ScaledEnd::AtRest;
-    }
-    const double advance = scaled_sigma_ * dt + 0.5 * rate * dt * dt;
-    if (scaled_tau_ + advance >= transition_time_) {  // the parabola ends within this step
-      const double left = transition_time_ - scaled_tau_;
-      // The root of sigma dt + rate dt^2 / 2 = left, in the form that does not cancel.
-      dt = 2 * left / (scaled_sigma_ + std::sqrt(std::max(0.0, scaled_sigma_ * scaled_sigma_ + 2 * rate * left)));
-      scaled_tau_ = transition_time_;
-      scaled_sigma_ = std::max(0.0, scaled_sigma_ + rate * dt);
-      scaled_local_ += i * h + dt;
-      return ScaledEnd::Transition;
-    }
-    scaled_tau_ += advance;
-    scaled_sigma_ = std::max(0.0, scaled_sigma_ + rate * dt);
-    if (end == ScaledEnd::AtRest) {
-      scaled_sigma_ = 0;
-      scaled_local_ += i * h + dt;
-      return end;
-    }
-  }
-  scaled_local_ = local;
-  return ScaledEnd::None;
+  return scaled_transition_.advance(local, target, parabola, limits_.max_acceleration, options_.period);
 }
 
 void RealtimePlanner::Impl::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
@@ -437,8 +369,9 @@ void RealtimePlanner::Impl::write_position(double local_time, Eigen::Ref<Eigen::
     out = front.start + front.geometry.direction * s;
     path_speed_ = straight_.speed_at(local_time);
   } else {
-    path_speed_ = corner_speed_ * (scaled_ ? scaled_sigma_ : 1.0);
-    const double tau = scaled_ ? scaled_tau_ : std::min(local_time - straight_.duration(), transition_time_);
+    path_speed_ = corner_speed_ * (scaled_ ? scaled_transition_.sigma() : 1.0);
+    const double tau =
+        scaled_ ? scaled_transition_.tau() : std::min(local_time - straight_.duration(), transition_time_);
     transition_position(end_point(0), front.geometry, front.end_corner, corner_speed_, tau, out);
   }
 }
@@ -450,7 +383,7 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   if (phase_ == Phase::Idle && count_ == 0 && finished_) phase_ = Phase::Done;
   if (phase_ == Phase::Stopped && !stop_requested_ && scaled_) {
     phase_ = Phase::Transition;  // resume inside the transition it stopped in
-    scaled_local_ = clock_.local_time(sample);
+    scaled_transition_.resume_at(clock_.local_time(sample));
   }
   if ((phase_ == Phase::Idle && count_ > 0 && !stop_requested_) || (phase_ == Phase::Stopped && !stop_requested_)) {
     // Start from rest now (not when the previous block ended): after waiting for positions, or on
@@ -469,23 +402,22 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
         corner_cap() < corner_speed_ && local < straight_.duration() + transition_time_) {
       // A command that lowers the speed arrived during the transition: brake on its parabola.
       scaled_ = true;
-      scaled_tau_ = local - straight_.duration();
-      scaled_sigma_ = 1;
-      scaled_local_ = local;
+      scaled_transition_.begin(local, local - straight_.duration());
     }
     if (phase_ == Phase::Transition && scaled_) {
       if (command_pending_) {
         command_pending_ = false;
         command_effect_time_ = t;
       }
-      const ScaledEnd end = advance_scaled(local);
-      if (end == ScaledEnd::Transition) {
+      const ScaledTransition::End end = advance_scaled(local);
+      if (end == ScaledTransition::End::Transition) {
         const double radius = transition_radius(slot(0).end_corner, corner_speed_);  // as committed
-        advance_block(scaled_local_, corner_speed_ * scaled_sigma_, radius);
+        advance_block(scaled_transition_.local(), corner_speed_ * scaled_transition_.sigma(), radius);
         continue;
       }
-      if (end == ScaledEnd::AtRest) {
-        transition_position(end_point(0), slot(0).geometry, slot(0).end_corner, corner_speed_, scaled_tau_, hold_);
+      if (end == ScaledTransition::End::AtRest) {
+        transition_position(end_point(0), slot(0).geometry, slot(0).end_corner, corner_speed_,
+                            scaled_transition_.tau(), hold_);
         phase_ = Phase::Stopped;
         continue;
       }
