@@ -1,19 +1,18 @@
 #include "mrtsltp/planner/realtime.hpp"
 
-#include <vector>
-
-#include "block_clock.hpp"
-#include "lookahead.hpp"
-#include "scaled_transition.hpp"
-#include "segment.hpp"
-#include "straight_profile.hpp"
-#include "transition.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "block_clock.hpp"
+#include "lookahead.hpp"
+#include "scaled_transition.hpp"
+#include "segment_window.hpp"
+#include "speed_caps.hpp"
+#include "straight_profile.hpp"
+#include "transition.hpp"
 
 namespace mrtsltp::planner {
 
@@ -54,32 +53,14 @@ class RealtimePlanner::Impl {
   void stop();
   void resume();
   PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out);
-  int axes() const { return static_cast<int>(last_point_.size()); }
+  int axes() const { return limits_.axes(); }
 
  private:
   friend class RealtimePlanner;
-
-  struct Slot {
-    Eigen::VectorXd start;  // position at the segment's start
-    Segment geometry;
-    double feed = 0;        // V_F
-    Corner end_corner;      // the corner with the next segment (valid if there is one)
-    double end_bound = 0;   // U at end_corner from the last reverse pass that reached it
-  };
+  using Slot = SegmentWindow::Slot;
   enum class Phase { Idle, Straight, Transition, Stopped, Done };
 
-  Slot& slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
-  const Slot& slot(int i) const {
-    return slots_[static_cast<std::size_t>((front_ + i) % capacity())];
-  }
-  int capacity() const { return static_cast<int>(slots_.size()); }
-  double speed_cap(const Slot& s) const;
-  const Eigen::VectorXd& end_point(int i) const;
-
-  // The scalars MSLTP needs of window segment j of a window of k segments.
-  WindowSegment window_segment(int j, int k) const;
-  // Reverse pass (2.4) over the window of k segments; returns U at the front segment's end corner.
-  double reverse_pass_to_front(int k);
+  double speed_cap(const Slot& s) const { return caps_.of(s.feed, s.geometry.max_velocity); }
   // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
   void plan_block(double start_speed_sq, double start_offset);
   // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done):
@@ -97,16 +78,8 @@ class RealtimePlanner::Impl {
 
   AxisLimits limits_;
   PlannerOptions options_;
-  std::vector<Slot> slots_;      // ring of capacity k + 1: the front segment and k ahead
-  int front_ = 0;
-  int count_ = 0;                // segments in the ring
-  Eigen::VectorXd last_point_;   // end of the last appended segment (the start before any)
-  Eigen::VectorXd final_position_;    // the last position appended, kept even when merged
-  bool finished_ = false;
-
-  // Absolute index of the last segment of the previous window (-1: none). The reverse pass of the
-  // next window stops where it reproduces a bound of the previous one (see reverse_pass_to_front).
-  std::int64_t previous_window_end_ = -1;
+  SegmentWindow window_;
+  SpeedCaps caps_;
 
   // The block being executed.
   Phase phase_ = Phase::Idle;
@@ -115,15 +88,11 @@ class RealtimePlanner::Impl {
   StraightProfile straight_;
   double corner_speed_ = 0;         // v_t at the front segment's end corner
   double transition_time_ = 0;      // t_m of that transition (0: none)
-  bool window_was_short_ = false;   // planned with fewer than k segments known
-  bool grew_since_plan_ = false;
   bool stops_in_segment_ = false;   // the straight part ends at rest before the segment's end
   bool scaled_ = false;             // the transition is being traversed with a time scale
   ScaledTransition scaled_transition_;
   Eigen::VectorXd hold_;            // position while Stopped
 
-  double feed_override_ = 1;
-  bool stop_requested_ = false;
   bool command_pending_ = false;    // a command arrived after the current block was planned
   double command_effect_time_;
   double current_time_ = 0;         // time of the sample being computed
@@ -131,41 +100,40 @@ class RealtimePlanner::Impl {
 
   std::int64_t sample_index_ = 0;
   int end_samples_ = 0;
-  std::int64_t segments_appended_ = 0;
-  std::int64_t segments_completed_ = 0;
   DurationStats replan_stats_;
 };
+
+namespace {
+
+// The constructor's checks, made before the window is allocated.
+const PlannerOptions& checked(const AxisLimits& limits, const PlannerOptions& options,
+                              const Eigen::Ref<const Eigen::VectorXd>& start) {
+  validate(limits);
+  validate(options);
+  if (start.size() != limits.axes()) {
+    throw std::invalid_argument("the start position has " + std::to_string(start.size()) +
+                                " axes but the limits have " + std::to_string(limits.axes()));
+  }
+  if (!start.allFinite()) throw std::invalid_argument("the start position is not finite");
+  return options;
+}
+
+}  // namespace
 
 RealtimePlanner::Impl::Impl(const AxisLimits& limits, const PlannerOptions& options,
                             const Eigen::Ref<const Eigen::VectorXd>& start)
     : limits_(limits),
-      options_(options),
-      last_point_(start),
-      final_position_(start),
+      options_(checked(limits, options, start)),
+      window_(limits_, options_, start),
       clock_(options.period),
       hold_(start),
-      command_effect_time_(std::numeric_limits<double>::quiet_NaN()) {
-  validate(limits_);
-  validate(options_);
-  if (start.size() != limits_.axes()) {
-    throw std::invalid_argument("the start position has " + std::to_string(start.size()) +
-                                " axes but the limits have " + std::to_string(limits_.axes()));
-  }
-  if (!start.allFinite()) throw std::invalid_argument("the start position is not finite");
-  const int n = limits_.axes();
-  slots_.resize(static_cast<std::size_t>(options_.lookahead) + 1);
-  for (Slot& s : slots_) {
-    s.start.resize(n);
-    s.geometry.direction.resize(n);
-    s.end_corner.accel_direction.resize(n);
-  }
-}
+      command_effect_time_(std::numeric_limits<double>::quiet_NaN()) {}
 
-bool RealtimePlanner::Impl::can_append() const { return !finished_ && count_ < capacity(); }
+bool RealtimePlanner::Impl::can_append() const { return !window_.finished() && !window_.full(); }
 
 void RealtimePlanner::Impl::append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed) {
-  if (finished_) throw std::logic_error("append() after finish()");
-  if (count_ == capacity()) throw std::logic_error("append() on a full window; check can_append()");
+  if (window_.finished()) throw std::logic_error("append() after finish()");
+  if (window_.full()) throw std::logic_error("append() on a full window; check can_append()");
   if (position.size() != axes()) {
     throw std::invalid_argument("position has " + std::to_string(position.size()) +
                                 " axes, expected " + std::to_string(axes()));
@@ -174,31 +142,18 @@ void RealtimePlanner::Impl::append(const Eigen::Ref<const Eigen::VectorXd>& posi
   if (std::isnan(feed) || !(feed > 0)) {
     throw std::invalid_argument("feed velocity must be > 0, got " + std::to_string(feed));
   }
-  if (!std::isfinite((position - last_point_).norm())) throw std::invalid_argument("segment length overflows");
-  final_position_ = position;  // the stream ends exactly here, merged or not
-  if (is_repeated_point(position, last_point_)) return;  // merged
-
-  Slot& added = slot(count_);
-  added.start = last_point_;
-  describe_segment(last_point_, position, limits_, added.geometry);
-  added.feed = feed;
-  if (count_ > 0) {
-    Slot& before = slot(count_ - 1);
-    describe_corner(before.geometry, added.geometry, limits_, options_.max_corner_deviation,
-                    before.end_corner);
+  if (!std::isfinite((position - window_.last_point()).norm())) {
+    throw std::invalid_argument("segment length overflows");
   }
-  last_point_ = position;
-  ++count_;
-  ++segments_appended_;
-  grew_since_plan_ = true;
+  window_.append(position, feed);
 }
 
-void RealtimePlanner::Impl::finish() { finished_ = true; }
+void RealtimePlanner::Impl::finish() { window_.finish(); }
 
 void RealtimePlanner::Impl::command_issued() {
   command_pending_ = true;
   command_effect_time_ = std::numeric_limits<double>::quiet_NaN();
-  previous_window_end_ = -1;  // every cap may have changed: the next reverse pass runs in full
+  window_.forget_previous_window();
 }
 
 void RealtimePlanner::Impl::set_feed_override(double factor) {
@@ -206,90 +161,42 @@ void RealtimePlanner::Impl::set_feed_override(double factor) {
     throw std::invalid_argument("feed override must be between " + std::to_string(kMinFeedOverride) +
                                 " and " + std::to_string(kMaxFeedOverride) + ", got " + std::to_string(factor));
   }
-  feed_override_ = factor;
+  caps_.feed_override = factor;
   command_issued();
 }
 
 void RealtimePlanner::Impl::stop() {
-  stop_requested_ = true;
+  caps_.stop = true;
   command_issued();
 }
 
 void RealtimePlanner::Impl::resume() {
-  stop_requested_ = false;
+  caps_.stop = false;
   command_issued();
 }
 
-double RealtimePlanner::Impl::speed_cap(const Slot& s) const {
-  if (stop_requested_) return 0;
-  // V_F scaled by the override, capped by V_max,i (eq. 3); an override below 1 also scales V_max,i
-  // so that it slows segments whose feed is unlimited.
-  return std::min(feed_override_ * s.feed, std::min(1.0, feed_override_) * s.geometry.max_velocity);
-}
-
-const Eigen::VectorXd& RealtimePlanner::Impl::end_point(int i) const {
-  return i + 1 < count_ ? slot(i + 1).start : last_point_;
-}
-
-WindowSegment RealtimePlanner::Impl::window_segment(int j, int k) const {
-  const Slot& s = slot(j);
-  WindowSegment w;
-  w.length = s.geometry.length;
-  w.accel = s.geometry.max_acceleration;
-  if (j + 1 < k) {
-    const double cap = std::min(speed_cap(s), speed_cap(slot(j + 1)));  // 2.3, both segments
-    w.end_radius_per_speed_sq = s.end_corner.radius_per_speed_sq;
-    w.end_speed_sq_cap = std::min(s.end_corner.geometric_speed_sq_cap, cap * cap);
-  }
-  return w;  // the window's last segment ends at rest: c = 0, cap 0
-}
-
-// The reverse pass of lookahead.hpp, from the window's end towards the front. U at corner a
-// depends only on segment a + 1, corner a and U at corner a + 1; since the previous window, only
-// the corner after its last segment (absolute index previous_window_end_) has changed. So once a
-// bound at a corner a <= previous_window_end_ - 1 equals the one stored there, every bound before
-// it is unchanged too, and the pass stops (grbl's planner makes the same observation): a re-plan
-// per segment then costs a few steps instead of k, with bit-identical results.
-double RealtimePlanner::Impl::reverse_pass_to_front(int k) {
-  double bound = 0;  // at rest at the window's end
-  WindowSegment after = window_segment(k - 1, k);
-  for (int j = k - 1; j >= 1; --j) {
-    const WindowSegment before = window_segment(j - 1, k);
-    bound = reverse_bound(after, before.end_radius_per_speed_sq, before.end_speed_sq_cap, bound);
-    Slot& corner_slot = slot(j - 1);
-    if (options_.incremental_reverse_pass && segments_completed_ + j - 1 <= previous_window_end_ - 1 &&
-        bound == corner_slot.end_bound) {
-      return slot(0).end_bound;
-    }
-    corner_slot.end_bound = bound;
-    after = before;
-  }
-  return bound;
-}
-
 void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offset) {
-  if (stop_requested_ && start_speed_sq == 0) {
+  if (caps_.stop && start_speed_sq == 0) {
     // Already at rest: a stop holds here (a zero-speed profile would skip the segment).
     start_offset_ = start_offset;
-    hold_ = slot(0).start + slot(0).geometry.direction * start_offset;
+    hold_ = window_.slot(0).start + window_.slot(0).geometry.direction * start_offset;
     phase_ = Phase::Stopped;
     return;
   }
   const auto clock_start = options_.measure_replan_time ? std::chrono::steady_clock::now()
                                                         : std::chrono::steady_clock::time_point{};
-  const int k = std::min(count_, options_.lookahead);
-  const double front_bound = reverse_pass_to_front(k);
-  previous_window_end_ = segments_completed_ + k - 1;
-  const WindowSegment front_segment = window_segment(0, k);
+  const int k = std::min(window_.count(), options_.lookahead);
+  const double front_bound = window_.reverse_pass(k, caps_);
+  const WindowSegment front_segment = window_.window_segment(0, k, caps_);
   const double end_speed_sq = forward_bound(front_segment, start_speed_sq, start_offset, front_bound);
 
-  const Slot& front = slot(0);
+  const Slot& front = window_.slot(0);
   const double end_radius = front_segment.end_radius_per_speed_sq * end_speed_sq;
   const double straight_length = front.geometry.length - start_offset - end_radius;
   straight_ = plan_straight(straight_length, start_speed_sq, end_speed_sq, speed_cap(front),
                             front.geometry.max_acceleration);
   // A stop that ends within this segment: no transition; the block ends at rest (Stopped).
-  stops_in_segment_ = stop_requested_ && straight_.length < straight_length;
+  stops_in_segment_ = caps_.stop && straight_.length < straight_length;
   corner_speed_ = stops_in_segment_ ? 0.0 : std::sqrt(end_speed_sq);
   transition_time_ = k > 1 ? transition_duration(front.end_corner, corner_speed_) : 0.0;
   start_offset_ = start_offset;
@@ -298,8 +205,6 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
     command_pending_ = false;
     command_effect_time_ = current_time_;
   }
-  window_was_short_ = k < options_.lookahead && !finished_;
-  grew_since_plan_ = false;
   if (options_.measure_replan_time) {
     replan_stats_.add(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count());
@@ -308,7 +213,7 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
 
 void RealtimePlanner::Impl::advance_block() {
   const double end_speed = corner_speed_;
-  const double end_radius = end_speed > 0 ? transition_radius(slot(0).end_corner, end_speed) : 0.0;
+  const double end_radius = end_speed > 0 ? transition_radius(window_.slot(0).end_corner, end_speed) : 0.0;
   advance_block(straight_.duration() + transition_time_, end_speed, end_radius);
 }
 
@@ -316,25 +221,23 @@ void RealtimePlanner::Impl::advance_block(double duration, double end_speed, dou
   scaled_ = false;
   if (stops_in_segment_) {
     start_offset_ += straight_.length;
-    if (!stop_requested_) {  // resumed while braking to the stop: go on from rest here
+    if (!caps_.stop) {  // resumed while braking to the stop: go on from rest here
       clock_.shift(duration);
       plan_block(0, start_offset_);
       return;
     }
-    hold_ = slot(0).start + slot(0).geometry.direction * start_offset_;
+    hold_ = window_.slot(0).start + window_.slot(0).geometry.direction * start_offset_;
     phase_ = Phase::Stopped;
     return;
   }
-  front_ = (front_ + 1) % capacity();
-  --count_;
-  ++segments_completed_;
-  if (count_ == 0) {
-    phase_ = finished_ ? Phase::Done : Phase::Idle;
+  window_.drop_front();
+  if (window_.count() == 0) {
+    phase_ = window_.finished() ? Phase::Done : Phase::Idle;
     return;
   }
   clock_.shift(duration);
-  if (stop_requested_ && end_speed == 0) {
-    hold_ = slot(0).start;  // stopped exactly at the corner point
+  if (caps_.stop && end_speed == 0) {
+    hold_ = window_.slot(0).start;  // stopped exactly at the corner point
     start_offset_ = 0;
     phase_ = Phase::Stopped;
     return;
@@ -351,19 +254,19 @@ void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
 }
 
 double RealtimePlanner::Impl::corner_cap() const {
-  if (stop_requested_) return 0;
-  return count_ > 1 ? std::min(speed_cap(slot(0)), speed_cap(slot(1))) : 0.0;
+  if (caps_.stop) return 0;
+  return window_.count() > 1 ? std::min(speed_cap(window_.slot(0)), speed_cap(window_.slot(1))) : 0.0;
 }
 
 ScaledTransition::End RealtimePlanner::Impl::advance_scaled(double local) {
-  const Slot& front = slot(0);
+  const Slot& front = window_.slot(0);
   const ScaledTransition::Parabola parabola{front.geometry, front.end_corner, corner_speed_, transition_time_};
   const double target = std::min(1.0, corner_cap() / corner_speed_);
   return scaled_transition_.advance(local, target, parabola, limits_.max_acceleration, options_.period);
 }
 
 void RealtimePlanner::Impl::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
-  const Slot& front = slot(0);
+  const Slot& front = window_.slot(0);
   if (phase_ == Phase::Straight) {
     const double s = start_offset_ + straight_.distance_at(local_time);
     out = front.start + front.geometry.direction * s;
@@ -372,7 +275,7 @@ void RealtimePlanner::Impl::write_position(double local_time, Eigen::Ref<Eigen::
     path_speed_ = corner_speed_ * (scaled_ ? scaled_transition_.sigma() : 1.0);
     const double tau =
         scaled_ ? scaled_transition_.tau() : std::min(local_time - straight_.duration(), transition_time_);
-    transition_position(end_point(0), front.geometry, front.end_corner, corner_speed_, tau, out);
+    transition_position(window_.end_point(0), front.geometry, front.end_corner, corner_speed_, tau, out);
   }
 }
 
@@ -380,12 +283,12 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   const std::int64_t sample = sample_index_++;
   const double t = static_cast<double>(sample) * options_.period;
   current_time_ = t;
-  if (phase_ == Phase::Idle && count_ == 0 && finished_) phase_ = Phase::Done;
-  if (phase_ == Phase::Stopped && !stop_requested_ && scaled_) {
+  if (phase_ == Phase::Idle && window_.count() == 0 && window_.finished()) phase_ = Phase::Done;
+  if (phase_ == Phase::Stopped && !caps_.stop && scaled_) {
     phase_ = Phase::Transition;  // resume inside the transition it stopped in
     scaled_transition_.resume_at(clock_.local_time(sample));
   }
-  if ((phase_ == Phase::Idle && count_ > 0 && !stop_requested_) || (phase_ == Phase::Stopped && !stop_requested_)) {
+  if ((phase_ == Phase::Idle && window_.count() > 0 && !caps_.stop) || (phase_ == Phase::Stopped && !caps_.stop)) {
     // Start from rest now (not when the previous block ended): after waiting for positions, or on
     // resume after a stop, from where the robot stands.
     clock_.start_at(sample);
@@ -394,7 +297,7 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   const bool in_straight = phase_ == Phase::Straight && clock_.local_time(sample) < straight_.duration();
   // Re-plan the straight part being executed when more of the path became known than when it was
   // planned (the window's end moved), or a command arrived.
-  if (in_straight && (command_pending_ || (grew_since_plan_ && window_was_short_))) replan_straight_at(sample);
+  if (in_straight && (command_pending_ || window_.grew_since_short_plan())) replan_straight_at(sample);
   while (phase_ == Phase::Straight || phase_ == Phase::Transition) {
     const double local = clock_.local_time(sample);
     if (phase_ == Phase::Straight && local >= straight_.duration()) phase_ = Phase::Transition;
@@ -411,12 +314,12 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
       }
       const ScaledTransition::End end = advance_scaled(local);
       if (end == ScaledTransition::End::Transition) {
-        const double radius = transition_radius(slot(0).end_corner, corner_speed_);  // as committed
+        const double radius = transition_radius(window_.slot(0).end_corner, corner_speed_);  // as committed
         advance_block(scaled_transition_.local(), corner_speed_ * scaled_transition_.sigma(), radius);
         continue;
       }
       if (end == ScaledTransition::End::AtRest) {
-        transition_position(end_point(0), slot(0).geometry, slot(0).end_corner, corner_speed_,
+        transition_position(window_.end_point(0), window_.slot(0).geometry, window_.slot(0).end_corner, corner_speed_,
                             scaled_transition_.tau(), hold_);
         phase_ = Phase::Stopped;
         continue;
@@ -441,12 +344,12 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   if (phase_ == Phase::Idle) {
     // At rest where the front segment starts: the first position before any motion (a stop at
     // t = 0 holds it), or the last known position while starved (then the ring is empty).
-    out = count_ > 0 ? slot(0).start : last_point_;
-    return stop_requested_ ? PlannerStatus::Stopped : PlannerStatus::Starved;
+    out = window_.count() > 0 ? window_.slot(0).start : window_.last_point();
+    return caps_.stop ? PlannerStatus::Stopped : PlannerStatus::Starved;
   }
   // At the end: exactly the last position given, even when it was merged into the one before
   // (within kRepeatTolerance of it).
-  out = final_position_;
+  out = window_.final_position();
   ++end_samples_;
   return end_samples_ >= 2 ? PlannerStatus::Finished : PlannerStatus::Working;
 }
@@ -466,21 +369,21 @@ void RealtimePlanner::append(const Eigen::Ref<const Eigen::VectorXd>& position, 
 }
 void RealtimePlanner::finish() { impl_->finish(); }
 void RealtimePlanner::set_feed_override(double factor) { impl_->set_feed_override(factor); }
-double RealtimePlanner::feed_override() const { return impl_->feed_override_; }
+double RealtimePlanner::feed_override() const { return impl_->caps_.feed_override; }
 void RealtimePlanner::stop() { impl_->stop(); }
 void RealtimePlanner::resume() { impl_->resume(); }
-bool RealtimePlanner::stop_requested() const { return impl_->stop_requested_; }
+bool RealtimePlanner::stop_requested() const { return impl_->caps_.stop; }
 double RealtimePlanner::last_command_effect_time() const { return impl_->command_effect_time_; }
 double RealtimePlanner::path_speed() const { return impl_->path_speed_; }
 double RealtimePlanner::current_speed_cap() const {
-  return impl_->count_ > 0 ? impl_->speed_cap(impl_->slot(0)) : 0.0;
+  return impl_->window_.count() > 0 ? impl_->speed_cap(impl_->window_.slot(0)) : 0.0;
 }
 PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) { return impl_->next_sample(out); }
 double RealtimePlanner::next_sample_time() const {
   return static_cast<double>(impl_->sample_index_) * impl_->options_.period;
 }
-std::int64_t RealtimePlanner::segments_appended() const { return impl_->segments_appended_; }
-std::int64_t RealtimePlanner::segments_completed() const { return impl_->segments_completed_; }
+std::int64_t RealtimePlanner::segments_appended() const { return impl_->window_.segments_appended(); }
+std::int64_t RealtimePlanner::segments_completed() const { return impl_->window_.segments_completed(); }
 const DurationStats& RealtimePlanner::replan_stats() const { return impl_->replan_stats_; }
 
 }  // namespace mrtsltp::planner

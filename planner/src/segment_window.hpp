@@ -1,0 +1,94 @@
+// Buffer 2 of the paper's Fig. 28: the segments known ahead of the robot, each with its geometry
+// (eq. 1-3) and the corner at its end (2.2-2.3) computed once, when its position arrives.
+//
+// The look-ahead window is k segments (PlannerOptions::lookahead): the front segment, being
+// executed, and the k - 1 after it; MSLTP plans over them, ending at rest at the window's end. The
+// ring holds k + 1: the window and the segment that enters it when the front segment is done, so
+// that the next window is complete as soon as a block ends, inside next_sample(), before the
+// caller can append again. Memory is bounded by k, not by the stream.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "lookahead.hpp"
+#include "mrtsltp/planner/limits.hpp"
+#include "mrtsltp/planner/realtime.hpp"
+#include "segment.hpp"
+#include "speed_caps.hpp"
+#include "transition.hpp"
+
+namespace mrtsltp::planner {
+
+class SegmentWindow {
+ public:
+  struct Slot {
+    Eigen::VectorXd start;  // position at the segment's start
+    Segment geometry;
+    double feed = 0;        // V_F
+    Corner end_corner;      // the corner with the next segment (valid if there is one)
+    double end_bound = 0;   // U at end_corner from the last reverse pass that reached it
+  };
+
+  // Allocates the ring; `options` must be valid.
+  SegmentWindow(const AxisLimits& limits, const PlannerOptions& options,
+                const Eigen::Ref<const Eigen::VectorXd>& start);
+
+  int count() const { return count_; }  // segments in the ring
+  bool full() const { return count_ == capacity(); }
+  bool finished() const { return finished_; }
+  // Segment i from the front (0: the one being executed), i < count().
+  const Slot& slot(int i) const { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
+  // Where segment i ends.
+  const Eigen::VectorXd& end_point(int i) const { return i + 1 < count_ ? slot(i + 1).start : last_point_; }
+  // The end of the last segment appended (the start before any).
+  const Eigen::VectorXd& last_point() const { return last_point_; }
+  // The last position appended, kept even when it was merged into the one before.
+  const Eigen::VectorXd& final_position() const { return final_position_; }
+  std::int64_t segments_appended() const { return segments_appended_; }
+  std::int64_t segments_completed() const { return segments_completed_; }
+
+  // Appends the segment to `position` (checked by the planner; not full, not finished), or merges
+  // a repeated point.
+  void append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed);
+  void finish() { finished_ = true; }
+  // The front segment is done.
+  void drop_front();
+
+  // The scalars MSLTP needs of segment j of a window of k segments under the caps.
+  WindowSegment window_segment(int j, int k, const SpeedCaps& caps) const;
+  // Reverse pass (2.4) over the window of the first k segments; returns U at the front segment's
+  // end corner. Remembers the window, for the next pass and for grew_since_short_plan().
+  double reverse_pass(int k, const SpeedCaps& caps);
+  // Every cap may have changed (a command): the next reverse pass runs in full.
+  void forget_previous_window() { previous_window_end_ = -1; }
+  // True when the last pass had fewer than k segments before the end of an unfinished stream and
+  // more have arrived since: the block being executed could now be planned better.
+  bool grew_since_short_plan() const { return since_pass_ == SincePass::ShortThenGrown; }
+
+ private:
+  enum class SincePass { Full, Short, ShortThenGrown };
+
+  int capacity() const { return static_cast<int>(slots_.size()); }
+  Slot& mutable_slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
+
+  AxisLimits limits_;
+  int lookahead_;
+  double corner_tolerance_;
+  bool incremental_reverse_pass_;
+  std::vector<Slot> slots_;  // the ring, k + 1 slots
+  int front_ = 0;
+  int count_ = 0;
+  Eigen::VectorXd last_point_;
+  Eigen::VectorXd final_position_;
+  bool finished_ = false;
+  std::int64_t segments_appended_ = 0;
+  std::int64_t segments_completed_ = 0;
+  // Absolute index of the last segment of the previous window (-1: none). The reverse pass of the
+  // next window stops where it reproduces a bound of the previous one (see reverse_pass).
+  std::int64_t previous_window_end_ = -1;
+  SincePass since_pass_ = SincePass::Full;
+};
+
+}  // namespace mrtsltp::planner
