@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "block_clock.hpp"
+#include "block.hpp"
 #include "lookahead.hpp"
 #include "scaled_transition.hpp"
 #include "segment_window.hpp"
@@ -40,8 +40,9 @@ bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::
   return (a - b).norm() <= RealtimePlanner::kRepeatTolerance * scale;
 }
 
-// Everything behind the interface: the window of segments, the block being executed and the
-// commands' state.
+
+// Everything behind the interface: the window of segments (buffer 2), the block being executed
+// and the commands' state.
 class RealtimePlanner::Impl {
  public:
   Impl(const AxisLimits& limits, const PlannerOptions& options, const Eigen::Ref<const Eigen::VectorXd>& start);
@@ -58,15 +59,19 @@ class RealtimePlanner::Impl {
  private:
   friend class RealtimePlanner;
   using Slot = SegmentWindow::Slot;
-  enum class Phase { Idle, Straight, Transition, Stopped, Done };
 
   double speed_cap(const Slot& s) const { return caps_.of(s.feed, s.geometry.max_velocity); }
   // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
   void plan_block(double start_speed_sq, double start_offset);
-  // Drops the finished front segment and starts the next block, or stops (Idle / Stopped / Done):
-  // after the block as planned, or after `duration` ending at `end_speed` (a scaled transition).
+  // Drops the finished front segment and starts the next block, or comes to rest (Idle, Stopped
+  // or Done): after the transition as planned, or after `duration` ending at `end_speed` (a
+  // scaled transition).
   void advance_block();
   void advance_block(double duration, double end_speed, double end_radius);
+  // A StraightToRest block ended at rest: hold there, or go on from there after a resume.
+  void end_block_at_rest();
+  // Holds at rest at `position`.
+  void hold_at(const Eigen::Ref<const Eigen::VectorXd>& position, BlockState state);
   // The cap on v_t of the front segment's end corner after the latest command.
   double corner_cap() const;
   // Advances the scaled traversal of the transition under way to the block's local time.
@@ -74,28 +79,17 @@ class RealtimePlanner::Impl {
   // Re-plans the straight part being executed from the position and speed at a sample.
   void replan_straight_at(std::int64_t sample);
   void command_issued();
-  void write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out);
+  void command_answered(double time);
 
   AxisLimits limits_;
   PlannerOptions options_;
   SegmentWindow window_;
   SpeedCaps caps_;
+  Block block_;
 
-  // The block being executed.
-  Phase phase_ = Phase::Idle;
-  BlockClock clock_;
-  double start_offset_ = 0;         // distance along the front segment where the straight part starts
-  StraightProfile straight_;
-  double corner_speed_ = 0;         // v_t at the front segment's end corner
-  double transition_time_ = 0;      // t_m of that transition (0: none)
-  bool stops_in_segment_ = false;   // the straight part ends at rest before the segment's end
-  bool scaled_ = false;             // the transition is being traversed with a time scale
-  ScaledTransition scaled_transition_;
-  Eigen::VectorXd hold_;            // position while Stopped
-
-  bool command_pending_ = false;    // a command arrived after the current block was planned
+  bool command_pending_ = false;  // a command arrived after the current block was planned
   double command_effect_time_;
-  double current_time_ = 0;         // time of the sample being computed
+  double current_time_ = 0;       // time of the sample being computed
   double path_speed_ = 0;
 
   std::int64_t sample_index_ = 0;
@@ -125,8 +119,7 @@ RealtimePlanner::Impl::Impl(const AxisLimits& limits, const PlannerOptions& opti
     : limits_(limits),
       options_(checked(limits, options, start)),
       window_(limits_, options_, start),
-      clock_(options.period),
-      hold_(start),
+      block_(options.period, start),
       command_effect_time_(std::numeric_limits<double>::quiet_NaN()) {}
 
 bool RealtimePlanner::Impl::can_append() const { return !window_.finished() && !window_.full(); }
@@ -156,6 +149,12 @@ void RealtimePlanner::Impl::command_issued() {
   window_.forget_previous_window();
 }
 
+void RealtimePlanner::Impl::command_answered(double time) {
+  if (!command_pending_) return;
+  command_pending_ = false;
+  command_effect_time_ = time;
+}
+
 void RealtimePlanner::Impl::set_feed_override(double factor) {
   if (!(factor >= kMinFeedOverride && factor <= kMaxFeedOverride)) {
     throw std::invalid_argument("feed override must be between " + std::to_string(kMinFeedOverride) +
@@ -175,12 +174,17 @@ void RealtimePlanner::Impl::resume() {
   command_issued();
 }
 
+void RealtimePlanner::Impl::hold_at(const Eigen::Ref<const Eigen::VectorXd>& position, BlockState state) {
+  block_.hold = position;
+  block_.state = state;
+}
+
 void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offset) {
+  const Slot& front = window_.slot(0);
   if (caps_.stop && start_speed_sq == 0) {
     // Already at rest: a stop holds here (a zero-speed profile would skip the segment).
-    start_offset_ = start_offset;
-    hold_ = window_.slot(0).start + window_.slot(0).geometry.direction * start_offset;
-    phase_ = Phase::Stopped;
+    block_.start_offset = start_offset;
+    hold_at(front.start + front.geometry.direction * start_offset, BlockState::Stopped);
     return;
   }
   const auto clock_start = options_.measure_replan_time ? std::chrono::steady_clock::now()
@@ -190,21 +194,17 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
   const WindowSegment front_segment = window_.window_segment(0, k, caps_);
   const double end_speed_sq = forward_bound(front_segment, start_speed_sq, start_offset, front_bound);
 
-  const Slot& front = window_.slot(0);
   const double end_radius = front_segment.end_radius_per_speed_sq * end_speed_sq;
   const double straight_length = front.geometry.length - start_offset - end_radius;
-  straight_ = plan_straight(straight_length, start_speed_sq, end_speed_sq, speed_cap(front),
-                            front.geometry.max_acceleration);
-  // A stop that ends within this segment: no transition; the block ends at rest (Stopped).
-  stops_in_segment_ = caps_.stop && straight_.length < straight_length;
-  corner_speed_ = stops_in_segment_ ? 0.0 : std::sqrt(end_speed_sq);
-  transition_time_ = k > 1 ? transition_duration(front.end_corner, corner_speed_) : 0.0;
-  start_offset_ = start_offset;
-  phase_ = Phase::Straight;
-  if (command_pending_) {
-    command_pending_ = false;
-    command_effect_time_ = current_time_;
-  }
+  block_.straight = plan_straight(straight_length, start_speed_sq, end_speed_sq, speed_cap(front),
+                                  front.geometry.max_acceleration);
+  // A stop that ends within this segment: no transition; the block ends at rest.
+  const bool stops_in_segment = caps_.stop && block_.straight.length < straight_length;
+  block_.corner_speed = stops_in_segment ? 0.0 : std::sqrt(end_speed_sq);
+  block_.transition_time = k > 1 ? transition_duration(front.end_corner, block_.corner_speed) : 0.0;
+  block_.start_offset = start_offset;
+  block_.state = stops_in_segment ? BlockState::StraightToRest : BlockState::Straight;
+  command_answered(current_time_);
   if (options_.measure_replan_time) {
     replan_stats_.add(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count());
@@ -212,44 +212,42 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
 }
 
 void RealtimePlanner::Impl::advance_block() {
-  const double end_speed = corner_speed_;
+  const double end_speed = block_.corner_speed;
   const double end_radius = end_speed > 0 ? transition_radius(window_.slot(0).end_corner, end_speed) : 0.0;
-  advance_block(straight_.duration() + transition_time_, end_speed, end_radius);
+  advance_block(block_.straight.duration() + block_.transition_time, end_speed, end_radius);
 }
 
 void RealtimePlanner::Impl::advance_block(double duration, double end_speed, double end_radius) {
-  scaled_ = false;
-  if (stops_in_segment_) {
-    start_offset_ += straight_.length;
-    if (!caps_.stop) {  // resumed while braking to the stop: go on from rest here
-      clock_.shift(duration);
-      plan_block(0, start_offset_);
-      return;
-    }
-    hold_ = window_.slot(0).start + window_.slot(0).geometry.direction * start_offset_;
-    phase_ = Phase::Stopped;
-    return;
-  }
   window_.drop_front();
   if (window_.count() == 0) {
-    phase_ = window_.finished() ? Phase::Done : Phase::Idle;
+    block_.state = window_.finished() ? BlockState::Done : BlockState::Idle;
     return;
   }
-  clock_.shift(duration);
+  block_.clock.shift(duration);
   if (caps_.stop && end_speed == 0) {
-    hold_ = window_.slot(0).start;  // stopped exactly at the corner point
-    start_offset_ = 0;
-    phase_ = Phase::Stopped;
+    block_.start_offset = 0;
+    hold_at(window_.slot(0).start, BlockState::Stopped);  // stopped exactly at the corner point
     return;
   }
   plan_block(end_speed * end_speed, end_radius);
 }
 
+void RealtimePlanner::Impl::end_block_at_rest() {
+  block_.start_offset += block_.straight.length;
+  if (!caps_.stop) {  // resumed while braking to the stop: go on from rest here
+    block_.clock.shift(block_.straight.duration());
+    plan_block(0, block_.start_offset);
+    return;
+  }
+  const Slot& front = window_.slot(0);
+  hold_at(front.start + front.geometry.direction * block_.start_offset, BlockState::Stopped);
+}
+
 void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
-  const double local = clock_.local_time(sample);
-  const double offset = start_offset_ + straight_.distance_at(local);
-  const double speed = straight_.speed_at(local);
-  clock_.start_at(sample);
+  const double local = block_.clock.local_time(sample);
+  const double offset = block_.start_offset + block_.straight.distance_at(local);
+  const double speed = block_.straight.speed_at(local);
+  block_.clock.start_at(sample);
   plan_block(speed * speed, offset);
 }
 
@@ -260,88 +258,80 @@ double RealtimePlanner::Impl::corner_cap() const {
 
 ScaledTransition::End RealtimePlanner::Impl::advance_scaled(double local) {
   const Slot& front = window_.slot(0);
-  const ScaledTransition::Parabola parabola{front.geometry, front.end_corner, corner_speed_, transition_time_};
-  const double target = std::min(1.0, corner_cap() / corner_speed_);
-  return scaled_transition_.advance(local, target, parabola, limits_.max_acceleration, options_.period);
-}
-
-void RealtimePlanner::Impl::write_position(double local_time, Eigen::Ref<Eigen::VectorXd> out) {
-  const Slot& front = window_.slot(0);
-  if (phase_ == Phase::Straight) {
-    const double s = start_offset_ + straight_.distance_at(local_time);
-    out = front.start + front.geometry.direction * s;
-    path_speed_ = straight_.speed_at(local_time);
-  } else {
-    path_speed_ = corner_speed_ * (scaled_ ? scaled_transition_.sigma() : 1.0);
-    const double tau =
-        scaled_ ? scaled_transition_.tau() : std::min(local_time - straight_.duration(), transition_time_);
-    transition_position(window_.end_point(0), front.geometry, front.end_corner, corner_speed_, tau, out);
-  }
+  const ScaledTransition::Parabola parabola{front.geometry, front.end_corner, block_.corner_speed,
+                                            block_.transition_time};
+  const double target = std::min(1.0, corner_cap() / block_.corner_speed);
+  return block_.scaled.advance(local, target, parabola, limits_.max_acceleration, options_.period);
 }
 
 PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
   const std::int64_t sample = sample_index_++;
   const double t = static_cast<double>(sample) * options_.period;
   current_time_ = t;
-  if (phase_ == Phase::Idle && window_.count() == 0 && window_.finished()) phase_ = Phase::Done;
-  if (phase_ == Phase::Stopped && !caps_.stop && scaled_) {
-    phase_ = Phase::Transition;  // resume inside the transition it stopped in
-    scaled_transition_.resume_at(clock_.local_time(sample));
+  Block& b = block_;
+  if (b.state == BlockState::Idle && window_.count() == 0 && window_.finished()) b.state = BlockState::Done;
+  if (b.state == BlockState::StoppedInTransition && !caps_.stop) {
+    b.state = BlockState::ScaledTransition;  // resume inside the transition it stopped in
+    b.scaled.resume_at(b.clock.local_time(sample));
   }
-  if ((phase_ == Phase::Idle && window_.count() > 0 && !caps_.stop) || (phase_ == Phase::Stopped && !caps_.stop)) {
+  if ((b.state == BlockState::Idle && window_.count() > 0 && !caps_.stop) ||
+      (b.state == BlockState::Stopped && !caps_.stop)) {
     // Start from rest now (not when the previous block ended): after waiting for positions, or on
     // resume after a stop, from where the robot stands.
-    clock_.start_at(sample);
-    plan_block(0, phase_ == Phase::Stopped ? start_offset_ : 0.0);
+    const double offset = b.state == BlockState::Stopped ? b.start_offset : 0.0;
+    b.clock.start_at(sample);
+    plan_block(0, offset);
   }
-  const bool in_straight = phase_ == Phase::Straight && clock_.local_time(sample) < straight_.duration();
   // Re-plan the straight part being executed when more of the path became known than when it was
   // planned (the window's end moved), or a command arrived.
-  if (in_straight && (command_pending_ || window_.grew_since_short_plan())) replan_straight_at(sample);
-  while (phase_ == Phase::Straight || phase_ == Phase::Transition) {
-    const double local = clock_.local_time(sample);
-    if (phase_ == Phase::Straight && local >= straight_.duration()) phase_ = Phase::Transition;
-    if (phase_ == Phase::Transition && !scaled_ && command_pending_ && corner_speed_ > 0 &&
-        corner_cap() < corner_speed_ && local < straight_.duration() + transition_time_) {
-      // A command that lowers the speed arrived during the transition: brake on its parabola.
-      scaled_ = true;
-      scaled_transition_.begin(local, local - straight_.duration());
+  if (b.on_straight() && b.clock.local_time(sample) < b.straight.duration() &&
+      (command_pending_ || window_.grew_since_short_plan())) {
+    replan_straight_at(sample);
+  }
+  while (b.moving()) {
+    const double local = b.clock.local_time(sample);
+    if (b.state == BlockState::StraightToRest && local >= b.straight.duration()) {
+      end_block_at_rest();
+      continue;
     }
-    if (phase_ == Phase::Transition && scaled_) {
-      if (command_pending_) {
-        command_pending_ = false;
-        command_effect_time_ = t;
-      }
+    if (b.state == BlockState::Straight && local >= b.straight.duration()) b.state = BlockState::Transition;
+    const double transition_end = b.straight.duration() + b.transition_time;
+    if (b.state == BlockState::Transition && command_pending_ && b.corner_speed > 0 &&
+        corner_cap() < b.corner_speed && local < transition_end) {
+      // A command that lowers the speed arrived during the transition: brake on its parabola.
+      b.state = BlockState::ScaledTransition;
+      b.scaled.begin(local, local - b.straight.duration());
+    }
+    if (b.state == BlockState::ScaledTransition) {
+      command_answered(t);
       const ScaledTransition::End end = advance_scaled(local);
       if (end == ScaledTransition::End::Transition) {
-        const double radius = transition_radius(window_.slot(0).end_corner, corner_speed_);  // as committed
-        advance_block(scaled_transition_.local(), corner_speed_ * scaled_transition_.sigma(), radius);
+        const double radius = transition_radius(window_.slot(0).end_corner, b.corner_speed);  // as committed
+        advance_block(b.scaled.local(), b.corner_speed * b.scaled.sigma(), radius);
         continue;
       }
       if (end == ScaledTransition::End::AtRest) {
-        transition_position(window_.end_point(0), window_.slot(0).geometry, window_.slot(0).end_corner, corner_speed_,
-                            scaled_transition_.tau(), hold_);
-        phase_ = Phase::Stopped;
+        const Slot& front = window_.slot(0);
+        transition_position(window_.end_point(0), front.geometry, front.end_corner, b.corner_speed, b.scaled.tau(),
+                            b.hold);
+        b.state = BlockState::StoppedInTransition;
         continue;
       }
     }
-    if (phase_ == Phase::Transition && !scaled_ && local >= straight_.duration() + transition_time_) {
+    if (b.state == BlockState::Transition && local >= transition_end) {
       advance_block();
       continue;
     }
-    write_position(local, out);
+    path_speed_ = b.position(window_.slot(0), window_.end_point(0), local, out);
     return PlannerStatus::Working;
   }
   path_speed_ = 0;
-  if (command_pending_) {
-    command_pending_ = false;  // at rest: nothing to re-plan until a block starts again
-    command_effect_time_ = t;
-  }
-  if (phase_ == Phase::Stopped) {
-    out = hold_;
+  command_answered(t);  // at rest: nothing to re-plan until a block starts again
+  if (b.stopped()) {
+    out = b.hold;
     return PlannerStatus::Stopped;
   }
-  if (phase_ == Phase::Idle) {
+  if (b.state == BlockState::Idle) {
     // At rest where the front segment starts: the first position before any motion (a stop at
     // t = 0 holds it), or the last known position while starved (then the ring is empty).
     out = window_.count() > 0 ? window_.slot(0).start : window_.last_point();
