@@ -123,7 +123,7 @@ void run_plan(const PlanArguments& args) {
   planner::PlannerOptions options;
   options.lookahead = args.lookahead;
   options.period = args.period;
-  options.max_corner_deviation = args.corner_tolerance;
+  options.corner_tolerance = args.corner_tolerance;
   options.measure_replan_time = true;
   if (args.filter_taps < 0) throw UsageError("--filter-taps: must be >= 0, got " + std::to_string(args.filter_taps));
   int filter_taps = args.filter_taps;

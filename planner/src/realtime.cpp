@@ -29,9 +29,9 @@ void validate(const PlannerOptions& options) {
     throw std::invalid_argument("period must be a finite number of seconds > 0, got " +
                                 std::to_string(options.period));
   }
-  if (!(options.max_corner_deviation > 0)) {
-    throw std::invalid_argument("max corner deviation must be > 0 (or infinity), got " +
-                                std::to_string(options.max_corner_deviation));
+  if (!(options.corner_tolerance > 0)) {
+    throw std::invalid_argument("corner tolerance must be > 0 (or infinity), got " +
+                                std::to_string(options.corner_tolerance));
   }
 }
 

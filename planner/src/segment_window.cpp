@@ -8,7 +8,7 @@ SegmentWindow::SegmentWindow(const AxisLimits& limits, const PlannerOptions& opt
                              const Eigen::Ref<const Eigen::VectorXd>& start)
     : limits_(limits),
       lookahead_(options.lookahead),
-      corner_tolerance_(options.max_corner_deviation),
+      corner_tolerance_(options.corner_tolerance),
       incremental_reverse_pass_(options.incremental_reverse_pass),
       last_point_(start),
       final_position_(start) {

@@ -6,7 +6,7 @@
 namespace mrtsltp::planner {
 
 void describe_corner(const Segment& in, const Segment& out_segment, const AxisLimits& limits,
-                     double max_deviation, Corner& out) {
+                     double corner_tolerance, Corner& out) {
   out.accel_direction = out_segment.direction - in.direction;  // dR
   out.dr_norm = out.accel_direction.norm();
   if (out.dr_norm == 0) {
@@ -22,9 +22,9 @@ void describe_corner(const Segment& in, const Segment& out_segment, const AxisLi
   out.radius_per_speed_sq = out.dr_norm / (2 * out.accel);
   // L_s <= min(L_i, L_{i+1}) / 2  <=>  v_t^2 <= min(L_i, L_{i+1}) / (2 c)   (eq. 9 with 2.3's L_s)
   double cap = std::min(in.length, out_segment.length) / (2 * out.radius_per_speed_sq);
-  if (std::isfinite(max_deviation)) {
-    // L_s ||dR|| / 4 <= max_deviation  <=>  v_t^2 <= 4 max_deviation / (||dR|| c)
-    cap = std::min(cap, 4 * max_deviation / (out.dr_norm * out.radius_per_speed_sq));
+  if (std::isfinite(corner_tolerance)) {
+    // L_s ||dR|| / 4 <= corner_tolerance  <=>  v_t^2 <= 4 corner_tolerance / (||dR|| c)
+    cap = std::min(cap, 4 * corner_tolerance / (out.dr_norm * out.radius_per_speed_sq));
   }
   out.geometric_speed_sq_cap = cap;
 }

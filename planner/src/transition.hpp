@@ -36,11 +36,11 @@ struct Corner {
 
 // Fills `out` (its accel_direction must already have the axes' size) for the corner between
 // `in` and `out_segment`. The geometric cap on v_t^2 keeps L_s <= min(L_i, L_{i+1}) / 2 (section 2.3,
-// so adjacent transitions never overlap) and, when `max_deviation` is finite, keeps the corner
-// deviation L_s ||dR|| / 4 <= max_deviation. Identical directions (dR = 0, the special case of 2.3)
+// so adjacent transitions never overlap) and, when `corner_tolerance` is finite, keeps the corner
+// deviation L_s ||dR|| / 4 <= corner_tolerance. Identical directions (dR = 0, the special case of 2.3)
 // give c = 0 and no geometric cap: the segments join without a transition.
 void describe_corner(const Segment& in, const Segment& out_segment, const AxisLimits& limits,
-                     double max_deviation, Corner& out);
+                     double corner_tolerance, Corner& out);
 
 // L_s = c v_t^2 (eq. 10, corrected).
 inline double transition_radius(const Corner& corner, double speed) {

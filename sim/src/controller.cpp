@@ -9,7 +9,7 @@ planner::PlannerOptions planner_options(const PlannerConfig& config) {
   planner::PlannerOptions options;
   options.lookahead = config.lookahead;
   options.period = config.interpolation_period_s;
-  options.max_corner_deviation = config.corner_tolerance;
+  options.corner_tolerance = config.corner_tolerance;
   options.measure_replan_time = true;
   return options;
 }

@@ -75,9 +75,9 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
   }
   if (auto v = map->get("corner_tolerance_rad")) {
     planner::PlannerOptions probe;
-    probe.max_corner_deviation = v->number();
+    probe.corner_tolerance = v->number();
     check_with_library(*v, [&] { planner::validate(probe); });
-    config.corner_tolerance = probe.max_corner_deviation;
+    config.corner_tolerance = probe.corner_tolerance;
   }
   // The planning task runs every n-th communication cycle, so its period is a whole multiple.
   const double T = config.interpolation_period_s;

@@ -64,7 +64,7 @@ CheckResult check_run(const AxisLimits& limits, const PlannerOptions& options,
   in.max_velocity = limits.max_velocity;
   in.max_acceleration = limits.max_acceleration;
   in.period = options.period;
-  in.max_corner_deviation = options.max_corner_deviation;
+  in.corner_tolerance = options.corner_tolerance;
   in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
   return check_trajectory(in, run.samples);
 }

@@ -33,7 +33,7 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     const AxisLimits limits{Eigen::VectorXd::Constant(n, 1 + 3 * u(rng)), Eigen::VectorXd::Constant(n, 5 + 40 * u(rng))};
     PlannerOptions options;
     options.lookahead = 1 + static_cast<int>(seed % 12);
-    if (seed % 4 == 0) options.max_corner_deviation = 0.01;
+    if (seed % 4 == 0) options.corner_tolerance = 0.01;
     std::vector<Eigen::VectorXd> points{random_vector(rng, n, 1)};
     const int m = 3 + static_cast<int>(u(rng) * 20);
     for (int i = 0; i < m; ++i) {
@@ -75,7 +75,7 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     in.polyline = testing::distinct_points(points);
     in.max_velocity = limits.max_velocity;
     in.max_acceleration = limits.max_acceleration;
-    in.max_corner_deviation = options.max_corner_deviation;
+    in.corner_tolerance = options.corner_tolerance;
     in.extra_deviation = s_filter_deviation_bound(limits.max_acceleration, taps, options.period).norm();
     in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
     const auto f = testing::check_trajectory(in, filtered);

@@ -84,7 +84,7 @@ void expect_valid(const RandomCase& c, const char* label, std::uint64_t seed) {
   in.max_velocity = c.limits.max_velocity;
   in.max_acceleration = c.limits.max_acceleration;
   in.period = c.options.period;
-  in.max_corner_deviation = c.options.max_corner_deviation;
+  in.corner_tolerance = c.options.corner_tolerance;
   const auto result = check_trajectory(in, run.samples);
   ASSERT_TRUE(result.failures.empty()) << label << " seed " << seed << ": " << result.failures.front()
                                        << " (axes " << c.limits.axes() << ", points " << c.points.size()
@@ -118,7 +118,7 @@ TEST(RealtimePlannerProperty, CornerToleranceIsHonouredAtEveryCorner) {
   for (std::uint64_t seed = 1; seed <= 500; ++seed) {
     std::mt19937_64 rng(seed * 7919);
     RandomCase c = random_case(rng);
-    c.options.max_corner_deviation = std::pow(10.0, -1 - 4 * std::uniform_real_distribution<double>(0, 1)(rng));
+    c.options.corner_tolerance = std::pow(10.0, -1 - 4 * std::uniform_real_distribution<double>(0, 1)(rng));
     expect_valid(c, "tolerance", seed);
     if (HasFatalFailure()) return;
   }
@@ -225,7 +225,7 @@ TEST(RealtimePlannerStreaming, MemoryIsBoundedByTheWindow) {
     ++accepted;
     planner.append(Eigen::Vector2d(accepted, accepted % 2));
   }
-  EXPECT_EQ(accepted, options.lookahead + 1);  // the segment being executed and k ahead
+  EXPECT_EQ(accepted, options.lookahead + 1);  // the window of k and the next segment to enter it
   EXPECT_THROW(planner.append(Eigen::Vector2d(9, 9)), std::logic_error);
 }
 

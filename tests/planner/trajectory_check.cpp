@@ -92,7 +92,7 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
     const Eigen::VectorXd d0 = poly[i + 1] - poly[i], d1 = poly[i + 2] - poly[i + 1];
     const double dr = (d1.normalized() - d0.normalized()).norm();
     zone[i] = 0.5 * std::min(d0.norm(), d1.norm());
-    corner_bound[i] = std::min(zone[i] * dr / 4, in.max_corner_deviation) + in.extra_deviation;
+    corner_bound[i] = std::min(zone[i] * dr / 4, in.corner_tolerance) + in.extra_deviation;
   }
   // Walk the samples through the states segment 0, corner 0, segment 1, corner 1, ... (state 2s is
   // segment s, 2s + 1 the corner after it), never going back. A sample fits segment s when it lies

@@ -13,7 +13,7 @@ struct CheckInput {
   std::vector<Eigen::VectorXd> polyline;  // distinct consecutive points (repeats removed)
   Eigen::VectorXd max_velocity, max_acceleration;
   double period = 0.001;
-  double max_corner_deviation = 1e300;  // as given to the planner
+  double corner_tolerance = 1e300;  // as given to the planner
   // Extra allowance on the corner deviation (the S-filter's bound, for filtered trajectories).
   double extra_deviation = 0;
   // The run ended with a stop command: at rest on the path, not at the last position.

@@ -49,7 +49,7 @@ TEST(TrajectoryCheck, CatchesAnEndNotAtRestOrNotExact) {
 TEST(TrajectoryCheck, CatchesCornerCuttingAndGoingBack) {
   Fixture f;
   auto in = f.input();
-  in.max_corner_deviation = 1e-4;  // the plan was made without this tolerance
+  in.corner_tolerance = 1e-4;  // the plan was made without this tolerance
   EXPECT_FALSE(testing::check_trajectory(in, f.plan()).failures.empty());
   auto samples = f.plan();
   std::vector<Eigen::VectorXd> backwards(samples.begin(), samples.begin() + 400);

@@ -1,10 +1,13 @@
 // MRTSLTP, the paper's Algorithm 2 (section 4.2): the streaming planner.
 //
-// Positions arrive one by one (buffer 1 -> buffer 2 of the paper's Fig. 28) and are kept in a
-// window of at most k segments ahead of the one being executed, so memory is bounded by k, not by
-// the stream. Each time the robot finishes a block (the straight part of the front segment and the
-// transition at its end), the front segment is dropped and MSLTP (lookahead.hpp) re-plans the
-// window from the committed transition speed; only its first block is executed. The window ends at
+// Positions arrive one by one (buffer 1 -> buffer 2 of the paper's Fig. 28). The look-ahead
+// window is k segments (PlannerOptions::lookahead): the front segment, being executed, and the
+// k - 1 after it. The planner keeps k + 1 segments, the window and the one that enters it when
+// the front segment is done, so memory is bounded by k, not by the stream, and no more than the
+// next k segments ever need to be known. Each time the robot finishes a block (the straight part
+// of the front segment and the transition at its end), the front segment is dropped and MSLTP
+// (planner/src/lookahead.hpp) re-plans the window from the committed transition speed; only its
+// first block is executed. The window ends at
 // rest at the last known position, so the plan is always safe to execute with what is known; when
 // the window had room and more positions arrive, the straight part being executed is re-planned
 // from the current position and speed (the transition being executed is never changed).
@@ -43,11 +46,12 @@
 namespace mrtsltp::planner {
 
 struct PlannerOptions {
-  int lookahead = 100;    // k, segments in the window including the one being executed (>= 1)
+  // k: the look-ahead window in segments, the one being executed included (>= 1).
+  int lookahead = 100;
   double period = 0.001;  // interpolation period T, seconds (> 0)
   // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
   // paper's bound L_s <= min(L_i, L_{i+1}) / 2 applies.
-  double max_corner_deviation = std::numeric_limits<double>::infinity();
+  double corner_tolerance = std::numeric_limits<double>::infinity();
   bool measure_replan_time = false;  // record the wall time of every window re-plan
   // Stop each reverse pass where it reproduces the previous window's bounds (exact, much faster);
   // false runs the full pass every time, which the tests use to check that both agree bit for bit.
