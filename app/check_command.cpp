@@ -15,7 +15,7 @@ namespace mrtsltp::app {
 
 namespace {
 
-std::string describe_input(const sim::JointInput& input) {
+std::string describe_input(const planner::Waypoints& input) {
   std::ostringstream out;
   out << input.positions.size() << " positions, ";
   if (input.times.empty()) {

@@ -15,7 +15,7 @@ namespace mrtsltp::app {
 namespace {
 
 void run_path(const std::string& name, const std::string& output) {
-  robot::JointPath path;
+  planner::Waypoints path;
   try {
     path = robot::paper_joint_path(name);
   } catch (const std::exception& e) {
@@ -24,7 +24,7 @@ void run_path(const std::string& name, const std::string& output) {
   AtomicFile file(output);
   std::ostream& out = file.stream();
   out << "t,q1,q2,q3,q4,q5,q6\n";
-  for (std::size_t i = 0; i < path.q.size(); ++i) io::write_row(out, path.times_s[i], path.q[i]);
+  for (std::size_t i = 0; i < path.positions.size(); ++i) io::write_row(out, path.times[i], path.positions[i]);
   file.commit();
 }
 

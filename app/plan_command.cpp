@@ -140,12 +140,12 @@ void run_plan(const PlanArguments& args) {
   io::CommandSchedule schedule = parse_commands(args);
   std::unique_ptr<planner::RealtimePlanner> planner;
   try {
-    planner = std::make_unique<planner::RealtimePlanner>(limits, options, table.positions[0]);
+    planner = std::make_unique<planner::RealtimePlanner>(limits, options, table.waypoints.positions[0]);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   std::unique_ptr<planner::SFilter> filter;
-  if (filter_taps > 0) filter = std::make_unique<planner::SFilter>(filter_taps, table.positions[0]);
+  if (filter_taps > 0) filter = std::make_unique<planner::SFilter>(filter_taps, table.waypoints.positions[0]);
 
   AtomicFile file(args.output);
   std::ostream& out = file.stream();
@@ -160,13 +160,13 @@ void run_plan(const PlanArguments& args) {
   double rest_since = 0;
   while (true) {
     // Buffer 1 -> buffer 2: keep the window full.
-    while (next_row < table.positions.size() && planner->can_append()) {
+    while (next_row < table.waypoints.positions.size() && planner->can_append()) {
       try {
-        planner->append(table.positions[next_row], io::feed_of_segment_ending_at(table, next_row));
+        planner->append(table.waypoints.positions[next_row], planner::feed_of_segment_ending_at(table.waypoints, next_row));
       } catch (const std::invalid_argument& e) {
         throw UsageError(args.input + ":" + std::to_string(table.lines[next_row]) + ": " + e.what());
       }
-      if (++next_row == table.positions.size()) planner->finish();
+      if (++next_row == table.waypoints.positions.size()) planner->finish();
     }
     const double t = planner->next_sample_time();
     schedule.deliver(*planner);
@@ -200,7 +200,7 @@ void run_plan(const PlanArguments& args) {
   if (args.json) {
     const planner::DurationStats& stats = planner->replan_stats();
     std::cout << "{\"duration_s\":" << rest_since << ",\"segments\":" << planner->segments_appended()
-              << ",\"points\":" << table.positions.size() << ",\"samples\":" << samples
+              << ",\"points\":" << table.waypoints.positions.size() << ",\"samples\":" << samples
               << ",\"axes\":" << table.axes << ",\"lookahead\":" << options.lookahead
               << ",\"period_s\":" << options.period << ",\"filter_taps\":" << filter_taps
               << ",\"replans\":" << stats.count()

@@ -45,7 +45,7 @@ struct Outcome {
 
 Outcome run_one(const sim::Scenario& scenario, const std::string& directory, bool render, bool progress) {
   if (progress) std::cerr << "running " << scenario.name << " ..." << std::flush;
-  const sim::JointInput input = sim::joint_input(scenario);
+  const planner::Waypoints input = sim::joint_input(scenario);
   const sim::RunRecord record = sim::simulate(scenario, input);
   const sim::RunMetrics metrics = sim::evaluate(scenario, record);
   report::write_run_output(directory, {scenario, input, record, metrics, frame_times(scenario, record.duration_s)});

@@ -14,8 +14,7 @@ void BM_SimulatedLoopPaperLine(benchmark::State& state) {
   scenario.model_file = std::string(MRTSLTP_MODELS_DIR) + "/robot6.xml";
   scenario.limits = {Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
   scenario.planner.filter_taps = 50;
-  const robot::JointPath path = robot::paper_joint_path("5.2-line");
-  const sim::JointInput input{path.q, path.times_s};
+  const planner::Waypoints input = robot::paper_joint_path("5.2-line");
   double simulated = 0, wall = 0;
   for (auto _ : state) {
     const sim::RunRecord r = sim::simulate(scenario, input);

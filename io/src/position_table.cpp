@@ -115,35 +115,35 @@ class Reader {
     if (fields.size() != roles_.size()) {
       fail(line, 0, "", "row has " + std::to_string(fields.size()) + " fields, the header has " + std::to_string(roles_.size()));
     }
-    if (table_.positions.size() == rules_.max_rows) fail(line, 0, "", "more than " + std::to_string(rules_.max_rows) + " rows");
+    if (table_.waypoints.positions.size() == rules_.max_rows) fail(line, 0, "", "more than " + std::to_string(rules_.max_rows) + " rows");
     Eigen::VectorXd q(table_.axes);
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const double value = number(line, fields[c], names_[c]);
       if (roles_[c] >= 0) {
         q[roles_[c]] = value;
       } else if (roles_[c] == kTime) {
-        if (!table_.times.empty() && !(value > table_.times.back())) fail(line, fields[c].column, "t", "times must increase strictly");
-        table_.times.push_back(value);
+        if (!table_.waypoints.times.empty() && !(value > table_.waypoints.times.back())) fail(line, fields[c].column, "t", "times must increase strictly");
+        table_.waypoints.times.push_back(value);
       } else {
-        table_.feeds.push_back(value);  // the last row's vf starts no segment: read, not used
+        table_.waypoints.feeds.push_back(value);  // the last row's vf starts no segment: read, not used
       }
     }
-    table_.positions.push_back(std::move(q));
+    table_.waypoints.positions.push_back(std::move(q));
     table_.lines.push_back(line);
   }
 
   PositionTable finish(int last_line) {
     if (roles_.empty()) fail(last_line, 0, "", "the file is empty: expected a header line q1,...,qN");
-    for (std::size_t i = 0; i + 1 < table_.feeds.size(); ++i) {
-      if (!(table_.feeds[i] > 0)) fail(table_.lines[i], 0, "vf", "feed velocity must be > 0, got " + std::to_string(table_.feeds[i]));
+    for (std::size_t i = 0; i + 1 < table_.waypoints.feeds.size(); ++i) {
+      if (!(table_.waypoints.feeds[i] > 0)) fail(table_.lines[i], 0, "vf", "feed velocity must be > 0, got " + std::to_string(table_.waypoints.feeds[i]));
     }
     bool distinct = false;
-    for (std::size_t i = 1; i < table_.positions.size() && !distinct; ++i) {
-      distinct = !planner::is_repeated_point(table_.positions[i], table_.positions[0]);
+    for (std::size_t i = 1; i < table_.waypoints.positions.size() && !distinct; ++i) {
+      distinct = !planner::is_repeated_point(table_.waypoints.positions[i], table_.waypoints.positions[0]);
     }
     if (!distinct) {
       fail(0, 0, "", "needs at least 2 distinct positions, found " +
-                         std::string(table_.positions.empty() ? "no data rows" : "only one"));
+                         std::string(table_.waypoints.positions.empty() ? "no data rows" : "only one"));
     }
     return std::move(table_);
   }
@@ -188,16 +188,6 @@ PositionTable read_position_table(std::istream& in, const std::string& name, con
     }
   }
   return reader.finish(line);
-}
-
-double feed_of_segment_ending_at(const PositionTable& table, std::size_t row) {
-  if (!table.times.empty()) {
-    const double length = (table.positions[row] - table.positions[row - 1]).norm();
-    if (length == 0) return std::numeric_limits<double>::infinity();  // repeated point, merged
-    return length / (table.times[row] - table.times[row - 1]);
-  }
-  if (!table.feeds.empty()) return table.feeds[row - 1];
-  return std::numeric_limits<double>::infinity();
 }
 
 }  // namespace mrtsltp::io

@@ -69,7 +69,7 @@ std::string drives_csv(const RunOutput& run) {
   return out;
 }
 
-std::string input_csv(const sim::JointInput& input) {
+std::string input_csv(const planner::Waypoints& input) {
   std::string out = "t,q1,q2,q3,q4,q5,q6\n";
   for (std::size_t i = 0; i < input.positions.size(); ++i) {
     if (!input.times.empty()) number(out, input.times[i]);

@@ -99,7 +99,7 @@ PaperCase paper_case(const std::string& name) {
   throw std::invalid_argument("unknown paper case '" + name + "' (known: " + known + ")");
 }
 
-JointPath paper_joint_path(const std::string& name) {
+planner::Waypoints paper_joint_path(const std::string& name) {
   const PaperCase c = paper_case(name);
   return to_joint_path(paper_robot(), sample_path(c.path, c.profile, c.period_s));
 }

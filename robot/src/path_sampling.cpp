@@ -40,7 +40,7 @@ TaskSamples sample_path(const TaskPath& path, const SpeedProfile& profile, doubl
   return out;
 }
 
-JointPath to_joint_path(const RobotDescription& robot, const TaskSamples& samples,
+planner::Waypoints to_joint_path(const RobotDescription& robot, const TaskSamples& samples,
                         const Vector6d& seed, double max_step_rad) {
   if (samples.poses.empty()) throw std::invalid_argument("to_joint_path: no samples");
   if (samples.times_s.size() != samples.poses.size()) {
@@ -64,16 +64,16 @@ JointPath to_joint_path(const RobotDescription& robot, const TaskSamples& sample
 
   std::string last_failure;
   for (const Vector6d& start : starts) {
-    JointPath out;
-    out.times_s = samples.times_s;
-    out.q.reserve(samples.poses.size());
-    out.q.emplace_back(start);
+    planner::Waypoints out;
+    out.times = samples.times_s;
+    out.positions.reserve(samples.poses.size());
+    out.positions.emplace_back(start);
     Vector6d previous = start;
     std::size_t k = 1;
     try {
       for (; k < samples.poses.size(); ++k) {
         previous = solve_continuous(robot, samples.poses[k], previous, max_step_rad);
-        out.q.emplace_back(previous);
+        out.positions.emplace_back(previous);
       }
       return out;
     } catch (const KinematicsError& e) {

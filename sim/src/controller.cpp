@@ -1,6 +1,5 @@
 #include "mrtsltp/sim/controller.hpp"
 
-#include <limits>
 
 namespace mrtsltp::sim {
 
@@ -15,7 +14,7 @@ planner::PlannerOptions planner_options(const PlannerConfig& config) {
 }
 }  // namespace
 
-Controller::Controller(const planner::AxisLimits& limits, const PlannerConfig& config, JointInput input,
+Controller::Controller(const planner::AxisLimits& limits, const PlannerConfig& config, planner::Waypoints input,
                        std::vector<io::TimedCommand> commands)
     : config_(config),
       input_(std::move(input)),
@@ -39,12 +38,7 @@ void Controller::planning_task(double now) {
     // Buffer 1 -> buffer 2: the feed of segment i is L_i / (t_{i+1} - t_i) when times are given.
     while (next_input_ < input_.positions.size() && planner_->can_append()) {
       const std::size_t i = next_input_++;
-      double feed = std::numeric_limits<double>::infinity();
-      if (!input_.times.empty()) {
-        const double length = (input_.positions[i] - input_.positions[i - 1]).norm();
-        if (length > 0) feed = length / (input_.times[i] - input_.times[i - 1]);
-      }
-      planner_->append(input_.positions[i], feed);
+      planner_->append(input_.positions[i], planner::feed_of_segment_ending_at(input_, i));
       if (next_input_ == input_.positions.size()) planner_->finish();
     }
     const double t = planner_->next_sample_time();

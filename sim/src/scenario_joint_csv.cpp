@@ -17,7 +17,7 @@ constexpr std::uintmax_t kMaxFileBytes = 256u << 20;
 
 }  // namespace
 
-JointCsv read_joint_csv(const std::string& path, int axes, std::size_t max_rows) {
+io::PositionTable read_joint_csv(const std::string& path, int axes, std::size_t max_rows) {
   std::error_code error;
   const std::uintmax_t bytes = std::filesystem::file_size(path, error);
   if (!error && bytes > kMaxFileBytes) fail(path, 0, 0, "", "the file is larger than 256 MiB");
@@ -25,11 +25,10 @@ JointCsv read_joint_csv(const std::string& path, int axes, std::size_t max_rows)
   if (!in) fail(path, 0, 0, "", "cannot open the file");
   io::PositionTableRules rules;
   rules.axes = axes;
-  rules.feeds_allowed = false;  // a scenario's path carries times only (PathConfig::joint_times)
+  rules.feeds_allowed = false;  // a scenario's path carries times only (PathConfig::joints)
   rules.max_rows = max_rows;
   try {
-    io::PositionTable table = io::read_position_table(in, path, rules);
-    return {std::move(table.positions), std::move(table.times), std::move(table.lines)};
+    return io::read_position_table(in, path, rules);
   } catch (const io::PositionTableError& e) {
     throw ScenarioError(e.what());
   }

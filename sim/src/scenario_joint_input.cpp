@@ -12,15 +12,15 @@ using scenario_detail::number_text;
 
 // Each piece is inverted on its own, seeded with where the previous one ended, so that an error
 // names its piece; the first position of a later piece is the previous one's last and is dropped.
-JointInput task_space_input(const Scenario& scenario) {
-  JointInput input;
+planner::Waypoints task_space_input(const Scenario& scenario) {
+  planner::Waypoints input;
   robot::Vector6d seed = scenario.path.ik_seed;
   double start_time = 0;
   for (std::size_t i = 0; i < scenario.path.pieces.size(); ++i) {
     const TaskPiece& piece = scenario.path.pieces[i];
     const std::string where =
         scenario.file + ":" + std::to_string(piece.line) + ": path.pieces[" + std::to_string(i) + "]: ";
-    robot::JointPath joints;
+    planner::Waypoints joints;
     try {
       const robot::TaskPath path = scenario_detail::piece_path(piece);
       const robot::SpeedProfile profile = scenario_detail::piece_profile(piece, path.length_mm());
@@ -32,31 +32,30 @@ JointInput task_space_input(const Scenario& scenario) {
     }
     if (i > 0) {
       Eigen::Index axis = 0;
-      const double jump = (joints.q.front() - input.positions.back()).cwiseAbs().maxCoeff(&axis);
+      const double jump = (joints.positions.front() - input.positions.back()).cwiseAbs().maxCoeff(&axis);
       if (jump > robot::kDefaultMaxJointStep) {
         throw ScenarioError(where + "no inverse kinematics solution continues the previous piece's branch: joint " +
                             std::to_string(axis + 1) + " would jump by " + number_text(jump) + " rad where they join");
       }
     }
-    for (std::size_t k = i > 0 ? 1 : 0; k < joints.q.size(); ++k) {
-      input.positions.push_back(joints.q[k]);
-      input.times.push_back(start_time + joints.times_s[k]);
+    for (std::size_t k = i > 0 ? 1 : 0; k < joints.positions.size(); ++k) {
+      input.positions.push_back(joints.positions[k]);
+      input.times.push_back(start_time + joints.times[k]);
     }
     start_time = input.times.back();
-    seed = joints.q.back();
+    seed = joints.positions.back();
   }
   return input;
 }
 
 }  // namespace
 
-JointInput joint_input(const Scenario& scenario) {
+planner::Waypoints joint_input(const Scenario& scenario) {
   switch (scenario.path.source) {
-    case PathConfig::Source::Joints: return {scenario.path.joint_positions, scenario.path.joint_times};
+    case PathConfig::Source::Joints: return scenario.path.joints;
     case PathConfig::Source::PaperCase:
       try {
-        robot::JointPath path = robot::paper_joint_path(scenario.path.paper_case);
-        return {std::move(path.q), std::move(path.times_s)};
+        return robot::paper_joint_path(scenario.path.paper_case);
       } catch (const std::exception& e) {  // KinematicsError, or invalid_argument for an unknown case
         throw ScenarioError(scenario.file + ": path.paper_case: " + e.what());
       }

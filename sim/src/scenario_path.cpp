@@ -32,16 +32,15 @@ bool has_distinct_positions(const std::vector<Eigen::VectorXd>& positions) {
 
 void read_csv_joints(const Value& csv, const std::filesystem::path& directory, PathConfig& path) {
   path.joint_csv = resolve_file(csv, directory);
-  JointCsv table = read_joint_csv(path.joint_csv, kAxes, kMaxPositions);
-  for (std::size_t i = 0; i < table.positions.size(); ++i) {
+  io::PositionTable table = read_joint_csv(path.joint_csv, kAxes, kMaxPositions);
+  for (std::size_t i = 0; i < table.waypoints.positions.size(); ++i) {
     for (int j = 0; j < kAxes; ++j) {
-      if (auto problem = range_violation(j, table.positions[i][j])) {
+      if (auto problem = range_violation(j, table.waypoints.positions[i][j])) {
         fail(path.joint_csv, table.lines[i], 0, "q" + std::to_string(j + 1), *problem);
       }
     }
   }
-  path.joint_positions = std::move(table.positions);
-  path.joint_times = std::move(table.times);
+  path.joints = std::move(table.waypoints);
 }
 
 void read_inline_joints(const Map& joints, PathConfig& path) {
@@ -55,19 +54,19 @@ void read_inline_joints(const Map& joints, PathConfig& path) {
       q[j] = value.number();
       if (auto problem = range_violation(j, q[j])) value.fail(*problem);
     }
-    path.joint_positions.push_back(q);
+    path.joints.positions.push_back(q);
   }
-  if (!has_distinct_positions(path.joint_positions)) {
+  if (!has_distinct_positions(path.joints.positions)) {
     positions.fail("needs at least 2 distinct positions, got " + std::to_string(rows.size()) + " position" +
                    (rows.size() == 1 ? "" : "s") + (rows.size() > 1 ? ", all equal" : ""));
   }
   if (const std::optional<Value> times = joints.get("times_s")) {
     for (const Value& t : times->list(rows.size())) {
       const double value = t.number();
-      if (!path.joint_times.empty() && !(value > path.joint_times.back())) {
-        t.fail("times must increase strictly, got " + t.text() + " after " + number_text(path.joint_times.back()));
+      if (!path.joints.times.empty() && !(value > path.joints.times.back())) {
+        t.fail("times must increase strictly, got " + t.text() + " after " + number_text(path.joints.times.back()));
       }
-      path.joint_times.push_back(value);
+      path.joints.times.push_back(value);
     }
   }
 }

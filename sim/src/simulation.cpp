@@ -65,7 +65,7 @@ void start_up(Bench& b, const Eigen::VectorXd& start) {
 
 }  // namespace
 
-RunRecord simulate(const Scenario& scenario, const JointInput& input) {
+RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
   const double period = scenario.planner.interpolation_period_s;
   const int planning_cycles = static_cast<int>(std::lround(scenario.planner.planning_period_s / period));
   Bench b{Robot(scenario.model_file, kSubsteps), {}, nullptr};

@@ -217,18 +217,18 @@ TEST(Path, SamplingEveryPeriodEndsAtTheEnd) {
 
 // A joint path that is continuous, in range, reproduces the sampled poses by FK, and starts and
 // ends where the paper's poses say.
-void expect_continuous_in_range(const JointPath& path, const TaskSamples& task, double max_step) {
-  ASSERT_EQ(path.q.size(), task.poses.size());
-  ASSERT_EQ(path.times_s, task.times_s);
-  for (std::size_t k = 0; k < path.q.size(); ++k) {
-    const Vector6d q = path.q[k];
+void expect_continuous_in_range(const planner::Waypoints& path, const TaskSamples& task, double max_step) {
+  ASSERT_EQ(path.positions.size(), task.poses.size());
+  ASSERT_EQ(path.times, task.times_s);
+  for (std::size_t k = 0; k < path.positions.size(); ++k) {
+    const Vector6d q = path.positions[k];
     ASSERT_TRUE(in_range(paper_robot(), q)) << k;
     const Eigen::Isometry3d fk = forward_kinematics(paper_robot(), q);
     ASSERT_LT((fk.translation() - task.poses[k].translation()).norm(), 1e-8) << k;
     ASSERT_LT((fk.linear() - task.poses[k].linear()).norm(), 1e-10) << k;
     if (k > 0) {
-      ASSERT_LT((path.q[k] - path.q[k - 1]).cwiseAbs().maxCoeff(), max_step) << k;
-      ASSERT_GT(path.times_s[k], path.times_s[k - 1]);
+      ASSERT_LT((path.positions[k] - path.positions[k - 1]).cwiseAbs().maxCoeff(), max_step) << k;
+      ASSERT_GT(path.times[k], path.times[k - 1]);
     }
   }
 }
@@ -236,9 +236,9 @@ void expect_continuous_in_range(const JointPath& path, const TaskSamples& task, 
 TEST(Path, PaperSection43ArcIs202PointsAt2ms) {
   const PaperCase c = paper_case("4.3-arc");
   const TaskSamples task = sample_path(c.path, c.profile, c.period_s);
-  const JointPath path = paper_joint_path("4.3-arc");
-  ASSERT_EQ(path.q.size(), 202u);
-  for (std::size_t k = 0; k < path.times_s.size(); ++k) EXPECT_NEAR(path.times_s[k], 0.002 * k, 1e-12);
+  const planner::Waypoints path = paper_joint_path("4.3-arc");
+  ASSERT_EQ(path.positions.size(), 202u);
+  for (std::size_t k = 0; k < path.times.size(); ++k) EXPECT_NEAR(path.times[k], 0.002 * k, 1e-12);
   expect_continuous_in_range(path, task, 0.05);
   EXPECT_LT((task.poses.front().translation() - Eigen::Vector3d(98.09, 55.47, -537.73)).norm(), 1e-9);
   EXPECT_LT((task.poses.back().translation() - Eigen::Vector3d(228.00, 87.47, -396.72)).norm(), 1e-9);
@@ -267,10 +267,10 @@ TEST(Path, PaperSection52LineAndArc) {
     SCOPED_TRACE(e.name);
     const PaperCase c = paper_case(e.name);
     const TaskSamples task = sample_path(c.path, c.profile, c.period_s);
-    const JointPath path = paper_joint_path(e.name);
+    const planner::Waypoints path = paper_joint_path(e.name);
     // Every 2 ms a step of speed * 2 ms, and the end: ceil(L / step) + 1 points.
     const double step = e.speed_mm_s * 0.002;
-    ASSERT_EQ(path.q.size(), static_cast<std::size_t>(std::ceil(c.path.length_mm() / step)) + 1);
+    ASSERT_EQ(path.positions.size(), static_cast<std::size_t>(std::ceil(c.path.length_mm() / step)) + 1);
     expect_continuous_in_range(path, task, 0.05);
     EXPECT_LT((task.poses.front().translation() - e.start).norm(), 1e-9);
     EXPECT_LT((task.poses.back().translation() - e.end).norm(), 1e-9);
@@ -281,11 +281,11 @@ TEST(Path, PaperSection52LineAndArc) {
       EXPECT_NEAR(d / dt, e.speed_mm_s, 1e-3 * e.speed_mm_s) << k;  // chord of the arc ~ arc
     }
     // The slow run: the same points, five times the time.
-    const JointPath slow = paper_joint_path(std::string(e.name) + "-slow");
-    ASSERT_EQ(slow.q.size(), path.q.size());
-    for (std::size_t k = 0; k < path.q.size(); ++k) {
-      EXPECT_LT((slow.q[k] - path.q[k]).cwiseAbs().maxCoeff(), 1e-9) << k;
-      EXPECT_NEAR(slow.times_s[k], 5.0 * path.times_s[k], 1e-12) << k;
+    const planner::Waypoints slow = paper_joint_path(std::string(e.name) + "-slow");
+    ASSERT_EQ(slow.positions.size(), path.positions.size());
+    for (std::size_t k = 0; k < path.positions.size(); ++k) {
+      EXPECT_LT((slow.positions[k] - path.positions[k]).cwiseAbs().maxCoeff(), 1e-9) << k;
+      EXPECT_NEAR(slow.times[k], 5.0 * path.times[k], 1e-12) << k;
     }
   }
   // Section 5.2 says the line is 500 mm long.

@@ -43,7 +43,7 @@ TEST_F(ScenarioJointInput, ALineIsOnTheLine) {
       profile: trapezoidal
       accel_mm_s2: 20000
 )"));
-  const JointInput input = joint_input(s);
+  const planner::Waypoints input = joint_input(s);
   const TaskPiece& piece = s.path.pieces[0];
   const Eigen::Vector3d direction = (piece.end - piece.start).normalized();
   const double length = (piece.end - piece.start).norm();
@@ -67,7 +67,7 @@ TEST_F(ScenarioJointInput, ALineIsOnTheLine) {
 
 TEST_F(ScenarioJointInput, JoinedPiecesShareTheirJoinOnce) {
   const Scenario s = load_scenario(write("joined.yaml", kLineThenArc));
-  const JointInput input = joint_input(s);
+  const planner::Waypoints input = joint_input(s);
   const TaskPiece& line = s.path.pieces[0];
   const TaskPiece& arc = s.path.pieces[1];
   const robot::TaskPath line_path = robot::TaskPath::line(Eigen::Translation3d(line.start) * Eigen::Isometry3d(line.start_orientation),
@@ -112,15 +112,15 @@ TEST_F(ScenarioJointInput, AnUnreachablePoseNamesTheFileAndThePiecesLine) {
 }
 
 TEST_F(ScenarioJointInput, APaperCaseIsThePapersJointPath) {
-  const JointInput input = joint_input(load_scenario(write("arc.yaml", "path: {paper_case: 4.3-arc}\n")));
-  const robot::JointPath expected = robot::paper_joint_path("4.3-arc");
+  const planner::Waypoints input = joint_input(load_scenario(write("arc.yaml", "path: {paper_case: 4.3-arc}\n")));
+  const planner::Waypoints expected = robot::paper_joint_path("4.3-arc");
   ASSERT_EQ(input.positions.size(), 202u);
-  EXPECT_EQ(input.times, expected.times_s);
-  for (std::size_t k = 0; k < input.positions.size(); ++k) EXPECT_EQ(input.positions[k], expected.q[k]);
+  EXPECT_EQ(input.times, expected.times);
+  for (std::size_t k = 0; k < input.positions.size(); ++k) EXPECT_EQ(input.positions[k], expected.positions[k]);
 }
 
 TEST_F(ScenarioJointInput, JointPositionsPassThrough) {
-  const JointInput input = joint_input(load_scenario(write(
+  const planner::Waypoints input = joint_input(load_scenario(write(
       "joints.yaml", "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0.2]]\n")));
   ASSERT_EQ(input.positions.size(), 2u);
   EXPECT_EQ(input.positions[1], (Eigen::VectorXd(6) << 0.1, 0, 0, 0, 0, 0.2).finished());

@@ -121,9 +121,9 @@ render:
   EXPECT_EQ(s.planner.buffer_samples, 30);
   EXPECT_EQ(s.planner.filter_taps, 8);
   EXPECT_EQ(s.planner.corner_tolerance, 0.01);
-  ASSERT_EQ(s.path.joint_positions.size(), 3u);
-  EXPECT_EQ(s.path.joint_positions[2], (Eigen::VectorXd(6) << 0.1, 0.1, 0, 0, 0, 0).finished());
-  EXPECT_EQ(s.path.joint_times, (std::vector<double>{0, 0.1, 0.2}));
+  ASSERT_EQ(s.path.joints.positions.size(), 3u);
+  EXPECT_EQ(s.path.joints.positions[2], (Eigen::VectorXd(6) << 0.1, 0.1, 0, 0, 0, 0).finished());
+  EXPECT_EQ(s.path.joints.times, (std::vector<double>{0, 0.1, 0.2}));
   EXPECT_TRUE(s.path.joint_csv.empty());
   // Sorted by time.
   ASSERT_EQ(s.events.size(), 3u);
@@ -177,9 +177,9 @@ TEST_F(ScenarioValues, RelativeFilesAreResolvedFromTheScenariosFolder) {
   EXPECT_EQ(s.path.source, PathConfig::Source::Joints);
   EXPECT_EQ(s.path.joint_csv, root() + "/scenarios/x.csv");
   EXPECT_EQ(s.model_file, root() + "/models/robot6.xml");
-  ASSERT_EQ(s.path.joint_positions.size(), 3u);
-  EXPECT_EQ(s.path.joint_positions[1], (Eigen::VectorXd(6) << 0.1, 0, 0, 0, 0, -0.1).finished());
-  EXPECT_EQ(s.path.joint_times, (std::vector<double>{0, 0.5, 1}));
+  ASSERT_EQ(s.path.joints.positions.size(), 3u);
+  EXPECT_EQ(s.path.joints.positions[1], (Eigen::VectorXd(6) << 0.1, 0, 0, 0, 0, -0.1).finished());
+  EXPECT_EQ(s.path.joints.times, (std::vector<double>{0, 0.5, 1}));
 }
 
 TEST_F(ScenarioValues, AScenarioGivenByARelativeNameStillHoldsAbsolutePaths) {

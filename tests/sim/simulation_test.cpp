@@ -21,9 +21,8 @@ Scenario paper_scenario() {
   return s;
 }
 
-JointInput paper_input(const std::string& name) {
-  const robot::JointPath path = robot::paper_joint_path(name);
-  return {path.q, path.times_s};
+planner::Waypoints paper_input(const std::string& name) {
+  return robot::paper_joint_path(name);
 }
 
 TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {

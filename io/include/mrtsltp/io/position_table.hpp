@@ -13,14 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "mrtsltp/planner/waypoints.hpp"
+
 namespace mrtsltp::io {
 
 struct PositionTable {
   int axes = 0;
-  std::vector<Eigen::VectorXd> positions;  // one per data row
-  std::vector<int> lines;                  // the row's line in the text (1-based)
-  std::vector<double> times;               // `t` column, empty when absent
-  std::vector<double> feeds;               // `vf` column, empty when absent
+  // One position per data row; the `t` column as times, the `vf` column as feeds (empty when
+  // absent).
+  planner::Waypoints waypoints;
+  std::vector<int> lines;  // each row's line in the text (1-based)
 };
 
 struct PositionTableRules {
@@ -40,10 +42,5 @@ class PositionTableError : public std::invalid_argument {
 // finite numbers, times that do not increase, feeds that are not > 0, too many rows, or fewer than
 // 2 distinct positions.
 PositionTable read_position_table(std::istream& in, const std::string& name, const PositionTableRules& rules = {});
-
-// The feed velocity of the segment that ends at row i (i >= 1): from `t` the paper's "distance
-// divided by the sampling period", from `vf` the value on the row where the segment starts,
-// otherwise unlimited (infinity).
-double feed_of_segment_ending_at(const PositionTable& table, std::size_t row);
 
 }  // namespace mrtsltp::io

@@ -12,7 +12,7 @@ namespace mrtsltp::report {
 
 struct RunOutput {
   const sim::Scenario& scenario;
-  const sim::JointInput& input;
+  const planner::Waypoints& input;
   const sim::RunRecord& record;
   const sim::RunMetrics& metrics;
   std::vector<double> frame_times_s;  // when the report renders frames

@@ -4,7 +4,8 @@
 //
 // Pipeline: TaskPath (geometry, parametrised by arc length s in mm) + SpeedProfile (s(t)) ->
 // sample_path (poses every rough-interpolation period) -> to_joint_path (IK with the continuity
-// chooser) -> JointPath (times and Q, one Eigen::VectorXd per position).
+// chooser) -> planner::Waypoints (Q, one Eigen::VectorXd of radians per rough-interpolation
+// point, with its time).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "mrtsltp/planner/waypoints.hpp"
 #include "mrtsltp/robot/kinematics.hpp"
 
 namespace mrtsltp::robot {
@@ -106,12 +108,6 @@ struct TaskSamples {
 };
 TaskSamples sample_path(const TaskPath& path, const SpeedProfile& profile, double period_s);
 
-// The planner's input: positions Q (radians, one vector per rough-interpolation point) and times.
-struct JointPath {
-  std::vector<double> times_s;
-  std::vector<Eigen::VectorXd> q;
-};
-
 // A joint jump between consecutive samples larger than this is a change of IK branch, not motion:
 // the paper's paths move a joint by at most a few hundredths of a radian per 2 ms sample, and a
 // change of branch moves some joint by far more (a wrist flip moves q4 and q6 by pi).
@@ -121,7 +117,7 @@ constexpr double kDefaultMaxJointStep = 0.35;
 // first sample's in-range solutions are tried in order of distance from `seed`; the first whose
 // whole path stays in range without a step above max_step_rad is returned. Throws KinematicsError
 // naming the sample (index, time, pose) where the last candidate failed.
-JointPath to_joint_path(const RobotDescription& robot, const TaskSamples& samples,
+planner::Waypoints to_joint_path(const RobotDescription& robot, const TaskSamples& samples,
                         const Vector6d& seed = Vector6d::Zero(),
                         double max_step_rad = kDefaultMaxJointStep);
 
@@ -146,7 +142,7 @@ std::vector<std::string> paper_case_names();
 // Throws std::invalid_argument naming the unknown case and the known ones.
 PaperCase paper_case(const std::string& name);
 // sample_path + to_joint_path for a paper case on paper_robot().
-JointPath paper_joint_path(const std::string& name);
+planner::Waypoints paper_joint_path(const std::string& name);
 
 // Section 5.2's fixed tool orientation, projected onto SO(3).
 Eigen::Matrix3d paper_5_2_orientation();

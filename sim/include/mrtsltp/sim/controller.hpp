@@ -16,6 +16,7 @@
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 #include "mrtsltp/planner/sample_fifo.hpp"
+#include "mrtsltp/planner/waypoints.hpp"
 #include "mrtsltp/sim/scenario.hpp"
 
 namespace mrtsltp::sim {
@@ -23,7 +24,7 @@ namespace mrtsltp::sim {
 class Controller {
  public:
   // Throws std::invalid_argument for settings the planner rejects.
-  Controller(const planner::AxisLimits& limits, const PlannerConfig& config, JointInput input,
+  Controller(const planner::AxisLimits& limits, const PlannerConfig& config, planner::Waypoints input,
              std::vector<io::TimedCommand> commands);
 
   // The planning task at robot time `now`: commands due, buffer 1 -> buffer 2, planner -> buffer 3
@@ -43,7 +44,7 @@ class Controller {
   bool planner_done() const;
 
   PlannerConfig config_;
-  JointInput input_;
+  planner::Waypoints input_;
   std::size_t next_input_ = 1;
   std::unique_ptr<planner::RealtimePlanner> planner_;
   io::CommandSchedule schedule_;

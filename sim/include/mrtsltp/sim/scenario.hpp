@@ -14,6 +14,7 @@
 #include "mrtsltp/io/command_schedule.hpp"
 #include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/planner/limits.hpp"
+#include "mrtsltp/planner/waypoints.hpp"
 #include "mrtsltp/sim/ethercat/parameters.hpp"
 
 namespace mrtsltp::sim {
@@ -47,9 +48,8 @@ struct PathConfig {
   enum class Source { Joints, TaskSpace, PaperCase };
   Source source = Source::Joints;
   // Joints: positions (rad) inline or from a CSV (t,q1..q6 or q1..q6, as `mrtsltp plan` reads),
-  // with optional times (s) giving the feeds as L / dt; empty times: unlimited feed.
-  std::vector<Eigen::VectorXd> joint_positions;
-  std::vector<double> joint_times;
+  // with optional times (s) giving the feeds as L / dt; no times: unlimited feed. Never feeds.
+  planner::Waypoints joints;
   std::string joint_csv;  // absolute path when the positions came from a file
   // TaskSpace: pieces in order (each starts where the previous ended), rough-interpolated every
   // rough_period_s and converted by inverse kinematics, starting on the branch nearest ik_seed.
@@ -122,13 +122,9 @@ struct Scenario {
 // out of range or inconsistent, missing files, malformed YAML (with its line and column).
 Scenario load_scenario(const std::string& path);
 
-// The planner's input of a scenario: the joint positions and their times (feeds), from the path
-// section (task-space pieces and paper cases through inverse kinematics). Throws ScenarioError
-// naming the file, line and piece for unreachable poses or branch jumps.
-struct JointInput {
-  std::vector<Eigen::VectorXd> positions;
-  std::vector<double> times;  // empty: unlimited feed
-};
-JointInput joint_input(const Scenario& scenario);
+// The planner's input of a scenario: the joint positions and their times (feeds; none: unlimited
+// feed), from the path section (task-space pieces and paper cases through inverse kinematics).
+// Throws ScenarioError naming the file, line and piece for unreachable poses or branch jumps.
+planner::Waypoints joint_input(const Scenario& scenario);
 
 }  // namespace mrtsltp::sim

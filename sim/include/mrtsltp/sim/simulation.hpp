@@ -44,6 +44,6 @@ struct RunRecord {
 
 // Runs the scenario with the given planner input. Throws std::runtime_error if the bus or the
 // drives cannot be brought up, or the physics diverges.
-RunRecord simulate(const Scenario& scenario, const JointInput& input);
+RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input);
 
 }  // namespace mrtsltp::sim
