@@ -15,6 +15,7 @@
 #include "mrtsltp/io/csv_rows.hpp"
 #include "mrtsltp/io/command_schedule.hpp"
 #include "mrtsltp/io/position_table.hpp"
+#include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 
@@ -154,19 +155,15 @@ void run_plan(const PlanArguments& args) {
   out << "\n";
 
   const auto wall_start = std::chrono::steady_clock::now();
-  std::size_t next_row = 1;
+  planner::WaypointSource source(table.waypoints);
   Eigen::VectorXd planned(table.axes), sample(table.axes), previous(table.axes);
   long long samples = 0, rest_run = 0;
   double rest_since = 0;
   while (true) {
-    // Buffer 1 -> buffer 2: keep the window full.
-    while (next_row < table.waypoints.positions.size() && planner->can_append()) {
-      try {
-        planner->append(table.waypoints.positions[next_row], planner::feed_of_segment_ending_at(table.waypoints, next_row));
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(args.input + ":" + std::to_string(table.lines[next_row]) + ": " + e.what());
-      }
-      if (++next_row == table.waypoints.positions.size()) planner->finish();
+    try {
+      planner::fill_window(*planner, source);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(args.input + ":" + std::to_string(table.lines[source.last_index()]) + ": " + e.what());
     }
     const double t = planner->next_sample_time();
     schedule.deliver(*planner);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lookahead.hpp"
+#include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "segment.hpp"
 #include "transition.hpp"
@@ -94,19 +95,16 @@ BENCHMARK(BM_MsltpWindow100FromPositions);
 // (b) Planning and sampling a 1000-point dense 6-axis curve end to end with MRTSLTP (k = 100,
 // T = 1 ms, the paper's limits): every position appended, every sample produced.
 void BM_Mrtsltp1000PointDenseCurve(benchmark::State& state) {
-  const auto q = dense_curve(1000);
+  const Waypoints curve{dense_curve(1000), {}, {}};
   PlannerOptions options;
   Eigen::VectorXd out(6);
   std::int64_t samples = 0;
   for (auto _ : state) {
-    RealtimePlanner planner(kPaperLimits, options, q.front());
-    std::size_t next = 1;
+    RealtimePlanner planner(kPaperLimits, options, curve.positions.front());
+    WaypointSource source(curve);
     samples = 0;
     while (true) {
-      while (next < q.size() && planner.can_append()) {
-        planner.append(q[next]);
-        if (++next == q.size()) planner.finish();
-      }
+      fill_window(planner, source);
       ++samples;
       if (planner.next_sample(out) == PlannerStatus::Finished) break;
     }

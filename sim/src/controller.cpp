@@ -1,6 +1,5 @@
 #include "mrtsltp/sim/controller.hpp"
 
-
 namespace mrtsltp::sim {
 
 namespace {
@@ -18,6 +17,7 @@ Controller::Controller(const planner::AxisLimits& limits, const PlannerConfig& c
                        std::vector<io::TimedCommand> commands)
     : config_(config),
       input_(std::move(input)),
+      source_(input_),
       planner_(std::make_unique<planner::RealtimePlanner>(limits, planner_options(config), input_.positions.front())),
       schedule_(std::move(commands)),
       fifo_(limits.axes(), config.buffer_samples),
@@ -35,12 +35,7 @@ bool Controller::planner_done() const {
 void Controller::planning_task(double now) {
   schedule_.deliver(*planner_, now);
   while (!fifo_.full() && !planner_done()) {
-    // Buffer 1 -> buffer 2: the feed of segment i is L_i / (t_{i+1} - t_i) when times are given.
-    while (next_input_ < input_.positions.size() && planner_->can_append()) {
-      const std::size_t i = next_input_++;
-      planner_->append(input_.positions[i], planner::feed_of_segment_ending_at(input_, i));
-      if (next_input_ == input_.positions.size()) planner_->finish();
-    }
+    planner::fill_window(*planner_, source_);  // buffer 1 -> buffer 2
     const double t = planner_->next_sample_time();
     last_status_ = planner_->next_sample(sample_);
     schedule_.observe(*planner_, last_status_, t);

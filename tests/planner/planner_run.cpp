@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 
 namespace mrtsltp::planner::testing {
@@ -13,15 +14,13 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
                        std::size_t max_samples, const std::vector<Command>& commands) {
   PlannedRun run;
   RealtimePlanner planner(limits, options, points.front());
-  std::size_t next = 1;
+  Waypoints waypoints{points, {}, {}};
+  if (!feeds.empty()) waypoints.feeds.assign(feeds.begin() + 1, feeds.end());  // the segment starting at each point
+  WaypointSource source(waypoints);
   Eigen::VectorXd q(limits.axes());
   std::vector<bool> delivered(commands.size(), false);
   while (run.samples.size() < max_samples) {
-    while (next < points.size() && planner.can_append()) {
-      planner.append(points[next], feeds.empty() ? std::numeric_limits<double>::infinity() : feeds[next]);
-      if (++next == points.size()) planner.finish();
-    }
-    if (points.size() == 1) planner.finish();
+    fill_window(planner, source);
     // Each command once, before the first sample at or after its time (within half a period), as
     // CommandSchedule delivers them: a command at t = 0 or within the first period acts at once.
     for (std::size_t i = 0; i < commands.size(); ++i) {
@@ -47,7 +46,7 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
     }
     // Starved is legitimate when the window's k segments were all used up within one period
     // (tiny segments): the planner then waits at rest for the positions it had no room for.
-    if (status == PlannerStatus::Starved && next == points.size()) {
+    if (status == PlannerStatus::Starved && source.exhausted()) {
       ADD_FAILURE() << "planner starved although every position was available";
       break;
     }

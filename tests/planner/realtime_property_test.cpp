@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "planner_run.hpp"
 #include "trajectory_check.hpp"
@@ -175,6 +176,24 @@ TEST(RealtimePlannerProperty, HugeSegmentsWithLargeLimits) {
 namespace mrtsltp::planner {
 namespace {
 
+// Hands out at most one position whenever `ready` is set (the caller sets it every few samples).
+class SlowProducer final : public PositionSource {
+ public:
+  explicit SlowProducer(const std::vector<Eigen::VectorXd>& points) : points_(points) {}
+  bool exhausted() override { return next_ == points_.size(); }
+  const Eigen::VectorXd* next(double& feed) override {
+    if (!ready) return nullptr;
+    ready = false;
+    feed = std::numeric_limits<double>::infinity();
+    return &points_[next_++];
+  }
+  bool ready = false;
+
+ private:
+  const std::vector<Eigen::VectorXd>& points_;
+  std::size_t next_ = 1;
+};
+
 TEST(RealtimePlannerStreaming, PositionsArrivingWhileMovingKeepEveryInvariant) {
   // A producer slower than the robot: one position every few samples. The window then often ends
   // at the last known position; the planner must stay safe (stop there if need be), re-plan when
@@ -189,15 +208,13 @@ TEST(RealtimePlannerStreaming, PositionsArrivingWhileMovingKeepEveryInvariant) {
     for (int i = 0; i < 20; ++i) points.push_back(points.back() + 0.2 * random_vector(rng, n));
     RealtimePlanner planner(limits, options, points.front());
     const int every = seed % 5 == 0 ? 500 : 1 + static_cast<int>(seed % 40);
+    SlowProducer producer(points);
     std::vector<Eigen::VectorXd> samples;
     Eigen::VectorXd q(n);
-    std::size_t next = 1;
     bool starved = false;
     for (int k = 0; k < 1'000'000; ++k) {
-      if (k % every == 0 && next < points.size() && planner.can_append()) {
-        planner.append(points[next]);
-        if (++next == points.size()) planner.finish();
-      }
+      producer.ready = k % every == 0;
+      fill_window(planner, producer);
       const PlannerStatus status = planner.next_sample(q);
       samples.push_back(q);
       starved |= status == PlannerStatus::Starved;

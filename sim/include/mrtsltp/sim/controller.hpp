@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mrtsltp/io/command_schedule.hpp"
+#include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 #include "mrtsltp/planner/sample_fifo.hpp"
@@ -26,6 +27,8 @@ class Controller {
   // Throws std::invalid_argument for settings the planner rejects.
   Controller(const planner::AxisLimits& limits, const PlannerConfig& config, planner::Waypoints input,
              std::vector<io::TimedCommand> commands);
+  Controller(const Controller&) = delete;  // source_ refers to input_
+  Controller& operator=(const Controller&) = delete;
 
   // The planning task at robot time `now`: commands due, buffer 1 -> buffer 2, planner -> buffer 3
   // until it holds config.buffer_samples samples (or the planner has nothing more to give).
@@ -45,7 +48,7 @@ class Controller {
 
   PlannerConfig config_;
   planner::Waypoints input_;
-  std::size_t next_input_ = 1;
+  planner::WaypointSource source_;  // of input_
   std::unique_ptr<planner::RealtimePlanner> planner_;
   io::CommandSchedule schedule_;
   planner::SampleFifo fifo_;
