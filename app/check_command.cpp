@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "mrtsltp/sim/scenario.hpp"
+#include "mrtsltp/sim/scenario/scenario.hpp"
 #include "scenario_files.hpp"
 
 namespace mrtsltp::app {

@@ -15,9 +15,9 @@
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/report/run_output.hpp"
 #include "mrtsltp/report/run_report.hpp"
-#include "mrtsltp/sim/run_metrics.hpp"
-#include "mrtsltp/sim/scenario.hpp"
-#include "mrtsltp/sim/simulation.hpp"
+#include "mrtsltp/sim/metrics/run_metrics.hpp"
+#include "mrtsltp/sim/scenario/scenario.hpp"
+#include "mrtsltp/sim/control/simulation.hpp"
 #include "scenario_files.hpp"
 
 namespace mrtsltp::app {

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "mrtsltp/robot/path.hpp"
-#include "mrtsltp/sim/simulation.hpp"
+#include "mrtsltp/sim/control/simulation.hpp"
 
 namespace {
 

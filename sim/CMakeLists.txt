@@ -1,13 +1,34 @@
-# The simulated hardware of the paper's section 5: EtherCAT CiA 402 drives, the controller and the
-# MuJoCo robot. Depends on the planner and MuJoCo 2.2.
-find_package(mujoco REQUIRED)
-find_package(yaml-cpp REQUIRED)  # scenario files (src/scenario_yaml.cpp)
+# The simulated hardware of the paper's section 5, in three targets so that a program can link the
+# parts it needs without MuJoCo:
+#   mrtsltp::ethercat  emulated EtherCAT CiA 402 drives, bus and master (src/ethercat): C++ only
+#   mrtsltp::scenario  the YAML scenario format and its loader (src/scenario): yaml-cpp, the robot,
+#                      the drives' parameters; no MuJoCo, so `mrtsltp check` runs without it
+#   mrtsltp::sim       the MuJoCo robot and its axes (src/plant), the controller and the simulation
+#                      loop (src/control), the run's figures (src/metrics): MuJoCo 2.2
+# Headers mirror the sources: include/mrtsltp/sim/<part>/x.hpp, src/<part>/x.cpp.
+file(GLOB MRTSLTP_ETHERCAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ethercat/*.cpp)
+add_library(mrtsltp_ethercat STATIC ${MRTSLTP_ETHERCAT_SOURCES})
+add_library(mrtsltp::ethercat ALIAS mrtsltp_ethercat)
+target_include_directories(mrtsltp_ethercat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(mrtsltp_ethercat PUBLIC cxx_std_17)
+
+find_package(yaml-cpp REQUIRED)  # scenario files (src/scenario/yaml.cpp)
+file(GLOB MRTSLTP_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/scenario/*.cpp)
+add_library(mrtsltp_scenario STATIC ${MRTSLTP_SCENARIO_SOURCES})
+add_library(mrtsltp::scenario ALIAS mrtsltp_scenario)
+target_include_directories(mrtsltp_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrtsltp_scenario PUBLIC mrtsltp::ethercat mrtsltp::robot mrtsltp::io mrtsltp::planner
+                      PRIVATE yaml-cpp)
+# The robot model a scenario outside the repository gets by default.
+target_compile_definitions(mrtsltp_scenario PUBLIC MRTSLTP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
 # Debian's mujocoTargets.cmake names /usr/include/libqhull_r as an include directory; libqhull-dev
 # provides it (scripts/install-deps.sh installs it), see shared/NOTES-mujoco-osmesa.md.
-file(GLOB MRTSLTP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+find_package(mujoco REQUIRED)
+file(GLOB MRTSLTP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/control/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/metrics/*.cpp)
 add_library(mrtsltp_sim STATIC ${MRTSLTP_SIM_SOURCES})
 add_library(mrtsltp::sim ALIAS mrtsltp_sim)
 target_include_directories(mrtsltp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrtsltp_sim PUBLIC mrtsltp::planner mrtsltp::robot mrtsltp::io mujoco::mujoco)
-target_link_libraries(mrtsltp_sim PUBLIC yaml-cpp)
-target_compile_definitions(mrtsltp_sim PUBLIC MRTSLTP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_link_libraries(mrtsltp_sim PUBLIC mrtsltp::scenario mrtsltp::ethercat mrtsltp::robot mrtsltp::io
+                      mrtsltp::planner mujoco::mujoco)

@@ -4,13 +4,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-function(mrtsltp_add_test_suite name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+# mrtsltp_add_test_suite(NAME DIRS dir... LIBS lib...)
+function(mrtsltp_add_test_suite name)
+  cmake_parse_arguments(SUITE "" "" "DIRS;LIBS" ${ARGN})
+  set(sources)
+  foreach(dir ${SUITE_DIRS})
+    file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+    list(APPEND sources ${found})
+  endforeach()
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${SUITE_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     MRTSLTP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
@@ -27,15 +33,18 @@ add_library(mrtsltp_cli_test_support STATIC cli/cli_run.cpp)
 target_include_directories(mrtsltp_cli_test_support PUBLIC cli)
 target_compile_definitions(mrtsltp_cli_test_support PRIVATE MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
 
-mrtsltp_add_test_suite(planner_tests planner mrtsltp_planner_test_support)
+mrtsltp_add_test_suite(planner_tests DIRS planner LIBS mrtsltp_planner_test_support)
 # The planner's unit tests also test its internals (segment, transition, straight profile,
 # look-ahead), whose headers are private to the library.
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
-mrtsltp_add_test_suite(robot_tests robot mrtsltp::robot mrtsltp_planner_test_support)
-mrtsltp_add_test_suite(cli_tests cli mrtsltp_cli_test_support mrtsltp::planner)
+mrtsltp_add_test_suite(robot_tests DIRS robot LIBS mrtsltp::robot mrtsltp_planner_test_support)
+mrtsltp_add_test_suite(cli_tests DIRS cli LIBS mrtsltp_cli_test_support mrtsltp::planner)
 if(MRTSLTP_BUILD_SIM)
-  mrtsltp_add_test_suite(sim_tests sim mrtsltp::sim)
-  mrtsltp_add_test_suite(report_tests report mrtsltp::report)
+  # The drives and the scenario loader without MuJoCo, then the MuJoCo robot and the simulation.
+  mrtsltp_add_test_suite(ethercat_tests DIRS sim/ethercat LIBS mrtsltp::ethercat)
+  mrtsltp_add_test_suite(scenario_tests DIRS sim/scenario LIBS mrtsltp::scenario)
+  mrtsltp_add_test_suite(sim_tests DIRS sim/plant sim/control LIBS mrtsltp::sim)
+  mrtsltp_add_test_suite(report_tests DIRS report LIBS mrtsltp::report)
 endif()
 # Every bundled scenario must pass its thresholds (the fault cases: end in their expected fault).
 if(MRTSLTP_BUILD_SIM)
@@ -45,7 +54,7 @@ if(MRTSLTP_BUILD_SIM)
 endif()
 
 # Suites that run the command-line tool need it built first.
-foreach(suite cli_tests sim_tests report_tests)
+foreach(suite cli_tests scenario_tests sim_tests report_tests)
   if(TARGET ${suite})
     add_dependencies(${suite} mrtsltp)
   endif()

@@ -1,0 +1,49 @@
+// One scenario run end to end: the controller (section 5) feeds the emulated EtherCAT drives every
+// 1 ms; the drives servo the joints of the MuJoCo robot; the physics steps one control cycle. The
+// recorder keeps, per cycle, the preset and the actual positions in the drives' own time frame
+// (docs/run-output.md), so their difference is the servo's tracking error.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mrtsltp/io/command_schedule.hpp"
+#include "mrtsltp/planner/duration_stats.hpp"
+#include "mrtsltp/sim/scenario/scenario.hpp"
+
+namespace mrtsltp::sim {
+
+struct FaultRecord {
+  double time_s = 0;
+  int axis = -1;           // 0-based; -1 for the controller's own (buffer underrun)
+  std::uint16_t code = 0;  // CiA 402 / CiA 301 error code
+  std::string what;        // "following error", "watchdog", "underrun", ...
+};
+
+struct RunRecord {
+  std::vector<double> t;             // s, one per control cycle from 0
+  std::vector<robot::Vector6d> preset;      // the controller's preset (planned, S-filtered), rad
+  std::vector<robot::Vector6d> command;     // the position demand the drive executed, rad (counts)
+  std::vector<robot::Vector6d> actual;      // the drive's position actual value, rad (counts)
+  // What each drive reports in its TxPDO in that cycle: statusword, following error (0x60F4,
+  // rad) and error code.
+  std::vector<std::array<std::uint16_t, 6>> statusword, error_code;
+  std::vector<robot::Vector6d> following_error;
+  std::vector<FaultRecord> faults;
+  std::vector<io::CommandResponse> events;
+  std::string end;                   // "finished", "stopped", "fault", "timeout"
+  double duration_s = 0;             // time at which the end was reached (at rest)
+  double wall_s = 0;                 // wall time of the cycle loop (no rendering)
+  planner::DurationStats replans;
+  int round_trip_cycles = 0;         // the bus's output + input delay
+  std::uint64_t lost_frames = 0;
+};
+
+// Runs the scenario with the given planner input. Throws std::runtime_error if the bus or the
+// drives cannot be brought up, or the physics diverges.
+RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input);
+
+}  // namespace mrtsltp::sim

@@ -1,0 +1,55 @@
+// The readers of a scenario file's sections (docs/scenarios.md), one per top-level key. Each takes
+// the section's value (absent: the defaults) and returns it validated, or throws ScenarioError at
+// the offending field. load_scenario (load.cpp) puts them together.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "mrtsltp/robot/path.hpp"
+#include "mrtsltp/sim/scenario/scenario.hpp"
+#include "yaml.hpp"
+
+namespace mrtsltp::sim::scenario_detail {
+
+// The longest run a scenario may ask for, s: longer is almost certainly a unit mistake, and the
+// recorder keeps every 1 ms cycle in memory.
+constexpr double kMaxSimTime = 600;
+// The most positions a CSV or task-space path may make (inline joints are bounded by the file's
+// size): bounds memory and the time of joint_input.
+constexpr std::size_t kMaxPositions = 1'000'000;
+// The robot's axes (table 1) and the paper's limits (section 4.3: 4 rad/s and 30 rad/s^2 on all).
+constexpr int kAxes = 6;
+constexpr double kPaperMaxVelocity = 4;
+constexpr double kPaperMaxAcceleration = 30;
+
+// settings.cpp
+planner::AxisLimits read_limits(const std::optional<Value>& section);
+PlannerConfig read_planner(const std::optional<Value>& section);
+ethercat::DriveParameters read_drive(const std::optional<Value>& section);
+ethercat::BusParameters read_bus(const std::optional<Value>& section, double max_sim_time_s,
+                                 double cycle_time_s);
+Thresholds read_thresholds(const std::optional<Value>& section);
+RenderConfig read_render(const std::optional<Value>& section, double max_sim_time_s);
+
+// timeline.cpp: sorted by time; times within [0, max_sim_time_s].
+std::vector<io::TimedCommand> read_events(const std::optional<Value>& section, double max_sim_time_s);
+std::vector<FaultInjection> read_faults(const std::optional<Value>& section, double max_sim_time_s,
+                                        double cycle_time_s);
+
+// path.cpp: `directory` is the scenario file's, for a relative `joints.csv`.
+PathConfig read_path(const Value& section, const std::filesystem::path& directory);
+
+// pieces.cpp: the `pieces` list of a task-space path (rough_period_s bounds the number of
+// positions they make), and each piece's geometry and speed profile, as load_scenario checks them
+// and joint_input samples them (both throw std::invalid_argument).
+std::vector<TaskPiece> read_pieces(const Value& list, double rough_period_s);
+robot::TaskPath piece_path(const TaskPiece& piece);
+robot::SpeedProfile piece_profile(const TaskPiece& piece, double length_mm);
+
+// A file named by the scenario: relative to `directory`, normalised, absolute. Fails at `value`
+// naming the resolved path when it is not an existing regular file.
+std::string resolve_file(const Value& value, const std::filesystem::path& directory);
+
+}  // namespace mrtsltp::sim::scenario_detail

@@ -1,0 +1,141 @@
+// The whole loop (controller, EtherCAT drives, MuJoCo) on the paper's cases and on injected
+// faults: tracking within the documented bounds, the bus delay as a pure shift, a blocked joint
+// and a bus outage ending in a controlled stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mrtsltp/robot/path.hpp"
+#include "mrtsltp/sim/metrics/run_metrics.hpp"
+#include "mrtsltp/sim/control/simulation.hpp"
+
+namespace mrtsltp::sim {
+namespace {
+
+Scenario paper_scenario() {
+  Scenario s;
+  s.name = "test";
+  s.model_file = std::string(MRTSLTP_SOURCE_DIR) + "/models/robot6.xml";
+  s.limits = {Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+  s.planner.filter_taps = 50;
+  return s;
+}
+
+planner::Waypoints paper_input(const std::string& name) {
+  return robot::paper_joint_path(name);
+}
+
+TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
+  const Scenario s = paper_scenario();
+  const RunRecord r = simulate(s, paper_input("5.2-line"));
+  ASSERT_EQ(r.end, "finished");
+  EXPECT_TRUE(r.faults.empty());
+  const RunMetrics m = evaluate(s, r);
+  EXPECT_LT(m.max_joint_error_overall_rad, 1e-3) << "the paper: joint error below 0.001 rad";
+  EXPECT_LT(m.max_cartesian_error_mm, 1.0) << "the paper: about 1 mm on the fast line";
+  EXPECT_GT(m.max_joint_error_overall_rad, 1e-5) << "the actual comes from the physics, not the command";
+  EXPECT_LE(m.max_velocity_ratio.maxCoeff(), 1 + 1e-6);
+  EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1 + 1e-3);  // quantisation-free preset
+  // What the drives executed has the preset's limits too: no jump at the hand-over after enable
+  // (the brakes held the start, so the drives latched it to the count). Encoder quantisation adds
+  // up to 4 counts / T^2 = 0.24 rad/s^2 of noise to the second difference.
+  for (std::size_t k = 1; k + 1 < r.command.size(); ++k) {
+    const robot::Vector6d a = (r.command[k + 1] - 2 * r.command[k] + r.command[k - 1]) / 1e-6;
+    ASSERT_LE(a.cwiseAbs().maxCoeff(), 30 + 0.25) << "cycle " << k;
+  }
+  // The robot ends where the path ends, at rest.
+  const Eigen::VectorXd end = paper_input("5.2-line").positions.back();
+  // The run ends when every joint is at rest; the servo's integral is still settling the last
+  // 1e-4 rad of gravity sag then.
+  EXPECT_LT((r.actual.back() - robot::Vector6d(end)).cwiseAbs().maxCoeff(), 2e-4);
+}
+
+TEST(Simulation, SlowRunsTrackCloser) {
+  const Scenario s = paper_scenario();
+  const RunMetrics fast = evaluate(s, simulate(s, paper_input("5.2-arc")));
+  const RunMetrics slow = evaluate(s, simulate(s, paper_input("5.2-arc-slow")));
+  EXPECT_LT(slow.max_joint_error_overall_rad, 0.6 * fast.max_joint_error_overall_rad);
+  EXPECT_LT(slow.max_cartesian_error_mm, 0.06) << "the paper: below 0.06 mm on the slow arc";
+  EXPECT_LT(slow.max_joint_error_overall_rad, 4e-4) << "the paper: [-0.0004, 0.0003] rad slow";
+}
+
+TEST(Simulation, BusDelayIsAPureShiftOfNCycles) {
+  for (std::uint32_t delay : {0u, 1u, 3u}) {
+    Scenario s = paper_scenario();
+    s.bus.output_delay_cycles = delay;
+    const RunRecord r = simulate(s, paper_input("5.2-arc"));
+    ASSERT_EQ(r.end, "finished") << delay;
+    // The drive executes the controller's preset of `delay` cycles earlier, exactly up to the
+    // encoder count: an N-cycle delay is an N ms shift and nothing else.
+    const std::size_t shift = delay;
+    double worst = 0;
+    for (std::size_t k = shift; k < r.t.size(); ++k) {
+      worst = std::max(worst, (r.command[k] - r.preset[k - shift]).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst, 1e-7) << "output delay " << delay;
+  }
+}
+
+TEST(Simulation, BlockedJointTripsFollowingErrorAndStopsUnderControl) {
+  Scenario s = paper_scenario();
+  s.faults.push_back({FaultInjection::Kind::BlockJoint, 0.2, 1, 0});
+  s.thresholds.expected_fault = "following_error";
+  const RunRecord r = simulate(s, paper_input("5.2-line"));
+  ASSERT_FALSE(r.faults.empty());
+  EXPECT_EQ(r.faults.front().axis, 1);
+  EXPECT_EQ(r.faults.front().what, "following error");
+  EXPECT_EQ(r.faults.front().code, 0x8611);
+  EXPECT_GT(r.faults.front().time_s, 0.2);
+  EXPECT_LT(r.faults.front().time_s, 0.3);
+  EXPECT_EQ(r.end, "fault");
+  EXPECT_TRUE(evaluate(s, r).passed);
+}
+
+TEST(Simulation, BusOutageBeyondTheWatchdogFaultsAndShorterDoesNot) {
+  Scenario s = paper_scenario();
+  s.faults.push_back({FaultInjection::Kind::LoseFrames, 0.3, 0, 0.003});  // 3 frames: tolerated
+  const RunRecord ok = simulate(s, paper_input("5.2-arc"));
+  EXPECT_EQ(ok.end, "finished");
+  EXPECT_TRUE(ok.faults.empty());
+  EXPECT_GE(ok.lost_frames, 3u);
+  s.faults.back().duration_s = 0.010;  // 10 frames: the watchdog (3 missed) trips
+  const RunRecord cut = simulate(s, paper_input("5.2-arc"));
+  ASSERT_FALSE(cut.faults.empty());
+  EXPECT_EQ(cut.faults.front().what, "watchdog");
+  EXPECT_EQ(cut.end, "fault");
+}
+
+TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
+  Scenario s = paper_scenario();
+  const double with = evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;
+  s.drive.use_velocity_offset = false;
+  const double without = evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;
+  EXPECT_GT(without, 5 * with);
+}
+
+}  // namespace
+}  // namespace mrtsltp::sim
+
+namespace mrtsltp::sim {
+namespace {
+
+TEST(Simulation, PlannerStallIsAnUnderrunEndingInAControlledStop) {
+  Scenario s = paper_scenario();
+  s.faults.push_back({FaultInjection::Kind::StallPlanner, 0.3, 0, 0.1});
+  s.thresholds.expected_fault = "underrun";
+  const RunRecord r = simulate(s, paper_input("5.2-line"));
+  ASSERT_FALSE(r.faults.empty());
+  EXPECT_EQ(r.faults.front().what, "underrun");
+  EXPECT_EQ(r.faults.front().axis, -1);
+  // Buffer 3 held 30 to 50 samples when the stall began: it runs dry within 20 to 70 ms.
+  EXPECT_GT(r.faults.front().time_s, 0.32);
+  EXPECT_LT(r.faults.front().time_s, 0.38);
+  EXPECT_EQ(r.end, "fault");
+  EXPECT_TRUE(evaluate(s, r).passed);
+  // The drives saw the quick stop: statusword of Quick stop active or Switch on disabled after it.
+  const std::size_t k = static_cast<std::size_t>(std::lround(r.faults.front().time_s / 1e-3)) + 5;
+  EXPECT_NE(r.statusword[k][0] & 0x6F, 0x27) << "no longer Operation enabled";
+}
+
+}  // namespace
+}  // namespace mrtsltp::sim
