@@ -18,7 +18,7 @@ void BM_SimulatedLoopPaperLine(benchmark::State& state) {
   double simulated = 0, wall = 0;
   for (auto _ : state) {
     const sim::RunRecord r = sim::simulate(scenario, input);
-    simulated += r.t.size() * scenario.planner.interpolation_period_s;
+    simulated += r.t.size() * scenario.planner.options.period;
     wall += r.wall_s;
     benchmark::DoNotOptimize(r.actual.data());
   }

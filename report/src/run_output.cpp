@@ -150,7 +150,7 @@ std::string summary_json(const RunOutput& run) {
     faults.push_back({{"time_s", f.time_s}, {"axis", f.axis + 1}, {"code", code}, {"what", f.what}});
   }
   s["faults"] = faults;
-  s["realtime_factor"] = r.wall_s > 0 ? r.t.size() * run.scenario.planner.interpolation_period_s / r.wall_s : 0.0;
+  s["realtime_factor"] = r.wall_s > 0 ? r.t.size() * run.scenario.planner.options.period / r.wall_s : 0.0;
   s["planner"] = {{"replans", r.replans.count()},
                   {"plan_us_median", r.replans.quantile_seconds(0.5) * 1e6},
                   {"plan_us_max", r.replans.max_seconds() * 1e6}};

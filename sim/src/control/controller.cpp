@@ -4,11 +4,8 @@ namespace mrtsltp::sim {
 
 namespace {
 planner::PlannerOptions planner_options(const PlannerConfig& config) {
-  planner::PlannerOptions options;
-  options.lookahead = config.lookahead;
-  options.period = config.interpolation_period_s;
-  options.corner_tolerance = config.corner_tolerance;
-  options.measure_replan_time = true;
+  planner::PlannerOptions options = config.options;
+  options.measure_replan_time = true;  // the planning task's timing goes into summary.json
   return options;
 }
 }  // namespace

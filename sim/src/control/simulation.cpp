@@ -66,7 +66,7 @@ void start_up(Bench& b, const Eigen::VectorXd& start) {
 }  // namespace
 
 RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
-  const double period = scenario.planner.interpolation_period_s;
+  const double period = scenario.planner.options.period;
   const int planning_cycles = static_cast<int>(std::lround(scenario.planner.planning_period_s / period));
   Bench b{Robot(scenario.model_file, kSubsteps), {}, nullptr};
   // The robot stands at the path's start, held there by its brakes until the drives are enabled

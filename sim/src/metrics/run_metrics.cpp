@@ -54,7 +54,7 @@ RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
   }
   m.max_joint_error_overall_rad = m.max_joint_error_rad.maxCoeff();
   // Velocity and acceleration of the preset by finite differences at the control period.
-  const double T = scenario.planner.interpolation_period_s;
+  const double T = scenario.planner.options.period;
   for (std::size_t k = 1; k < n; ++k) {
     const robot::Vector6d v = (record.preset[k] - record.preset[k - 1]) / T;
     m.max_velocity_ratio = m.max_velocity_ratio.cwiseMax(v.cwiseAbs().cwiseQuotient(robot::Vector6d(scenario.limits.max_velocity)));

@@ -56,31 +56,28 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
   const auto map = section_map(section, {"lookahead", "interpolation_period_s", "planning_period_s",
                                          "buffer_samples", "filter_taps", "corner_tolerance_rad"});
   if (!map) return config;
+  // The planner's options, each checked by the planner's validate() as it is read (the others
+  // are valid by then, so the message is about this one).
+  planner::PlannerOptions& options = config.options;
   if (auto v = map->get("lookahead")) {
-    planner::PlannerOptions probe;
-    probe.lookahead = static_cast<int>(v->integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-    check_with_library(*v, [&] { planner::validate(probe); });
-    config.lookahead = probe.lookahead;
+    options.lookahead = static_cast<int>(v->integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    check_with_library(*v, [&] { planner::validate(options); });
   }
   if (auto v = map->get("interpolation_period_s")) {
-    planner::PlannerOptions probe;
-    probe.period = v->number();
-    check_with_library(*v, [&] { planner::validate(probe); });
+    options.period = v->number();
+    check_with_library(*v, [&] { planner::validate(options); });
     // The communication task feeds the drives one sample per bus cycle (the paper's 1 ms).
-    if (std::abs(probe.period - ethercat::DriveParameters{}.cycle_time_s) > 1e-12) {
+    if (std::abs(options.period - ethercat::DriveParameters{}.cycle_time_s) > 1e-12) {
       v->fail("must equal the drives' cycle of " + number_text(ethercat::DriveParameters{}.cycle_time_s) +
-              " s (one sample per EtherCAT cycle), got " + number_text(probe.period));
+              " s (one sample per EtherCAT cycle), got " + number_text(options.period));
     }
-    config.interpolation_period_s = probe.period;
   }
   if (auto v = map->get("corner_tolerance_rad")) {
-    planner::PlannerOptions probe;
-    probe.corner_tolerance = v->number();
-    check_with_library(*v, [&] { planner::validate(probe); });
-    config.corner_tolerance = probe.corner_tolerance;
+    options.corner_tolerance = v->number();
+    check_with_library(*v, [&] { planner::validate(options); });
   }
   // The planning task runs every n-th communication cycle, so its period is a whole multiple.
-  const double T = config.interpolation_period_s;
+  const double T = options.period;
   if (auto v = map->get("planning_period_s")) config.planning_period_s = v->positive();
   const double ratio = config.planning_period_s / T;
   const double cycles = std::round(ratio);

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -14,6 +13,7 @@
 #include "mrtsltp/io/command_schedule.hpp"
 #include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/planner/limits.hpp"
+#include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/waypoints.hpp"
 #include "mrtsltp/sim/ethercat/parameters.hpp"
 
@@ -60,13 +60,14 @@ struct PathConfig {
   std::string paper_case;
 };
 
+// The controller's settings: the planner's own options (the file's lookahead,
+// interpolation_period_s, the communication task's period T, and corner_tolerance_rad), and what
+// the controller adds around it (section 5, Fig. 28).
 struct PlannerConfig {
-  int lookahead = 100;                  // k, segments
-  double interpolation_period_s = 0.001;  // T, the communication task's period
-  double planning_period_s = 0.020;     // the planning task's period (paper: 20 ms)
-  int buffer_samples = 50;              // buffer 3 is refilled to this many samples
-  int filter_taps = 0;                  // S-filter taps per stage, 0 = off
-  double corner_tolerance = std::numeric_limits<double>::infinity();  // rad, joint-space norm
+  planner::PlannerOptions options;
+  double planning_period_s = 0.020;  // the planning task's period (paper: 20 ms)
+  int buffer_samples = 50;           // buffer 3 is refilled to this many samples
+  int filter_taps = 0;               // S-filter taps per stage, 0 = off
 };
 
 // A fault injected into the simulation at a given time.
