@@ -62,7 +62,7 @@ Outcome run_one(const sim::Scenario& scenario, const std::string& directory, boo
   char line[256];
   std::snprintf(line, sizeof line, "%s %-28s joint %.3g mrad  tcp %.3g mm  %.3f s  %s  x%.0f real time%s",
                 metrics.passed ? "PASS" : "FAIL", scenario.name.c_str(), metrics.max_joint_error_overall_rad * 1e3,
-                metrics.max_cartesian_error_mm, record.duration_s, record.end.c_str(),
+                metrics.max_cartesian_error_mm, record.duration_s, sim::run_end_name(record.end),
                 record.wall_s > 0 ? record.t.size() * scenario.planner.options.period / record.wall_s : 0.0,
                 render_s > 0 ? (", report " + std::to_string(render_s).substr(0, 4) + " s").c_str() : "");
   std::cout << line << "\n";

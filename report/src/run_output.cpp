@@ -121,7 +121,7 @@ std::string summary_json(const RunOutput& run) {
   s["description"] = run.scenario.description;
   s["model"] = run.scenario.model_file;
   s["passed"] = m.passed;
-  s["end"] = r.end;
+  s["end"] = sim::run_end_name(r.end);
   s["duration_s"] = r.duration_s;
   s["max_joint_error_rad"] = {{"overall", m.max_joint_error_overall_rad}, {"per_axis", vector_json(m.max_joint_error_rad)}};
   s["max_cartesian_error_mm"] = m.max_cartesian_error_mm;
@@ -147,7 +147,7 @@ std::string summary_json(const RunOutput& run) {
   for (const auto& f : r.faults) {
     char code[8];
     std::snprintf(code, sizeof code, "0x%04X", static_cast<unsigned>(f.code));
-    faults.push_back({{"time_s", f.time_s}, {"axis", f.axis + 1}, {"code", code}, {"what", f.what}});
+    faults.push_back({{"time_s", f.time_s}, {"axis", f.axis + 1}, {"code", code}, {"what", sim::fault_kind_name(f.kind)}});
   }
   s["faults"] = faults;
   s["realtime_factor"] = r.wall_s > 0 ? r.t.size() * run.scenario.planner.options.period / r.wall_s : 0.0;

@@ -26,12 +26,12 @@ constexpr double kRestSpeed = 1e-4;     // rad/s on every joint
 constexpr int kRestCycles = 20;         // consecutive cycles at rest that end the run
 constexpr double kFaultSettleS = 2.0;   // a fault's controlled stop is given this long
 
-const char* fault_name(std::uint16_t code) {
+FaultKind drive_fault_kind(std::uint16_t code) {
   switch (code) {
-    case 0x8611: return "following error";
-    case 0x8130: return "watchdog";
-    case 0x7500: return "communication";
-    default: return "drive fault";
+    case ethercat::error_code::kFollowingError: return FaultKind::FollowingError;
+    case ethercat::error_code::kWatchdog: return FaultKind::Watchdog;
+    case ethercat::error_code::kCommunication: return FaultKind::Communication;
+    default: return FaultKind::DriveFault;
   }
 }
 
@@ -64,6 +64,16 @@ void start_up(Bench& b, const Eigen::VectorXd& start) {
 }
 
 }  // namespace
+
+const char* run_end_name(RunEnd end) {
+  switch (end) {
+    case RunEnd::Finished: return "finished";
+    case RunEnd::Stopped: return "stopped";
+    case RunEnd::Fault: return "fault";
+    case RunEnd::Timeout: return "timeout";
+  }
+  return "";
+}
 
 RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
   const double period = scenario.planner.options.period;
@@ -99,7 +109,7 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * period;
     if (k == max_cycles) {
-      record.end = "timeout";
+      record.end = RunEnd::Timeout;
       break;
     }
     for (std::size_t f = 0; f < scenario.faults.size(); ++f) {
@@ -116,7 +126,7 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
       const bool planner_runs = t >= planner_stalled_until - 0.5 * period;
       if (k % static_cast<std::size_t>(planning_cycles) == 0 && planner_runs) controller.planning_task(t);
       if (!controller.communication_task(preset)) {
-        record.faults.push_back({t, -1, 0, "underrun"});
+        record.faults.push_back({t, -1, 0, FaultKind::Underrun});
       }
     }
     // Buffer 4 -> RxPDO: target in counts, velocity offset from the preset's slope.
@@ -153,7 +163,7 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
       bool known = false;  // each drive's first fault is recorded
       for (const FaultRecord& r : record.faults) known = known || r.axis == i;
       const std::uint16_t code = drive.status().error_code;
-      if (!known) record.faults.push_back({t, i, code, fault_name(code)});
+      if (!known) record.faults.push_back({t, i, code, drive_fault_kind(code)});
     }
     record.t.push_back(t);
     record.preset.push_back(robot::Vector6d(preset));
@@ -173,9 +183,9 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
     const bool settling = faulted || controller.done();
     rest_cycles = settling && at_rest ? rest_cycles + 1 : 0;
     if (rest_cycles >= kRestCycles || (faulted && t - fault_time > kFaultSettleS)) {
-      record.end = faulted ? "fault"
-                   : controller.planner().stop_requested() ? "stopped"
-                                                           : "finished";
+      record.end = faulted ? RunEnd::Fault
+                   : controller.planner().stop_requested() ? RunEnd::Stopped
+                                                           : RunEnd::Finished;
       record.duration_s = t - (kRestCycles - 1) * period;
       break;
     }

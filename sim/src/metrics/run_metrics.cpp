@@ -20,20 +20,16 @@ ThresholdResult at_most(const std::string& name, double limit, double value, con
 
 // The fault the run must (or must not) end with, and that it ended at rest.
 ThresholdResult fault_check(const Scenario& scenario, const RunRecord& record) {
-  const std::string& expected = scenario.thresholds.expected_fault;
-  std::string seen;
-  for (const FaultRecord& f : record.faults) {
-    const std::string kind = f.what == "following error" ? "following_error" : f.what;
-    if (seen.empty()) seen = kind;
-  }
+  const std::optional<FaultKind>& expected = scenario.thresholds.expected_fault;
+  const std::string seen = record.faults.empty() ? "" : fault_kind_name(record.faults.front().kind);
   ThresholdResult r{"expected_fault", kNotApplicable, kNotApplicable, false, ""};
-  if (expected.empty()) {
+  if (!expected) {
     r.passed = record.faults.empty();
     r.detail = r.passed ? "no fault" : "unexpected fault: " + seen;
   } else {
-    r.passed = seen == expected && record.end == "fault";
-    r.detail = "expected " + expected + " ending in a controlled stop; got " +
-               (seen.empty() ? std::string("no fault") : seen) + ", run ended " + record.end;
+    r.passed = !record.faults.empty() && record.faults.front().kind == *expected && record.end == RunEnd::Fault;
+    r.detail = std::string("expected ") + fault_kind_name(*expected) + " ending in a controlled stop; got " +
+               (seen.empty() ? std::string("no fault") : seen) + ", run ended " + run_end_name(record.end);
   }
   return r;
 }
@@ -71,7 +67,7 @@ RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
   if (th.max_acc_ratio) m.thresholds.push_back(at_most("max_acc_ratio", *th.max_acc_ratio, m.max_acceleration_ratio.maxCoeff(), ""));
   if (th.max_duration_s) m.thresholds.push_back(at_most("max_duration_s", *th.max_duration_s, record.duration_s, "s"));
   m.thresholds.push_back(fault_check(scenario, record));
-  if (record.end == "timeout") {
+  if (record.end == RunEnd::Timeout) {
     m.thresholds.push_back({"ends_at_rest", kNotApplicable, kNotApplicable, false,
                             "the run had not ended after max_sim_time_s"});
   }

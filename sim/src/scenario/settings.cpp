@@ -181,8 +181,14 @@ Thresholds read_thresholds(const std::optional<Value>& section) {
   if (auto v = map->get("max_acc_ratio")) thresholds.max_acc_ratio = v->positive();
   if (auto v = map->get("max_duration_s")) thresholds.max_duration_s = v->positive();
   if (auto v = map->get("expected_fault")) {
-    const std::string fault = v->choice({"none", "following_error", "watchdog", "underrun"});
-    thresholds.expected_fault = fault == "none" ? "" : fault;
+    // The faults a scenario can provoke (faults: block_joint, lose_frames_s, stall_planner_s).
+    const FaultKind expectable[] = {FaultKind::FollowingError, FaultKind::Watchdog, FaultKind::Underrun};
+    std::vector<std::string> names{"none"};
+    for (const FaultKind kind : expectable) names.push_back(fault_kind_name(kind));
+    const std::string fault = v->choice(names);
+    for (const FaultKind kind : expectable) {
+      if (fault == fault_kind_name(kind)) thresholds.expected_fault = kind;
+    }
   }
   return thresholds;
 }

@@ -28,7 +28,7 @@ planner::Waypoints paper_input(const std::string& name) {
 TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
   const Scenario s = paper_scenario();
   const RunRecord r = simulate(s, paper_input("5.2-line"));
-  ASSERT_EQ(r.end, "finished");
+  ASSERT_EQ(r.end, RunEnd::Finished);
   EXPECT_TRUE(r.faults.empty());
   const RunMetrics m = evaluate(s, r);
   EXPECT_LT(m.max_joint_error_overall_rad, 1e-3) << "the paper: joint error below 0.001 rad";
@@ -64,7 +64,7 @@ TEST(Simulation, BusDelayIsAPureShiftOfNCycles) {
     Scenario s = paper_scenario();
     s.bus.output_delay_cycles = delay;
     const RunRecord r = simulate(s, paper_input("5.2-arc"));
-    ASSERT_EQ(r.end, "finished") << delay;
+    ASSERT_EQ(r.end, RunEnd::Finished) << delay;
     // The drive executes the controller's preset of `delay` cycles earlier, exactly up to the
     // encoder count: an N-cycle delay is an N ms shift and nothing else.
     const std::size_t shift = delay;
@@ -79,15 +79,15 @@ TEST(Simulation, BusDelayIsAPureShiftOfNCycles) {
 TEST(Simulation, BlockedJointTripsFollowingErrorAndStopsUnderControl) {
   Scenario s = paper_scenario();
   s.faults.push_back({FaultInjection::Kind::BlockJoint, 0.2, 1, 0});
-  s.thresholds.expected_fault = "following_error";
+  s.thresholds.expected_fault = FaultKind::FollowingError;
   const RunRecord r = simulate(s, paper_input("5.2-line"));
   ASSERT_FALSE(r.faults.empty());
   EXPECT_EQ(r.faults.front().axis, 1);
-  EXPECT_EQ(r.faults.front().what, "following error");
+  EXPECT_EQ(r.faults.front().kind, FaultKind::FollowingError);
   EXPECT_EQ(r.faults.front().code, 0x8611);
   EXPECT_GT(r.faults.front().time_s, 0.2);
   EXPECT_LT(r.faults.front().time_s, 0.3);
-  EXPECT_EQ(r.end, "fault");
+  EXPECT_EQ(r.end, RunEnd::Fault);
   EXPECT_TRUE(evaluate(s, r).passed);
 }
 
@@ -95,14 +95,14 @@ TEST(Simulation, BusOutageBeyondTheWatchdogFaultsAndShorterDoesNot) {
   Scenario s = paper_scenario();
   s.faults.push_back({FaultInjection::Kind::LoseFrames, 0.3, 0, 0.003});  // 3 frames: tolerated
   const RunRecord ok = simulate(s, paper_input("5.2-arc"));
-  EXPECT_EQ(ok.end, "finished");
+  EXPECT_EQ(ok.end, RunEnd::Finished);
   EXPECT_TRUE(ok.faults.empty());
   EXPECT_GE(ok.lost_frames, 3u);
   s.faults.back().duration_s = 0.010;  // 10 frames: the watchdog (3 missed) trips
   const RunRecord cut = simulate(s, paper_input("5.2-arc"));
   ASSERT_FALSE(cut.faults.empty());
-  EXPECT_EQ(cut.faults.front().what, "watchdog");
-  EXPECT_EQ(cut.end, "fault");
+  EXPECT_EQ(cut.faults.front().kind, FaultKind::Watchdog);
+  EXPECT_EQ(cut.end, RunEnd::Fault);
 }
 
 TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
@@ -122,15 +122,15 @@ namespace {
 TEST(Simulation, PlannerStallIsAnUnderrunEndingInAControlledStop) {
   Scenario s = paper_scenario();
   s.faults.push_back({FaultInjection::Kind::StallPlanner, 0.3, 0, 0.1});
-  s.thresholds.expected_fault = "underrun";
+  s.thresholds.expected_fault = FaultKind::Underrun;
   const RunRecord r = simulate(s, paper_input("5.2-line"));
   ASSERT_FALSE(r.faults.empty());
-  EXPECT_EQ(r.faults.front().what, "underrun");
+  EXPECT_EQ(r.faults.front().kind, FaultKind::Underrun);
   EXPECT_EQ(r.faults.front().axis, -1);
   // Buffer 3 held 30 to 50 samples when the stall began: it runs dry within 20 to 70 ms.
   EXPECT_GT(r.faults.front().time_s, 0.32);
   EXPECT_LT(r.faults.front().time_s, 0.38);
-  EXPECT_EQ(r.end, "fault");
+  EXPECT_EQ(r.end, RunEnd::Fault);
   EXPECT_TRUE(evaluate(s, r).passed);
   // The drives saw the quick stop: statusword of Quick stop active or Switch on disabled after it.
   const std::size_t k = static_cast<std::size_t>(std::lround(r.faults.front().time_s / 1e-3)) + 5;

@@ -51,7 +51,7 @@ TEST_F(ScenarioValues, AMinimalFileGetsTheDocumentedDefaults) {
   EXPECT_TRUE(s.faults.empty());
   EXPECT_FALSE(s.thresholds.max_joint_error_rad || s.thresholds.max_cartesian_error_mm ||
                s.thresholds.max_vel_ratio || s.thresholds.max_acc_ratio || s.thresholds.max_duration_s);
-  EXPECT_EQ(s.thresholds.expected_fault, "");
+  EXPECT_FALSE(s.thresholds.expected_fault.has_value());
   EXPECT_TRUE(s.render.enabled);
   EXPECT_TRUE(s.render.frame_times_s.empty());
   EXPECT_EQ(s.render.width, 1280);
@@ -158,7 +158,7 @@ render:
   EXPECT_EQ(s.thresholds.max_vel_ratio, 1.0);
   EXPECT_EQ(s.thresholds.max_acc_ratio, 1.05);
   EXPECT_EQ(s.thresholds.max_duration_s, 3.0);
-  EXPECT_EQ(s.thresholds.expected_fault, "following_error");
+  EXPECT_EQ(s.thresholds.expected_fault, FaultKind::FollowingError);
   EXPECT_FALSE(s.render.enabled);
   EXPECT_EQ(s.render.frame_times_s, (std::vector<double>{0.5, 1}));
   EXPECT_EQ(s.render.width, 640);

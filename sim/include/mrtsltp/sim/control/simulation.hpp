@@ -20,8 +20,18 @@ struct FaultRecord {
   double time_s = 0;
   int axis = -1;           // 0-based; -1 for the controller's own (buffer underrun)
   std::uint16_t code = 0;  // CiA 402 / CiA 301 error code
-  std::string what;        // "following error", "watchdog", "underrun", ...
+  FaultKind kind = FaultKind::DriveFault;
 };
+
+// How a run ended.
+enum class RunEnd {
+  Finished,  // the whole path done, at rest at its end
+  Stopped,   // at rest after a stop command that no resume followed
+  Fault,     // a fault, then a controlled stop
+  Timeout,   // not ended by the scenario's max_sim_time_s
+};
+// "finished", "stopped", "fault", "timeout": the one spelling in summary.json and the report.
+const char* run_end_name(RunEnd end);
 
 struct RunRecord {
   std::vector<double> t;             // s, one per control cycle from 0
@@ -34,7 +44,7 @@ struct RunRecord {
   std::vector<robot::Vector6d> following_error;
   std::vector<FaultRecord> faults;
   std::vector<io::CommandResponse> events;
-  std::string end;                   // "finished", "stopped", "fault", "timeout"
+  RunEnd end = RunEnd::Timeout;
   double duration_s = 0;             // time at which the end was reached (at rest)
   double wall_s = 0;                 // wall time of the cycle loop (no rendering)
   planner::DurationStats replans;

@@ -70,6 +70,18 @@ struct PlannerConfig {
   int filter_taps = 0;               // S-filter taps per stage, 0 = off
 };
 
+// What a run's fault was: a drive's (by its error code) or the controller's own.
+enum class FaultKind {
+  FollowingError,  // a drive's following error (0x8611)
+  Watchdog,        // a drive missed too many frames (0x8130)
+  Communication,   // a drive lost fieldbus control: its ESM left Op (0x7500)
+  DriveFault,      // any other drive error code
+  Underrun,        // the controller's buffer 3 ran empty while there was path left to give
+};
+// "following_error", "watchdog", "communication", "drive_fault", "underrun": the one spelling in
+// scenario files (thresholds.expected_fault), summary.json and the report.
+const char* fault_kind_name(FaultKind kind);
+
 // A fault injected into the simulation at a given time.
 struct FaultInjection {
   enum class Kind {
@@ -90,10 +102,10 @@ struct Thresholds {
   std::optional<double> max_vel_ratio;           // max over axes of max |v| / V_max of the preset
   std::optional<double> max_acc_ratio;           // likewise for acceleration
   std::optional<double> max_duration_s;          // time to reach the end (or the expected stop)
-  // "" (no fault may occur), or the fault the run must end with: "following_error", "watchdog",
-  // "underrun". When a fault is expected, the run passes only if it occurs and ends in a
+  // None (no fault may occur), or the fault the run must end with: FollowingError, Watchdog or
+  // Underrun. When a fault is expected, the run passes only if it occurs and ends in a
   // controlled stop.
-  std::string expected_fault;
+  std::optional<FaultKind> expected_fault;
 };
 
 struct RenderConfig {
