@@ -1,0 +1,49 @@
+// The simulated hardware of a run: the MuJoCo robot, one MujocoAxis per joint, and the EtherCAT
+// master with its six drives; brought up to Operation enabled holding the path's start, then
+// exchanging process data once per 1 ms cycle.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mrtsltp/sim/ethercat/master.hpp"
+#include "mrtsltp/sim/plant/mujoco_axis.hpp"
+#include "mrtsltp/sim/plant/robot.hpp"
+#include "mrtsltp/sim/scenario/scenario.hpp"
+
+namespace mrtsltp::sim {
+
+class Bench {
+ public:
+  static constexpr int kAxes = Robot::kJoints;
+
+  // Loads the model with the robot standing at `start`, held there by its brakes until the drives
+  // are enabled (MujocoAxis::disable), so the drives latch exactly the start position; then
+  // brings the bus to Op and the drives to Operation enabled. Throws std::runtime_error if they
+  // do not get there.
+  Bench(const Scenario& scenario, const Eigen::VectorXd& start);
+  Bench(const Bench&) = delete;  // the drives keep references to the axes
+  Bench& operator=(const Bench&) = delete;
+
+  // Buffer 4 -> RxPDO: the preset as target positions in counts, with the velocity offset from
+  // its slope since the previous preset; then one bus cycle. Returns whether a frame came back.
+  bool exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset, double period);
+
+  Robot& robot() { return robot_; }
+  MujocoAxis& axis(int i) { return axes_[static_cast<std::size_t>(i)]; }
+  ethercat::Master& master() { return *master_; }
+  double counts_per_rad() const { return counts_per_rad_; }
+
+ private:
+  // Sends `start` as every target for one cycle, and steps the physics.
+  void hold(const Eigen::VectorXd& start);
+
+  Robot robot_;
+  std::vector<MujocoAxis> axes_;
+  std::unique_ptr<ethercat::Master> master_;
+  double counts_per_rad_ = 0;
+};
+
+}  // namespace mrtsltp::sim

@@ -1,0 +1,68 @@
+#include "recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mrtsltp/sim/ethercat/counts.hpp"
+
+namespace mrtsltp::sim {
+
+namespace {
+
+// After the path is done (or a stop or fault), the run goes on until the robot is at rest.
+constexpr double kRestSpeed = 1e-4;  // rad/s on every joint
+
+FaultKind drive_fault_kind(std::uint16_t code) {
+  switch (code) {
+    case ethercat::error_code::kFollowingError: return FaultKind::FollowingError;
+    case ethercat::error_code::kWatchdog: return FaultKind::Watchdog;
+    case ethercat::error_code::kCommunication: return FaultKind::Communication;
+    default: return FaultKind::DriveFault;
+  }
+}
+
+}  // namespace
+
+Recorder::Recorder(RunRecord& record, std::size_t max_cycles) : record_(record) {
+  for (auto* v : {&record_.preset, &record_.command, &record_.actual}) v->reserve(std::min<std::size_t>(max_cycles, 100000));
+}
+
+void Recorder::sample_sync(Bench& bench) {
+  const double per_rad = bench.counts_per_rad();
+  for (int i = 0; i < Bench::kAxes; ++i) {
+    const MujocoAxis& axis = bench.axis(i);
+    command_(i) = ethercat::counts_to_rad(ethercat::to_counts(axis.set_point(), per_rad), per_rad);
+    actual_(i) = ethercat::counts_to_rad(ethercat::to_counts(axis.position(), per_rad), per_rad);
+  }
+}
+
+bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench) {
+  using ethercat::State;
+  std::array<std::uint16_t, Bench::kAxes> statusword{}, error_code{};
+  robot::Vector6d following_error;
+  bool at_rest = true;
+  for (int i = 0; i < Bench::kAxes; ++i) {
+    const ethercat::Drive& drive = bench.master().drive(i);
+    const MujocoAxis& axis = bench.axis(i);
+    statusword[i] = drive.status().statusword;
+    error_code[i] = drive.status().error_code;
+    following_error(i) = drive.status().following_error / bench.counts_per_rad();
+    at_rest = at_rest && std::abs(axis.velocity()) < kRestSpeed;
+    const State state = drive.state();
+    if (state != State::kFault && state != State::kFaultReactionActive) continue;
+    bool known = false;  // each drive's first fault is recorded
+    for (const FaultRecord& r : record_.faults) known = known || r.axis == i;
+    const std::uint16_t code = drive.status().error_code;
+    if (!known) record_.faults.push_back({t, i, code, drive_fault_kind(code)});
+  }
+  record_.t.push_back(t);
+  record_.preset.push_back(robot::Vector6d(preset));
+  record_.command.push_back(command_);
+  record_.actual.push_back(actual_);
+  record_.statusword.push_back(statusword);
+  record_.error_code.push_back(error_code);
+  record_.following_error.push_back(following_error);
+  return at_rest;
+}
+
+}  // namespace mrtsltp::sim
