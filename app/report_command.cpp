@@ -9,7 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "mrtsltp/report/run_report.hpp"
+#include "mrtsltp/report/page/run_report.hpp"
 
 namespace mrtsltp::app {
 

@@ -13,8 +13,8 @@
 
 #include "commands.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
-#include "mrtsltp/report/run_output.hpp"
-#include "mrtsltp/report/run_report.hpp"
+#include "mrtsltp/report/files/run_output.hpp"
+#include "mrtsltp/report/page/run_report.hpp"
 #include "mrtsltp/sim/metrics/run_metrics.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"

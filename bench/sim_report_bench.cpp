@@ -9,7 +9,7 @@
 #include <string>
 
 #include "../tests/report/synthetic_run.hpp"
-#include "mrtsltp/report/run_report.hpp"
+#include "mrtsltp/report/page/run_report.hpp"
 
 namespace {
 

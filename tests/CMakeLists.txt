@@ -44,7 +44,8 @@ if(MRTSLTP_BUILD_SIM)
   mrtsltp_add_test_suite(ethercat_tests DIRS sim/ethercat LIBS mrtsltp::ethercat)
   mrtsltp_add_test_suite(scenario_tests DIRS sim/scenario LIBS mrtsltp::scenario)
   mrtsltp_add_test_suite(sim_tests DIRS sim/plant sim/control LIBS mrtsltp::sim)
-  mrtsltp_add_test_suite(report_tests DIRS report LIBS mrtsltp::report)
+  mrtsltp_add_test_suite(report_tests DIRS report/render report/page LIBS mrtsltp::report)
+  target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)  # its helpers
 endif()
 # Every bundled scenario must pass its thresholds (the fault cases: end in their expected fault).
 if(MRTSLTP_BUILD_SIM)

@@ -2,7 +2,7 @@
 // shared by the run-report checks and the browser test.
 #pragma once
 
-#include "mrtsltp/report/run_report.hpp"
+#include "mrtsltp/report/page/run_report.hpp"
 #include "report_test_support.hpp"
 #include "synthetic_run.hpp"
 

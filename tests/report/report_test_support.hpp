@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrtsltp/report/image.hpp"
-#include "mrtsltp/report/offscreen_context.hpp"
+#include "mrtsltp/report/render/image.hpp"
+#include "mrtsltp/report/render/offscreen_context.hpp"
 
 namespace mrtsltp::report::test {
 

@@ -1,0 +1,195 @@
+#include "mrtsltp/report/page/html_report.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "mrtsltp/io/atomic_file.hpp"
+
+namespace mrtsltp::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kStyle = R"(
+body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;margin:2em auto;
+max-width:1320px;padding:0 1em;color:#1a1a1a;background:#fff}
+h1{margin-bottom:.2em}h2{margin-top:2em;border-bottom:1px solid #ddd;padding-bottom:.2em}
+.verdict{display:inline-block;padding:.25em .8em;border-radius:4px;font-weight:bold;color:#fff}
+.verdict.pass{background:#1e7e34}.verdict.fail{background:#c62828}
+dl.facts{display:grid;grid-template-columns:max-content auto;gap:.2em 1.2em;margin:1em 0}
+dl.facts dt{color:#555}dl.facts dd{margin:0}
+table{border-collapse:collapse;margin:1em 0}
+th,td{border:1px solid #ccc;padding:.35em .8em;text-align:left}
+th{background:#f3f3f3}td.num{text-align:right;font-variant-numeric:tabular-nums}
+tr.pass td{background:#e8f5e9}tr.fail td{background:#ffebee}
+tr.pass td.status{color:#1b5e20;font-weight:bold}tr.fail td.status{color:#b71c1c;font-weight:bold}
+figure{margin:1.5em 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}
+figcaption{color:#444;margin-top:.3em}
+)";
+
+std::string escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Percent-encodes everything but unreserved characters and '/', so a file name with spaces or
+// '#' still resolves to the file.
+std::string url_path(const std::string& path) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : path) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == '/') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
+
+std::string number(double v) {
+  if (std::isnan(v)) {
+    return "NaN";
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.4g", v);
+  return buf;
+}
+
+void check_image(const fs::path& dir, const ReportImage& image) {
+  const fs::path rel(image.path);
+  const bool bad = image.path.empty() || rel.is_absolute() || rel.has_root_name() ||
+                   image.path.find(':') != std::string::npos ||
+                   image.path.find('\\') != std::string::npos ||
+                   std::any_of(rel.begin(), rel.end(), [](const fs::path& p) { return p == ".."; });
+  if (bad) {
+    throw std::invalid_argument("HTML report: image path '" + image.path +
+                                "' must be relative and inside the report's directory");
+  }
+  const fs::path file = dir / rel;
+  if (!fs::is_regular_file(file)) {
+    throw std::invalid_argument("HTML report: image '" + image.path + "' does not exist (" +
+                                file.string() + ")");
+  }
+}
+
+std::string shown(const std::string& text, double value, const std::string& unit) {
+  return text.empty() ? number(value) + unit : escape(text);
+}
+
+void write_thresholds(std::ostringstream& html, const std::vector<ThresholdRow>& rows) {
+  html << "<h2>Thresholds</h2>\n<table>\n<thead><tr><th>threshold</th><th>value</th>"
+          "<th></th><th>limit</th><th>result</th></tr></thead>\n<tbody>\n";
+  for (const ThresholdRow& r : rows) {
+    const std::string unit = r.unit.empty() ? "" : " " + escape(r.unit);
+    html << "<tr class=\"" << (r.passed ? "pass" : "fail") << "\"><td>" << escape(r.name)
+         << "</td><td class=\"num\">" << shown(r.value_text, r.value, unit) << "</td><td>"
+         << escape(r.comparison) << "</td><td class=\"num\">" << shown(r.limit_text, r.limit, unit)
+         << "</td><td class=\"status\">" << (r.passed ? "PASS" : "FAIL") << "</td></tr>\n";
+  }
+  html << "</tbody>\n</table>\n";
+}
+
+void write_table(std::ostringstream& html, const ReportTable& table) {
+  html << "<h2>" << escape(table.heading) << "</h2>\n<table>\n<thead><tr>";
+  for (const std::string& c : table.columns) {
+    html << "<th>" << escape(c) << "</th>";
+  }
+  html << "</tr></thead>\n<tbody>\n";
+  for (const auto& row : table.rows) {
+    html << "<tr>";
+    for (const std::string& cell : row) {
+      html << "<td>" << escape(cell) << "</td>";
+    }
+    html << "</tr>\n";
+  }
+  html << "</tbody>\n</table>\n";
+}
+
+}  // namespace
+
+void write_html_report(const std::string& path, const HtmlReport& report) {
+  const fs::path dir = fs::path(path).parent_path();
+  for (const ReportSection& section : report.sections) {
+    for (const ReportImage& image : section.images) {
+      check_image(dir.empty() ? fs::path(".") : dir, image);
+    }
+  }
+
+  const auto passed = static_cast<std::size_t>(std::count_if(
+      report.thresholds.begin(), report.thresholds.end(), [](const auto& r) { return r.passed; }));
+  for (const ReportTable& table : report.tables) {
+    for (const auto& row : table.rows) {
+      if (row.size() != table.columns.size()) {
+        throw std::invalid_argument("HTML report: a row of table '" + table.heading + "' has " +
+                                    std::to_string(row.size()) + " cells for " +
+                                    std::to_string(table.columns.size()) + " columns");
+      }
+    }
+  }
+  const bool verdict = report.passed.value_or(passed == report.thresholds.size());
+
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       << "<title>" << escape(report.title) << "</title>\n<style>" << kStyle << "</style>\n"
+       << "</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n"
+       << "<p><span class=\"verdict " << (verdict ? "pass" : "fail") << "\">"
+       << (verdict ? "PASS" : "FAIL") << "</span> " << passed << " of "
+       << report.thresholds.size() << " thresholds passed</p>\n";
+  if (!report.facts.empty()) {
+    html << "<dl class=\"facts\">\n";
+    for (const auto& [key, value] : report.facts) {
+      html << "<dt>" << escape(key) << "</dt><dd>" << escape(value) << "</dd>\n";
+    }
+    html << "</dl>\n";
+  }
+  if (!report.thresholds.empty()) {
+    write_thresholds(html, report.thresholds);
+  }
+  for (const ReportTable& table : report.tables) {
+    write_table(html, table);
+  }
+  for (const ReportSection& section : report.sections) {
+    html << "<h2>" << escape(section.heading) << "</h2>\n";
+    for (const ReportImage& image : section.images) {
+      html << "<figure><img src=\"" << escape(url_path(image.path)) << "\" alt=\""
+           << escape(image.caption) << "\"><figcaption>" << escape(image.caption)
+           << "</figcaption></figure>\n";
+    }
+  }
+  html << "</body>\n</html>\n";
+  io::write_file_atomic(path, html.str());
+}
+
+}  // namespace mrtsltp::report

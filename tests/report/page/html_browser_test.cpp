@@ -1,0 +1,116 @@
+// Opens a report in a real headless browser (Debian's chromium) and checks that the page renders
+// with every image loaded. Skipped where chromium is not installed.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "mrtsltp/report/render/contact_sheet.hpp"
+#include "mrtsltp/report/render/figure_plot.hpp"
+#include "mrtsltp/report/page/html_report.hpp"
+#include "mrtsltp/report/render/png_writer.hpp"
+#include "rendered_run.hpp"
+#include "report_test_support.hpp"
+
+namespace mrtsltp::report {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string find_chromium() {
+  for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
+    if (fs::exists(candidate)) {
+      return candidate;
+    }
+  }
+  return {};
+}
+
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    return out;
+  }
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), pipe)) > 0;) {
+    out.append(buf, n);
+  }
+  ::pclose(pipe);
+  return out;
+}
+
+// Opens a copy of the page at `index` (in the same directory, so relative paths resolve alike)
+// with a probe that records after loading how many images decoded, their natural widths and the
+// passing threshold rows, and returns the DOM chromium dumps.
+std::string open_in_browser(const std::string& chromium, const std::string& index) {
+  std::ifstream in(index);
+  std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string probe =
+      "<script>window.addEventListener('load',()=>{const im=[...document.images];"
+      "document.body.dataset.loaded=im.filter(i=>i.complete&&i.naturalWidth>0).length+'/'+"
+      "im.length;document.body.dataset.widths=im.map(i=>i.naturalWidth).join(',');"
+      "document.body.dataset.table=document.querySelectorAll('tr.pass').length;});</script>";
+  html.insert(html.rfind("</body>"), probe);
+  const std::string copy = (fs::path(index).parent_path() / "probe.html").string();
+  std::ofstream(copy) << html;
+  const std::string dom =
+      run("timeout 120 " + chromium +
+          " --headless --no-sandbox --disable-gpu --allow-file-access-from-files"
+          " --virtual-time-budget=10000 --dump-dom 'file://" + copy + "' 2>/dev/null");
+  fs::remove(copy);
+  return dom;
+}
+
+TEST(HtmlInBrowser, ReportRendersWithEveryImageLoaded) {
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) {
+    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
+  }
+  test::ScratchDir dir;
+  fs::create_directories(dir.path() / "plots");
+  fs::create_directories(dir.path() / "frames");
+
+  PlotSpec spec;
+  spec.title = "Joint 1 position";
+  spec.x_label = "time [s]";
+  spec.y_label = "position [rad]";
+  spec.series = {{"preset", colors::blue, {0.0, 1.0, 2.0}, {0.0, 1.0, 0.5}}};
+  write_plot(test::plot_context(), spec, dir.file("plots/joint 1 position.png"));
+  write_contact_sheet({Image(64, 36, colors::grey), Image(64, 36, colors::green)}, 2,
+                    dir.file("frames/contact_sheet.png"));
+
+  HtmlReport report;
+  report.title = "browser check";
+  report.thresholds = {{"max joint error", 1e-4, 5e-4, "rad", "<=", true}};
+  report.sections = {{"Plots", {{"plots/joint 1 position.png", "position"}}},
+                     {"Frames", {{"frames/contact_sheet.png", "contact sheet"}}}};
+  const std::string index = dir.file("index.html");
+  write_html_report(index, report);
+
+  const std::string dom = open_in_browser(chromium, index);
+  ASSERT_THAT(dom, HasSubstr("<h1>browser check</h1>")) << "chromium did not render the page";
+  EXPECT_THAT(dom, HasSubstr("data-loaded=\"2/2\""));
+  EXPECT_THAT(dom, HasSubstr("data-widths=\"1280,152\""));  // 8 + 2 * (64 + 8)
+  EXPECT_THAT(dom, HasSubstr("data-table=\"1\""));
+}
+
+// The page of a whole run report, as render_run_report writes it.
+TEST(HtmlInBrowser, RunReportRendersWithEveryImageLoaded) {
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) {
+    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
+  }
+  const fs::path dir = test::rendered_run().path();
+  const std::string dom = open_in_browser(chromium, (dir / "index.html").string());
+  ASSERT_THAT(dom, HasSubstr("<h1>Scenario synthetic-two-segments</h1>"))
+      << "chromium did not render the page";
+  EXPECT_THAT(dom, HasSubstr("data-loaded=\"17/17\""));  // 11 plots, 5 frames, contact sheet
+  EXPECT_THAT(dom, HasSubstr("data-table=\"3\""));
+}
+
+}  // namespace
+}  // namespace mrtsltp::report
