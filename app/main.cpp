@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 
 int main(int argc, char** argv) {
   CLI::App root{
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const mrtsltp::app::UsageError& e) {
     std::cerr << "mrtsltp: error: " << e.what() << "\n";
+    return 2;
+  } catch (const mrtsltp::io::FileError& e) {
+    std::cerr << "mrtsltp: error: " << e.what() << "\n";  // an output that cannot be written
     return 2;
   } catch (const mrtsltp::app::CheckFailed& e) {
     std::cerr << "mrtsltp: check failed: " << e.what() << "\n";

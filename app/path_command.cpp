@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "mrtsltp/io/csv_rows.hpp"
 #include "mrtsltp/robot/path.hpp"
@@ -21,7 +21,7 @@ void run_path(const std::string& name, const std::string& output) {
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
-  AtomicFile file(output);
+  io::AtomicFile file(output);
   std::ostream& out = file.stream();
   out << "t,q1,q2,q3,q4,q5,q6\n";
   for (std::size_t i = 0; i < path.positions.size(); ++i) io::write_row(out, path.times[i], path.positions[i]);

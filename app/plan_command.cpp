@@ -10,7 +10,7 @@
 #include <memory>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "mrtsltp/io/csv_rows.hpp"
 #include "mrtsltp/io/command_schedule.hpp"
@@ -148,7 +148,7 @@ void run_plan(const PlanArguments& args) {
   std::unique_ptr<planner::SFilter> filter;
   if (filter_taps > 0) filter = std::make_unique<planner::SFilter>(filter_taps, table.waypoints.positions[0]);
 
-  AtomicFile file(args.output);
+  io::AtomicFile file(args.output);
   std::ostream& out = file.stream();
   out << "t";
   for (int j = 1; j <= table.axes; ++j) out << ",q" << j;

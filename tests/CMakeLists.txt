@@ -38,6 +38,7 @@ mrtsltp_add_test_suite(planner_tests DIRS planner LIBS mrtsltp_planner_test_supp
 # look-ahead), whose headers are private to the library.
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 mrtsltp_add_test_suite(robot_tests DIRS robot LIBS mrtsltp::robot mrtsltp_planner_test_support)
+mrtsltp_add_test_suite(io_tests DIRS io LIBS mrtsltp::io)
 mrtsltp_add_test_suite(cli_tests DIRS cli LIBS mrtsltp_cli_test_support mrtsltp::planner)
 if(MRTSLTP_BUILD_SIM)
   # The drives and the scenario loader without MuJoCo, then the MuJoCo robot and the simulation.

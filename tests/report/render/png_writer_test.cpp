@@ -4,10 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <random>
 
-#include "mrtsltp/io/atomic_file.hpp"
 #include "report_test_support.hpp"
 
 namespace mrtsltp::report {
@@ -91,15 +89,6 @@ TEST(PngWriter, RejectsBadImagesAndLevels) {
   EXPECT_THROW(encode_png(broken), std::invalid_argument);
   EXPECT_THROW(encode_png(Image(4, 4), 10), std::invalid_argument);
   EXPECT_THROW(Image(0, 5), std::invalid_argument);
-}
-
-TEST(AtomicFile, WritesExactBytes) {
-  ScratchDir dir;
-  const std::string bytes("line 1\n\0binary\xff", 15);
-  io::write_file_atomic(dir.file("f.bin"), bytes);
-  std::ifstream in(dir.file("f.bin"), std::ios::binary);
-  const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(back, bytes);
 }
 
 TEST(Trimmed, CutsToTheDrawnPixelsPlusMargin) {
