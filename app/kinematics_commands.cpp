@@ -3,6 +3,8 @@
 // back exactly, so `mrtsltp fk $(mrtsltp ik POSE | head -1)` round-trips.
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -42,10 +44,13 @@ std::vector<double> parse_numbers(const std::string& what, const std::vector<std
   return values;
 }
 
-// Shortest exact form; magnitudes below 1e-14 (cos(90 deg) in floating point) print as 0.
+// Magnitudes below 1e-14 (cos(90 deg) in floating point) are shown as 0.
+double shown(double v) { return std::abs(v) < 1e-14 ? 0.0 : v; }
+
+// Shortest exact form.
 std::string number(double v) {
   char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, std::abs(v) < 1e-14 ? 0.0 : v);
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, shown(v));
   return std::string(buffer, result.ptr);
 }
 
@@ -55,13 +60,19 @@ std::string joined(const double* v, int n, const char* separator) {
   return out;
 }
 
-std::string matrix_json(const Eigen::Matrix4d& m) {
-  std::string out = "[";
+nlohmann::ordered_json numbers_json(const double* v, int n) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (int i = 0; i < n; ++i) out.push_back(shown(v[i]));
+  return out;
+}
+
+nlohmann::ordered_json matrix_json(const Eigen::Matrix4d& m) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector4d row = m.row(i).transpose();
-    out += (i ? ", [" : "[") + joined(row.data(), 4, ", ") + "]";
+    out.push_back(numbers_json(row.data(), 4));
   }
-  return out + "]";
+  return out;
 }
 
 void run_fk(const std::vector<std::string>& tokens, bool json) {
@@ -79,8 +90,8 @@ void run_fk(const std::vector<std::string>& tokens, bool json) {
   }
   const Eigen::Matrix4d t = robot::forward_kinematics(arm, q).matrix();
   if (json) {
-    std::cout << "{\"q_rad\": [" << joined(q.data(), 6, ", ") << "], \"pose_mm\": " << matrix_json(t)
-              << "}\n";
+    const nlohmann::ordered_json out = {{"q_rad", numbers_json(q.data(), 6)}, {"pose_mm", matrix_json(t)}};
+    std::cout << out.dump() << "\n";
     return;
   }
   for (int i = 0; i < 4; ++i) {
@@ -129,12 +140,10 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
     throw UsageError(std::string("ik: ") + e.what());
   }
   if (json) {
-    std::cout << "{\"pose_mm\": " << matrix_json(pose.matrix()) << ", \"count\": " << solutions.size()
-              << ", \"solutions_rad\": [";
-    for (std::size_t i = 0; i < solutions.size(); ++i) {
-      std::cout << (i ? ", [" : "[") << joined(solutions[i].data(), 6, ", ") << "]";
-    }
-    std::cout << "]}\n";
+    nlohmann::ordered_json out = {{"pose_mm", matrix_json(pose.matrix())}, {"count", solutions.size()}};
+    out["solutions_rad"] = nlohmann::ordered_json::array();
+    for (const robot::Vector6d& q : solutions) out["solutions_rad"].push_back(numbers_json(q.data(), 6));
+    std::cout << out.dump() << "\n";
     return;
   }
   for (const robot::Vector6d& q : solutions) std::cout << joined(q.data(), 6, ",") << "\n";

@@ -2,6 +2,8 @@
 // input positions with the streaming planner, no simulation, and writes the sampled trajectory.
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -63,30 +65,30 @@ io::CommandSchedule parse_commands(const PlanArguments& args) {
   }
 }
 
-// Seconds as JSON: a number, or null when the event never happened.
-std::string json_time(double seconds) {
-  if (std::isnan(seconds)) return "null";
-  std::ostringstream s;
-  s << seconds;
-  return s.str();
+// Every command with its response; NaN (an event that never happened) is written as null.
+nlohmann::ordered_json command_responses(const io::CommandSchedule& schedule) {
+  nlohmann::ordered_json commands = nlohmann::ordered_json::array();
+  for (const io::CommandResponse& r : schedule.responses()) {
+    nlohmann::ordered_json c;
+    c["kind"] = io::command_kind_name(r.command.kind);
+    c["time_s"] = r.command.time;
+    if (r.command.kind == io::TimedCommand::Kind::FeedOverride) c["factor"] = r.command.factor;
+    c["effect_s"] = r.effect_s;
+    c["first_change_s"] = r.first_change_s;
+    c["new_speed_s"] = r.new_speed_s;
+    c["response_ms"] = (r.first_change_s - r.command.time) * 1e3;
+    c["to_new_speed_ms"] = (r.new_speed_s - r.command.time) * 1e3;
+    commands.push_back(std::move(c));
+  }
+  return commands;
 }
 
-void write_command_responses(std::ostream& out, const io::CommandSchedule& schedule) {
-  out << ",\"commands\":[";
+double worst_response_ms(const io::CommandSchedule& schedule) {
   double worst_ms = 0;
-  bool first = true;
   for (const io::CommandResponse& r : schedule.responses()) {
-    if (!first) out << ",";
-    first = false;
-    out << "{\"kind\":\"" << io::command_kind_name(r.command.kind) << "\",\"time_s\":" << r.command.time;
-    if (r.command.kind == io::TimedCommand::Kind::FeedOverride) out << ",\"factor\":" << r.command.factor;
-    out << ",\"effect_s\":" << json_time(r.effect_s) << ",\"first_change_s\":" << json_time(r.first_change_s)
-        << ",\"new_speed_s\":" << json_time(r.new_speed_s)
-        << ",\"response_ms\":" << json_time((r.first_change_s - r.command.time) * 1e3)
-        << ",\"to_new_speed_ms\":" << json_time((r.new_speed_s - r.command.time) * 1e3) << "}";
     if (!std::isnan(r.first_change_s)) worst_ms = std::max(worst_ms, (r.first_change_s - r.command.time) * 1e3);
   }
-  out << "],\"response_ms_max\":" << worst_ms;
+  return worst_ms;
 }
 
 // "V" or "V1,V2,...,VN" -> one value per axis.
@@ -196,17 +198,23 @@ void run_plan(const PlanArguments& args) {
 
   if (args.json) {
     const planner::DurationStats& stats = planner->replan_stats();
-    std::cout << "{\"duration_s\":" << rest_since << ",\"segments\":" << planner->segments_appended()
-              << ",\"points\":" << table.waypoints.positions.size() << ",\"samples\":" << samples
-              << ",\"axes\":" << table.axes << ",\"lookahead\":" << options.lookahead
-              << ",\"period_s\":" << options.period << ",\"filter_taps\":" << filter_taps
-              << ",\"replans\":" << stats.count()
-              << ",\"plan_us_median\":" << stats.quantile_seconds(0.5) * 1e6
-              << ",\"plan_us_max\":" << stats.max_seconds() * 1e6
-              << ",\"plan_us_mean\":" << (stats.count() ? stats.total_seconds() / stats.count() * 1e6 : 0.0)
-              << ",\"wall_s\":" << wall;
-    write_command_responses(std::cout, schedule);
-    std::cout << "}\n";
+    nlohmann::ordered_json summary;
+    summary["duration_s"] = rest_since;
+    summary["segments"] = planner->segments_appended();
+    summary["points"] = table.waypoints.positions.size();
+    summary["samples"] = samples;
+    summary["axes"] = table.axes;
+    summary["lookahead"] = options.lookahead;
+    summary["period_s"] = options.period;
+    summary["filter_taps"] = filter_taps;
+    summary["replans"] = stats.count();
+    summary["plan_us_median"] = stats.quantile_seconds(0.5) * 1e6;
+    summary["plan_us_max"] = stats.max_seconds() * 1e6;
+    summary["plan_us_mean"] = stats.count() ? stats.total_seconds() / stats.count() * 1e6 : 0.0;
+    summary["wall_s"] = wall;
+    summary["commands"] = command_responses(schedule);
+    summary["response_ms_max"] = worst_response_ms(schedule);
+    std::cout << summary.dump() << "\n";
   }
 }
 

@@ -2,6 +2,7 @@
 // to end (controller, EtherCAT drives, MuJoCo physics), writes summary.json, trajectory.csv,
 // input.csv, drives.csv, junit.xml and the report, and exits 1 when a threshold fails.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -97,12 +98,11 @@ void run(const RunArguments& args) {
   int failed = 0;
   for (const Outcome& o : outcomes) failed += !o.passed;
   if (!single) {
-    std::string list = "[\n";
-    for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      list += "  {\"scenario\": \"" + outcomes[i].name + "\", \"passed\": " + (outcomes[i].passed ? "true" : "false") +
-              ", \"directory\": \"" + outcomes[i].name + "\"}" + (i + 1 < outcomes.size() ? ",\n" : "\n");
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const Outcome& o : outcomes) {
+      list.push_back({{"scenario", o.name}, {"passed", o.passed}, {"directory", o.name}});
     }
-    io::write_file_atomic(args.output + "/runs.json", list + "]\n");
+    io::write_file_atomic(args.output + "/runs.json", list.dump(2) + "\n");
     std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
   }
   if (failed > 0) throw CheckFailed(std::to_string(failed) + " of " + std::to_string(outcomes.size()) + " scenarios failed");
