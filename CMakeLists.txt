@@ -1,8 +1,12 @@
 cmake_minimum_required(VERSION 3.18)
 project(mrtsltp VERSION 0.1.0 LANGUAGES CXX)
 
-# One build for the whole project. The planner library (planner/) depends on Eigen only and can be
-# used alone; the simulation, report and command-line layers need MuJoCo, OSMesa and CLI11.
+# One build for the whole project. The planner library (planner/) depends on Eigen only and is the
+# installed package (find_package(mrtsltp) gives mrtsltp::planner); robot/ and io/ need Eigen only
+# too; the simulation and the report need MuJoCo 2.2, OSMesa, libpng and yaml-cpp, the
+# command-line tool CLI11 and nlohmann-json. With MRTSLTP_BUILD_SIM=OFF none of the simulation's
+# dependencies is looked for, and the light command-line tool (plan, fk, ik, path) is built when
+# CLI11 and nlohmann-json are there.
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -29,7 +33,17 @@ if(MRTSLTP_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(report)
 endif()
-add_subdirectory(app)
+if(MRTSLTP_BUILD_SIM)
+  add_subdirectory(app)
+else()
+  find_package(CLI11 QUIET)
+  find_package(nlohmann_json 3.9 QUIET)
+  if(CLI11_FOUND AND nlohmann_json_FOUND)
+    add_subdirectory(app)
+  else()
+    message(STATUS "mrtsltp: CLI11 or nlohmann-json not found: the command-line tool is not built")
+  endif()
+endif()
 
 if(MRTSLTP_BUILD_TESTS)
   enable_testing()
@@ -38,3 +52,25 @@ endif()
 if(MRTSLTP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The package: the planner's public headers and static library, its CMake config with exported
+# targets, and a pkg-config file. Only the planner is installed.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(mrtsltp_planner PROPERTIES EXPORT_NAME planner)
+install(TARGETS mrtsltp_planner EXPORT mrtsltpTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY planner/include/mrtsltp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(MRTSLTP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mrtsltp)
+install(EXPORT mrtsltpTargets NAMESPACE mrtsltp:: DESTINATION ${MRTSLTP_CMAKE_DIR})
+configure_package_config_file(cmake/mrtsltpConfig.cmake.in ${CMAKE_BINARY_DIR}/mrtsltpConfig.cmake
+                              INSTALL_DESTINATION ${MRTSLTP_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/mrtsltpConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/mrtsltpConfig.cmake ${CMAKE_BINARY_DIR}/mrtsltpConfigVersion.cmake
+        DESTINATION ${MRTSLTP_CMAKE_DIR})
+# The .pc file finds its prefix from where it is, so `cmake --install --prefix P` works anywhere.
+file(RELATIVE_PATH MRTSLTP_PC_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+configure_file(cmake/mrtsltp-planner.pc.in ${CMAKE_BINARY_DIR}/mrtsltp-planner.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/mrtsltp-planner.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

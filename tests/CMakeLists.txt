@@ -17,9 +17,10 @@ function(mrtsltp_add_test_suite name)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${SUITE_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE
-    MRTSLTP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
+  target_compile_definitions(${name} PRIVATE MRTSLTP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET mrtsltp)
+    target_compile_definitions(${name} PRIVATE MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -29,9 +30,11 @@ add_library(mrtsltp_planner_test_support STATIC
 target_include_directories(mrtsltp_planner_test_support PUBLIC planner)
 target_link_libraries(mrtsltp_planner_test_support PUBLIC mrtsltp::planner GTest::gtest)
 # Runs the command-line tool and collects its exit status and output.
-add_library(mrtsltp_cli_test_support STATIC cli/cli_run.cpp)
-target_include_directories(mrtsltp_cli_test_support PUBLIC cli)
-target_compile_definitions(mrtsltp_cli_test_support PRIVATE MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
+if(TARGET mrtsltp)
+  add_library(mrtsltp_cli_test_support STATIC cli/cli_run.cpp)
+  target_include_directories(mrtsltp_cli_test_support PUBLIC cli)
+  target_compile_definitions(mrtsltp_cli_test_support PRIVATE MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
+endif()
 
 mrtsltp_add_test_suite(planner_tests DIRS planner LIBS mrtsltp_planner_test_support)
 # The planner's unit tests also test its internals (segment, transition, straight profile,
@@ -39,7 +42,9 @@ mrtsltp_add_test_suite(planner_tests DIRS planner LIBS mrtsltp_planner_test_supp
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 mrtsltp_add_test_suite(robot_tests DIRS robot LIBS mrtsltp::robot mrtsltp_planner_test_support)
 mrtsltp_add_test_suite(io_tests DIRS io LIBS mrtsltp::io)
-mrtsltp_add_test_suite(cli_tests DIRS cli LIBS mrtsltp_cli_test_support mrtsltp::planner)
+if(TARGET mrtsltp)
+  mrtsltp_add_test_suite(cli_tests DIRS cli LIBS mrtsltp_cli_test_support mrtsltp::planner)
+endif()
 if(MRTSLTP_BUILD_SIM)
   # The drives and the scenario loader without MuJoCo, then the MuJoCo robot and the simulation.
   mrtsltp_add_test_suite(ethercat_tests DIRS sim/ethercat LIBS mrtsltp::ethercat)
@@ -57,7 +62,7 @@ endif()
 
 # Suites that run the command-line tool need it built first.
 foreach(suite cli_tests scenario_tests sim_tests report_tests)
-  if(TARGET ${suite})
+  if(TARGET ${suite} AND TARGET mrtsltp)
     add_dependencies(${suite} mrtsltp)
   endif()
 endforeach()
