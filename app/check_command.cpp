@@ -1,4 +1,4 @@
-// `mrtsltp check SCENARIO.yaml|DIR...` (shared/DESIGN.md): validates scenario files without running
+// `mrtsltp check SCENARIO.yaml|DIR...` (docs/cli.md): validates scenario files without running
 // them: schema, ranges, files, and reachability (the path is interpolated and inverted as `run`
 // would). Prints one `ok:` line per good file; exit 2 if any is not.
 #include <CLI/CLI.hpp>

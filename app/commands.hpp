@@ -2,7 +2,7 @@
 // root application; its callback does the work and reports failure by throwing:
 //   UsageError  -> exit status 2 (bad input or usage; the message names file, line and field),
 //   CheckFailed -> exit status 1 (a threshold or check failed).
-// The exit-status contract is in shared/DESIGN.md ("Command-line contract").
+// The exit-status contract is in docs/cli.md ("Exit status and errors").
 #pragma once
 
 #include <stdexcept>

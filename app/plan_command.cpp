@@ -1,4 +1,4 @@
-// `mrtsltp plan INPUT.csv -o OUTPUT.csv --vmax V --amax A [options]` (shared/DESIGN.md): plans the
+// `mrtsltp plan INPUT.csv -o OUTPUT.csv --vmax V --amax A [options]` (docs/cli.md): plans the
 // input positions with the streaming planner, no simulation, and writes the sampled trajectory.
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,4 @@
-// `mrtsltp run SCENARIO.yaml|DIR... -o OUTDIR [--no-render]` (shared/DESIGN.md): runs scenarios end
+// `mrtsltp run SCENARIO.yaml|DIR... -o OUTDIR [--no-render]` (docs/cli.md): runs scenarios end
 // to end (controller, EtherCAT drives, MuJoCo physics), writes summary.json, trajectory.csv,
 // input.csv, drives.csv, junit.xml and the report, and exits 1 when a threshold fails.
 #include <CLI/CLI.hpp>

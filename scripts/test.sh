@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine and runs every test: installs the Debian packages, builds in
-# Release (the layout of shared/DESIGN.md: build/bin/mrtsltp) and runs ctest.
+# Release (docs/cli.md: build/bin/mrtsltp) and runs ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

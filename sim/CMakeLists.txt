@@ -23,7 +23,7 @@ target_link_libraries(mrtsltp_scenario PUBLIC mrtsltp::ethercat mrtsltp::robot m
 target_compile_definitions(mrtsltp_scenario PUBLIC MRTSLTP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # Debian's mujocoTargets.cmake names /usr/include/libqhull_r as an include directory; libqhull-dev
-# provides it (scripts/install-deps.sh installs it), see shared/NOTES-mujoco-osmesa.md.
+# provides it (scripts/install-deps.sh installs it), see docs/mujoco-osmesa.md.
 find_package(mujoco REQUIRED)
 file(GLOB MRTSLTP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/control/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/metrics/*.cpp)

@@ -23,7 +23,7 @@
 // revises. At corners sharper than 90 degrees, 1 - 2 A_j c_{j-1} < 0: a faster blend at the start
 // of a segment uses more of its length (L_s grows with w) than it saves in braking distance, so the
 // greedy reverse pass overestimates what the start can be, and a sliding window can then start
-// faster than its first segment allows (DESIGN.md). The exact bound here handles both signs.
+// faster than its first segment allows. The exact bound here handles both signs.
 //
 // Sliding-window safety (MRTSLTP). The next window contains this one's remaining segments plus one;
 // U is monotone in the bound at the window's end, so a w_1 <= U_1 committed now is <= U_1 of every

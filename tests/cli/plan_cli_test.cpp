@@ -1,4 +1,4 @@
-// `mrtsltp plan` as DESIGN.md specifies it: input formats, output format, --json, exit codes, and
+// `mrtsltp plan` as docs/cli.md specifies it: input formats, output format, --json, exit codes, and
 // a clear file:line:column error for every kind of bad CSV, with no output file left behind.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Property tests of the streaming planner (MRTSLTP): thousands of seeded random polylines, each
-// checked for every invariant of shared/DESIGN.md by the independent checker (trajectory_check).
+// checked for every invariant of docs/architecture.md by the independent checker (trajectory_check).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,7 +127,7 @@ TEST(RealtimePlannerProperty, CornerToleranceIsHonouredAtEveryCorner) {
 
 TEST(RealtimePlannerProperty, SharpCornersWithSmallWindows) {
   // Zig-zags sharper than 90 degrees, where the paper's greedy reverse pass overestimates the
-  // start speed of a sliding window (DESIGN.md); every window size from 1 to 6.
+  // start speed of a sliding window (planner/src/lookahead.hpp); every window size from 1 to 6.
   for (std::uint64_t seed = 1; seed <= 400; ++seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1, 1);

@@ -1,6 +1,6 @@
 // An independent checker of sampled trajectories for the planner's tests: it knows only the input
 // polyline, the limits and the samples, never the planner's internals, and checks the invariants
-// of shared/DESIGN.md by finite differences.
+// of docs/architecture.md by finite differences.
 #pragma once
 
 #include <Eigen/Core>

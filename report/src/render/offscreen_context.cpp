@@ -95,7 +95,7 @@ struct OffscreenContext::Impl {
     if (con.currentBuffer != mjFB_OFFSCREEN) {
       throw std::runtime_error(
           "MuJoCo has no offscreen framebuffer (con.currentBuffer != mjFB_OFFSCREEN); is "
-          "libEGL loaded into the process? See shared/NOTES-mujoco-osmesa.md");
+          "libEGL loaded into the process? See docs/mujoco-osmesa.md");
     }
   }
 };

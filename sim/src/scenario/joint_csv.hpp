@@ -1,5 +1,5 @@
 // The joint positions of a scenario's `path.joints.csv`: the CSV that `mrtsltp plan` reads
-// (shared/DESIGN.md, io/position_table.hpp), with the robot's six axes and an optional `t`
+// (docs/cli.md, io/position_table.hpp), with the robot's six axes and an optional `t`
 // column; the `vf` column is not accepted, since a scenario's path carries times only
 // (PathConfig::joints).
 #pragma once

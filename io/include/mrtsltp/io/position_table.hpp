@@ -1,4 +1,4 @@
-// The text form of the planner's input (shared/DESIGN.md, "mrtsltp plan"): a CSV with a header,
+// The text form of the planner's input (docs/cli.md, "Input: the position CSV"): a CSV with a header,
 // then one row per position. Columns q1..qN (N from 1 to 32, any order) are the positions; an
 // optional `t` column gives times (the feed of segment i is L_i / (t_{i+1} - t_i)), an optional
 // `vf` column the feed of the segment that starts on that row. Blank lines and lines starting with

@@ -12,7 +12,7 @@ struct AxisLimits {
   int axes() const { return static_cast<int>(max_velocity.size()); }
 };
 
-// The largest number of axes the planner accepts (DESIGN.md: N from 1 to 32).
+// The largest number of axes the planner accepts (docs/cli.md: N from 1 to 32).
 constexpr int kMaxAxes = 32;
 
 // Throws std::invalid_argument naming the axis and the value when the limits are not usable:
