@@ -19,12 +19,16 @@ option(MRTSLTP_BUILD_SIM "Build the MuJoCo simulation, report and full command-l
 option(MRTSLTP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MRTSLTP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(MRTSLTP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRTSLTP_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
 
 if(MRTSLTP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(MRTSLTP_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 add_subdirectory(planner)
 add_subdirectory(robot)

@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 hidden=(-DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON
         -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON)
 cmake -S . -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DMRTSLTP_BUILD_SIM=OFF -DMRTSLTP_BUILD_BENCHMARKS=OFF \
-  -DMRTSLTP_WERROR="${MRTSLTP_WERROR:-ON}" "${hidden[@]}"
+  -DMRTSLTP_WERROR="${MRTSLTP_WERROR:-OFF}" "${hidden[@]}"
 cmake --build "$work/build" -j2
 ctest --test-dir "$work/build" --output-on-failure -j2
 cmake --install "$work/build" --prefix "$work/prefix"

@@ -1,9 +1,12 @@
 // Opens a report in a real headless browser (Debian's chromium) and checks that the page renders
-// with every image loaded. Skipped where chromium is not installed.
+// with every image loaded. Skipped where chromium is not installed, except in CI (the environment
+// has CI=true, as .ci/run sets it): there a missing chromium fails, so that the check cannot
+// silently not run.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -28,6 +31,19 @@ std::string find_chromium() {
   }
   return {};
 }
+
+bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string(ci) == "true";
+}
+
+// Declares `chromium`, its path; without it the test is skipped, or fails in CI.
+#define REQUIRE_CHROMIUM(chromium)                                                             \
+  const std::string chromium = find_chromium();                                                \
+  if (chromium.empty()) {                                                                      \
+    if (in_ci()) FAIL() << "chromium is not installed, and in CI (CI=true) this check must run"; \
+    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";                    \
+  }
 
 std::string run(const std::string& command) {
   std::string out;
@@ -66,10 +82,7 @@ std::string open_in_browser(const std::string& chromium, const std::string& inde
 }
 
 TEST(HtmlInBrowser, ReportRendersWithEveryImageLoaded) {
-  const std::string chromium = find_chromium();
-  if (chromium.empty()) {
-    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
-  }
+  REQUIRE_CHROMIUM(chromium);
   test::ScratchDir dir;
   fs::create_directories(dir.path() / "plots");
   fs::create_directories(dir.path() / "frames");
@@ -100,10 +113,7 @@ TEST(HtmlInBrowser, ReportRendersWithEveryImageLoaded) {
 
 // The page of a whole run report, as render_run_report writes it.
 TEST(HtmlInBrowser, RunReportRendersWithEveryImageLoaded) {
-  const std::string chromium = find_chromium();
-  if (chromium.empty()) {
-    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
-  }
+  REQUIRE_CHROMIUM(chromium);
   const fs::path dir = test::rendered_run().path();
   const std::string dom = open_in_browser(chromium, (dir / "index.html").string());
   ASSERT_THAT(dom, HasSubstr("<h1>Scenario synthetic-two-segments</h1>"))
