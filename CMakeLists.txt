@@ -30,6 +30,16 @@ if(MRTSLTP_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# mrtsltp_library(NAME SOURCE...): the static library mrtsltp_NAME with its alias mrtsltp::NAME and
+# its public headers in the calling folder's include/ (the planner, which is also installed,
+# declares its own in planner/).
+function(mrtsltp_library name)
+  add_library(mrtsltp_${name} STATIC ${ARGN})
+  add_library(mrtsltp::${name} ALIAS mrtsltp_${name})
+  target_include_directories(mrtsltp_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_features(mrtsltp_${name} PUBLIC cxx_std_17)
+endfunction()
+
 add_subdirectory(planner)
 add_subdirectory(robot)
 add_subdirectory(io)

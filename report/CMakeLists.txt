@@ -9,9 +9,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 #           their readers
 #   page    the HTML page and the run's report assembled from the files
 file(GLOB MRTSLTP_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
-add_library(mrtsltp_report STATIC ${MRTSLTP_REPORT_SOURCES})
-add_library(mrtsltp::report ALIAS mrtsltp_report)
-target_include_directories(mrtsltp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+mrtsltp_library(report ${MRTSLTP_REPORT_SOURCES})
+target_include_directories(mrtsltp_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrtsltp_report PUBLIC mrtsltp::sim PkgConfig::OSMESA PNG::PNG
                       PRIVATE nlohmann_json::nlohmann_json)

@@ -7,16 +7,11 @@
 #                      loop (src/control), the run's figures (src/metrics): MuJoCo 2.2
 # Headers mirror the sources: include/mrtsltp/sim/<part>/x.hpp, src/<part>/x.cpp.
 file(GLOB MRTSLTP_ETHERCAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ethercat/*.cpp)
-add_library(mrtsltp_ethercat STATIC ${MRTSLTP_ETHERCAT_SOURCES})
-add_library(mrtsltp::ethercat ALIAS mrtsltp_ethercat)
-target_include_directories(mrtsltp_ethercat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(mrtsltp_ethercat PUBLIC cxx_std_17)
+mrtsltp_library(ethercat ${MRTSLTP_ETHERCAT_SOURCES})
 
 find_package(yaml-cpp REQUIRED)  # scenario files (src/scenario/yaml.cpp)
 file(GLOB MRTSLTP_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/scenario/*.cpp)
-add_library(mrtsltp_scenario STATIC ${MRTSLTP_SCENARIO_SOURCES})
-add_library(mrtsltp::scenario ALIAS mrtsltp_scenario)
-target_include_directories(mrtsltp_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+mrtsltp_library(scenario ${MRTSLTP_SCENARIO_SOURCES})
 target_link_libraries(mrtsltp_scenario PUBLIC mrtsltp::ethercat mrtsltp::robot mrtsltp::io mrtsltp::planner
                       PRIVATE yaml-cpp)
 # The robot model a scenario outside the repository gets by default.
@@ -27,8 +22,6 @@ target_compile_definitions(mrtsltp_scenario PUBLIC MRTSLTP_MODELS_DIR="${PROJECT
 find_package(mujoco REQUIRED)
 file(GLOB MRTSLTP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/control/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/metrics/*.cpp)
-add_library(mrtsltp_sim STATIC ${MRTSLTP_SIM_SOURCES})
-add_library(mrtsltp::sim ALIAS mrtsltp_sim)
-target_include_directories(mrtsltp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+mrtsltp_library(sim ${MRTSLTP_SIM_SOURCES})
 target_link_libraries(mrtsltp_sim PUBLIC mrtsltp::scenario mrtsltp::ethercat mrtsltp::robot mrtsltp::io
                       mrtsltp::planner mujoco::mujoco)
