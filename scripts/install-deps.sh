@@ -12,6 +12,7 @@ packages=(
   libpng-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   chromium
+  clang-format-14
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
