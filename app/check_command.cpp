@@ -39,7 +39,8 @@ void check(const std::vector<std::string>& inputs) {
   }
   if (errors.empty()) return;
   // Every bad file gets its one line, in main()'s format for the last one, which it prints.
-  for (std::size_t i = 0; i + 1 < errors.size(); ++i) std::cerr << "mrtsltp: error: " << errors[i] << "\n";
+  for (std::size_t i = 0; i + 1 < errors.size(); ++i)
+    std::cerr << "mrtsltp: error: " << errors[i] << "\n";
   throw UsageError(errors.back());
 }
 

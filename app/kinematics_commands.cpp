@@ -35,7 +35,8 @@ std::vector<double> parse_numbers(const std::string& what, const std::vector<std
     double v = 0.0;
     const char* begin = item.data() + (item.size() > 1 && item[0] == '+' ? 1 : 0);
     const auto [end, error] = std::from_chars(begin, item.data() + item.size(), v);
-    if (item.empty() || error != std::errc() || end != item.data() + item.size() || !std::isfinite(v)) {
+    if (item.empty() || error != std::errc() || end != item.data() + item.size() ||
+        !std::isfinite(v)) {
       throw UsageError(what + ": value " + std::to_string(values.size() + 1) + " '" + item +
                        "' is not a finite number");
     }
@@ -90,7 +91,8 @@ void run_fk(const std::vector<std::string>& tokens, bool json) {
   }
   const Eigen::Matrix4d t = robot::forward_kinematics(arm, q).matrix();
   if (json) {
-    const nlohmann::ordered_json out = {{"q_rad", numbers_json(q.data(), 6)}, {"pose_mm", matrix_json(t)}};
+    const nlohmann::ordered_json out = {{"q_rad", numbers_json(q.data(), 6)},
+                                        {"pose_mm", matrix_json(t)}};
     std::cout << out.dump() << "\n";
     return;
   }
@@ -102,7 +104,8 @@ void run_fk(const std::vector<std::string>& tokens, bool json) {
 
 // Fixed-axis roll-pitch-yaw: R = Rz(yaw) * Ry(pitch) * Rx(roll).
 Eigen::Matrix3d rpy_rotation(double roll, double pitch, double yaw) {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
@@ -130,8 +133,10 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
     pose.translation() << v[0], v[1], v[2];
     pose.linear() = rpy_rotation(v[3], v[4], v[5]);
   } else {
-    throw UsageError("ik: expected 12 numbers (3x4 [R|p] row by row, mm) or 6 (x,y,z mm, roll,pitch,yaw "
-                     "rad), got " + std::to_string(v.size()));
+    throw UsageError(
+        "ik: expected 12 numbers (3x4 [R|p] row by row, mm) or 6 (x,y,z mm, roll,pitch,yaw "
+        "rad), got " +
+        std::to_string(v.size()));
   }
   std::vector<robot::Vector6d> solutions;
   try {
@@ -140,9 +145,11 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
     throw UsageError(std::string("ik: ") + e.what());
   }
   if (json) {
-    nlohmann::ordered_json out = {{"pose_mm", matrix_json(pose.matrix())}, {"count", solutions.size()}};
+    nlohmann::ordered_json out = {{"pose_mm", matrix_json(pose.matrix())},
+                                  {"count", solutions.size()}};
     out["solutions_rad"] = nlohmann::ordered_json::array();
-    for (const robot::Vector6d& q : solutions) out["solutions_rad"].push_back(numbers_json(q.data(), 6));
+    for (const robot::Vector6d& q : solutions)
+      out["solutions_rad"].push_back(numbers_json(q.data(), 6));
     std::cout << out.dump() << "\n";
     return;
   }
@@ -172,14 +179,16 @@ void add_kinematics_commands(CLI::App& root) {
 
   CLI::App* ik = root.add_subcommand(
       "ik",
-      "Inverse kinematics of the paper's robot: prints every solution within table 1's joint ranges,\n"
+      "Inverse kinematics of the paper's robot: prints every solution within table 1's joint "
+      "ranges,\n"
       "one per line as Q1,...,Q6 in radians (the input format of fk); exit 2 if there is none.\n"
       "Usage: mrtsltp ik POSE [--json], POSE either\n"
       "  12 numbers R11,R12,R13,X,R21,R22,R23,Y,R31,R32,R33,Z: the 3x4 [R|p] row by row, mm (a\n"
       "     rounded R, up to 1e-2 from orthonormal, is replaced by the nearest rotation), or\n"
       "  6 numbers X,Y,Z,ROLL,PITCH,YAW: mm and radians, fixed-axis roll-pitch-yaw,\n"
       "     R = Rz(yaw) * Ry(pitch) * Rx(roll).\n"
-      "At a singularity one member of the continuum is printed (q1 = 0 or q4 = 0 for the free angle).");
+      "At a singularity one member of the continuum is printed (q1 = 0 or q4 = 0 for the free "
+      "angle).");
   ik->allow_extras(true);
   ik->add_flag("--json", args->ik_json,
                "print {\"pose_mm\": 4x4, \"count\": N, \"solutions_rad\": [[...], ...]} instead");

@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "mrtsltp/io/atomic_file.hpp"
 #include "commands.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/io/csv_rows.hpp"
 #include "mrtsltp/robot/path.hpp"
 
@@ -24,7 +24,8 @@ void run_path(const std::string& name, const std::string& output) {
   io::AtomicFile file(output);
   std::ostream& out = file.stream();
   out << "t,q1,q2,q3,q4,q5,q6\n";
-  for (std::size_t i = 0; i < path.positions.size(); ++i) io::write_row(out, path.times[i], path.positions[i]);
+  for (std::size_t i = 0; i < path.positions.size(); ++i)
+    io::write_row(out, path.times[i], path.positions[i]);
   file.commit();
 }
 
@@ -36,9 +37,12 @@ void add_path_command(CLI::App& root) {
   std::string cases;
   for (const std::string& c : robot::paper_case_names()) cases += (cases.empty() ? "" : ", ") + c;
   CLI::App* cmd = root.add_subcommand(
-      "path", "Write one of the paper's cases as joint positions (IK of the rough interpolation): " + cases);
+      "path",
+      "Write one of the paper's cases as joint positions (IK of the rough interpolation): " +
+          cases);
   cmd->add_option("case", *name, "case name: " + cases)->required();
-  cmd->add_option("-o,--output", *output, "output CSV t,q1..q6 (radians), input of `mrtsltp plan`")->required();
+  cmd->add_option("-o,--output", *output, "output CSV t,q1..q6 (radians), input of `mrtsltp plan`")
+      ->required();
   cmd->callback([name, output] { run_path(*name, *output); });
 }
 

@@ -12,10 +12,10 @@
 #include <memory>
 #include <sstream>
 
-#include "mrtsltp/io/atomic_file.hpp"
 #include "commands.hpp"
-#include "mrtsltp/io/csv_rows.hpp"
+#include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/io/command_schedule.hpp"
+#include "mrtsltp/io/csv_rows.hpp"
 #include "mrtsltp/io/position_table.hpp"
 #include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/realtime.hpp"
@@ -42,7 +42,8 @@ struct PlanArguments {
 double parse_double(const std::string& option, const std::string& text) {
   double v = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
+      !std::isfinite(v)) {
     throw UsageError(option + ": '" + text + "' is not a finite number");
   }
   return v;
@@ -52,8 +53,10 @@ io::CommandSchedule parse_commands(const PlanArguments& args) {
   std::vector<io::TimedCommand> commands;
   for (const std::string& item : args.overrides) {
     const auto colon = item.find(':');
-    if (colon == std::string::npos) throw UsageError("--override: expected T:F (time in s, factor), got '" + item + "'");
-    commands.push_back({io::TimedCommand::Kind::FeedOverride, parse_double("--override", item.substr(0, colon)),
+    if (colon == std::string::npos)
+      throw UsageError("--override: expected T:F (time in s, factor), got '" + item + "'");
+    commands.push_back({io::TimedCommand::Kind::FeedOverride,
+                        parse_double("--override", item.substr(0, colon)),
                         parse_double("--override", item.substr(colon + 1))});
   }
   for (double t : args.stop_at) commands.push_back({io::TimedCommand::Kind::Stop, t});
@@ -86,7 +89,8 @@ nlohmann::ordered_json command_responses(const io::CommandSchedule& schedule) {
 double worst_response_ms(const io::CommandSchedule& schedule) {
   double worst_ms = 0;
   for (const io::CommandResponse& r : schedule.responses()) {
-    if (!std::isnan(r.first_change_s)) worst_ms = std::max(worst_ms, (r.first_change_s - r.command.time) * 1e3);
+    if (!std::isnan(r.first_change_s))
+      worst_ms = std::max(worst_ms, (r.first_change_s - r.command.time) * 1e3);
   }
   return worst_ms;
 }
@@ -99,15 +103,16 @@ Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& tex
   while (std::getline(stream, item, ',')) {
     double v = 0;
     const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
-    if (item.empty() || error != std::errc() || end != item.data() + item.size() || !std::isfinite(v) || !(v > 0)) {
+    if (item.empty() || error != std::errc() || end != item.data() + item.size() ||
+        !std::isfinite(v) || !(v > 0)) {
       throw UsageError(option + ": '" + item + "' is not a finite number > 0");
     }
     values.push_back(v);
   }
   if (values.size() == 1) return Eigen::VectorXd::Constant(axes, values[0]);
   if (static_cast<int>(values.size()) != axes) {
-    throw UsageError(option + ": give one value or one per axis (" + std::to_string(axes) + "), got " +
-                     std::to_string(values.size()));
+    throw UsageError(option + ": give one value or one per axis (" + std::to_string(axes) +
+                     "), got " + std::to_string(values.size()));
   }
   return Eigen::Map<const Eigen::VectorXd>(values.data(), axes);
 }
@@ -122,19 +127,22 @@ void run_plan(const PlanArguments& args) {
     throw UsageError(e.what());
   }
   planner::AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
-                    parse_per_axis("--amax", args.amax, table.axes)};
+                             parse_per_axis("--amax", args.amax, table.axes)};
   planner::PlannerOptions options;
   options.lookahead = args.lookahead;
   options.period = args.period;
   options.corner_tolerance = args.corner_tolerance;
   options.measure_replan_time = true;
-  if (args.filter_taps < 0) throw UsageError("--filter-taps: must be >= 0, got " + std::to_string(args.filter_taps));
+  if (args.filter_taps < 0)
+    throw UsageError("--filter-taps: must be >= 0, got " + std::to_string(args.filter_taps));
   int filter_taps = args.filter_taps;
   if (!args.max_jerk.empty()) {
-    if (filter_taps > 0) throw UsageError("--max-jerk: give either --max-jerk or --filter-taps, not both");
+    if (filter_taps > 0)
+      throw UsageError("--max-jerk: give either --max-jerk or --filter-taps, not both");
     try {
-      filter_taps = planner::s_filter_taps_for_jerk(limits.max_acceleration, parse_per_axis("--max-jerk", args.max_jerk, table.axes),
-                                           args.period);
+      filter_taps = planner::s_filter_taps_for_jerk(
+          limits.max_acceleration, parse_per_axis("--max-jerk", args.max_jerk, table.axes),
+          args.period);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--max-jerk: ") + e.what());
     }
@@ -143,12 +151,14 @@ void run_plan(const PlanArguments& args) {
   io::CommandSchedule schedule = parse_commands(args);
   std::unique_ptr<planner::RealtimePlanner> planner;
   try {
-    planner = std::make_unique<planner::RealtimePlanner>(limits, options, table.waypoints.positions[0]);
+    planner =
+        std::make_unique<planner::RealtimePlanner>(limits, options, table.waypoints.positions[0]);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   std::unique_ptr<planner::SFilter> filter;
-  if (filter_taps > 0) filter = std::make_unique<planner::SFilter>(filter_taps, table.waypoints.positions[0]);
+  if (filter_taps > 0)
+    filter = std::make_unique<planner::SFilter>(filter_taps, table.waypoints.positions[0]);
 
   io::AtomicFile file(args.output);
   std::ostream& out = file.stream();
@@ -165,7 +175,8 @@ void run_plan(const PlanArguments& args) {
     try {
       planner::fill_window(*planner, source);
     } catch (const std::invalid_argument& e) {
-      throw UsageError(args.input + ":" + std::to_string(table.lines[source.last_index()]) + ": " + e.what());
+      throw UsageError(args.input + ":" + std::to_string(table.lines[source.last_index()]) + ": " +
+                       e.what());
     }
     const double t = planner->next_sample_time();
     schedule.deliver(*planner);
@@ -194,7 +205,8 @@ void run_plan(const PlanArguments& args) {
     }
   }
   file.commit();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   if (args.json) {
     const planner::DurationStats& stats = planner->replan_stats();
@@ -232,31 +244,42 @@ void add_plan_command(CLI::App& root) {
                   "L_i/(t_{i+1}-t_i)) or vf (feed of the segment starting on that row); neither:\n"
                   "unlimited feed")
       ->required();
-  cmd->add_option("-o,--output", args->output, "output CSV, written completely or not at all")->required();
-  cmd->add_option("--vmax", args->vmax, "max velocity per axis, rad/s: one value or V1,...,VN")->required();
-  cmd->add_option("--amax", args->amax, "max acceleration per axis, rad/s^2: one value or A1,...,AN")->required();
-  cmd->add_option("--lookahead", args->lookahead, "look-ahead window k, segments (>= 1)")->capture_default_str();
-  cmd->add_option("--period", args->period, "interpolation period T, s (> 0)")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "output CSV, written completely or not at all")
+      ->required();
+  cmd->add_option("--vmax", args->vmax, "max velocity per axis, rad/s: one value or V1,...,VN")
+      ->required();
+  cmd->add_option("--amax", args->amax,
+                  "max acceleration per axis, rad/s^2: one value or A1,...,AN")
+      ->required();
+  cmd->add_option("--lookahead", args->lookahead, "look-ahead window k, segments (>= 1)")
+      ->capture_default_str();
+  cmd->add_option("--period", args->period, "interpolation period T, s (> 0)")
+      ->capture_default_str();
   cmd->add_option("--filter-taps", args->filter_taps,
                   "S-filter taps per stage m (0 = off); jerk <= 2 A_max / (m T)")
       ->capture_default_str();
-  cmd->add_option("--max-jerk", args->max_jerk,
-                  "jerk limit per axis, rad/s^3 (one value or J1,...,JN): chooses the S-filter taps\n"
-                  "m = ceil(2 A_max / (J T)) so that the filtered jerk stays within it");
-  cmd->add_option("--corner-tolerance", args->corner_tolerance,
-                  "max distance of the path from each corner point (joint-space norm, rad); default:\n"
-                  "only L_s <= half the shorter segment");
-  cmd->add_option("--max-samples", args->max_samples, "refuse trajectories longer than this many samples")
+  cmd->add_option(
+      "--max-jerk", args->max_jerk,
+      "jerk limit per axis, rad/s^3 (one value or J1,...,JN): chooses the S-filter taps\n"
+      "m = ceil(2 A_max / (J T)) so that the filtered jerk stays within it");
+  cmd->add_option(
+      "--corner-tolerance", args->corner_tolerance,
+      "max distance of the path from each corner point (joint-space norm, rad); default:\n"
+      "only L_s <= half the shorter segment");
+  cmd->add_option("--max-samples", args->max_samples,
+                  "refuse trajectories longer than this many samples")
       ->capture_default_str();
   cmd->add_option("--override", args->overrides,
                   "T:F (repeatable): at time T s set the feed override factor to F (0.001..100)");
   cmd->add_option("--stop-at", args->stop_at, "stop command at time T s: brake on the path to rest")
       ->expected(1);
-  cmd->add_option("--resume-at", args->resume_at, "resume after the stop at time T s, to the same end")
+  cmd->add_option("--resume-at", args->resume_at,
+                  "resume after the stop at time T s, to the same end")
       ->expected(1);
-  cmd->add_flag("--json", args->json,
-                "print a JSON summary: duration_s, segments, samples, plan_us_median, plan_us_max,\n"
-                "and per command its effect time, first changed sample and time to the new speed");
+  cmd->add_flag(
+      "--json", args->json,
+      "print a JSON summary: duration_s, segments, samples, plan_us_median, plan_us_max,\n"
+      "and per command its effect time, first changed sample and time to the new speed");
   cmd->callback([args] { run_plan(*args); });
 }
 

@@ -1,9 +1,9 @@
 // `mrtsltp run SCENARIO.yaml|DIR... -o OUTDIR [--no-render]` (docs/cli.md): runs scenarios end
 // to end (controller, EtherCAT drives, MuJoCo physics), writes summary.json, trajectory.csv,
 // input.csv, drives.csv, junit.xml and the report, and exits 1 when a threshold fails.
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,9 +16,9 @@
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/report/files/run_output.hpp"
 #include "mrtsltp/report/page/run_report.hpp"
+#include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/metrics/run_metrics.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
-#include "mrtsltp/sim/control/simulation.hpp"
 #include "scenario_files.hpp"
 
 namespace mrtsltp::app {
@@ -44,12 +44,14 @@ struct Outcome {
   bool passed = false;
 };
 
-Outcome run_one(const sim::Scenario& scenario, const std::string& directory, bool render, bool progress) {
+Outcome run_one(const sim::Scenario& scenario, const std::string& directory, bool render,
+                bool progress) {
   if (progress) std::cerr << "running " << scenario.name << " ..." << std::flush;
   const planner::Waypoints input = sim::joint_input(scenario);
   const sim::RunRecord record = sim::simulate(scenario, input);
   const sim::RunMetrics metrics = sim::evaluate(scenario, record);
-  report::write_run_output(directory, {scenario, input, record, metrics, frame_times(scenario, record.duration_s)});
+  report::write_run_output(
+      directory, {scenario, input, record, metrics, frame_times(scenario, record.duration_s)});
   double render_s = 0;
   if (render && scenario.render.enabled) {
     const auto start = std::chrono::steady_clock::now();
@@ -61,11 +63,13 @@ Outcome run_one(const sim::Scenario& scenario, const std::string& directory, boo
   }
   if (progress) std::cerr << "\r";
   char line[256];
-  std::snprintf(line, sizeof line, "%s %-28s joint %.3g mrad  tcp %.3g mm  %.3f s  %s  x%.0f real time%s",
-                metrics.passed ? "PASS" : "FAIL", scenario.name.c_str(), metrics.max_joint_error_overall_rad * 1e3,
-                metrics.max_cartesian_error_mm, record.duration_s, sim::run_end_name(record.end),
-                record.wall_s > 0 ? record.t.size() * scenario.planner.options.period / record.wall_s : 0.0,
-                render_s > 0 ? (", report " + std::to_string(render_s).substr(0, 4) + " s").c_str() : "");
+  std::snprintf(
+      line, sizeof line, "%s %-28s joint %.3g mrad  tcp %.3g mm  %.3f s  %s  x%.0f real time%s",
+      metrics.passed ? "PASS" : "FAIL", scenario.name.c_str(),
+      metrics.max_joint_error_overall_rad * 1e3, metrics.max_cartesian_error_mm, record.duration_s,
+      sim::run_end_name(record.end),
+      record.wall_s > 0 ? record.t.size() * scenario.planner.options.period / record.wall_s : 0.0,
+      render_s > 0 ? (", report " + std::to_string(render_s).substr(0, 4) + " s").c_str() : "");
   std::cout << line << "\n";
   for (const auto& t : metrics.thresholds) {
     if (!t.passed) std::cout << "     " << t.name << ": " << t.detail << "\n";
@@ -105,7 +109,9 @@ void run(const RunArguments& args) {
     io::write_file_atomic(args.output + "/runs.json", list.dump(2) + "\n");
     std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
   }
-  if (failed > 0) throw CheckFailed(std::to_string(failed) + " of " + std::to_string(outcomes.size()) + " scenarios failed");
+  if (failed > 0)
+    throw CheckFailed(std::to_string(failed) + " of " + std::to_string(outcomes.size()) +
+                      " scenarios failed");
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& argument
     if (fs::is_directory(argument, error)) {
       std::vector<std::string> found;
       for (const auto& entry : fs::directory_iterator(argument)) {
-        if (entry.is_regular_file() && entry.path().extension() == ".yaml") found.push_back(entry.path().string());
+        if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+          found.push_back(entry.path().string());
       }
       if (found.empty()) throw UsageError(argument + ": the folder has no *.yaml scenario files");
       std::sort(found.begin(), found.end());

@@ -17,7 +17,8 @@ namespace {
 
 using namespace mrtsltp::planner;
 
-const AxisLimits kPaperLimits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+const AxisLimits kPaperLimits{Eigen::VectorXd::Constant(6, 4.0),
+                              Eigen::VectorXd::Constant(6, 30.0)};
 
 // A dense smooth 6-axis curve: each joint a sinusoid of its own frequency and phase, 1000 points.
 std::vector<Eigen::VectorXd> dense_curve(int points) {
@@ -58,7 +59,8 @@ std::vector<WindowSegment> window_of(const std::vector<Eigen::VectorXd>& q) {
     w[i].length = segs[i].length;
     w[i].accel = segs[i].max_acceleration;
     if (i + 1 < k) {
-      describe_corner(segs[i], segs[i + 1], kPaperLimits, std::numeric_limits<double>::infinity(), c);
+      describe_corner(segs[i], segs[i + 1], kPaperLimits, std::numeric_limits<double>::infinity(),
+                      c);
       const double v = std::min(segs[i].max_velocity, segs[i + 1].max_velocity);
       w[i].end_radius_per_speed_sq = c.radius_per_speed_sq;
       w[i].end_speed_sq_cap = std::min(c.geometric_speed_sq_cap, v * v);

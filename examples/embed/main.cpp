@@ -34,16 +34,17 @@ int main() {
   using namespace mrtsltp::planner;
   const AxisLimits limits{Eigen::Vector3d(2, 2, 2), Eigen::Vector3d(10, 10, 10)};  // rad/s, rad/s^2
   PlannerOptions options;
-  options.lookahead = 50;   // k segments
-  options.period = 0.001;   // T = 1 ms
+  options.lookahead = 50;  // k segments
+  options.period = 0.001;  // T = 1 ms
   RealtimePlanner planner(limits, options, Eigen::Vector3d::Zero());
   Helix source;
   Eigen::VectorXd q(3);
   std::printf("t,q1,q2,q3\n");
-  for (;;) {  // once per period
+  for (;;) {                       // once per period
     fill_window(planner, source);  // append while the window has room; finish() at the end
     const double t = planner.next_sample_time();
-    if (t >= 2.0 && planner.feed_override() == 1) planner.set_feed_override(0.5);  // the operator's knob
+    if (t >= 2.0 && planner.feed_override() == 1)
+      planner.set_feed_override(0.5);  // the operator's knob
     const PlannerStatus status = planner.next_sample(q);
     std::printf("%.3f,%.9f,%.9f,%.9f\n", t, q[0], q[1], q[2]);
     if (status == PlannerStatus::Finished) break;

@@ -31,7 +31,9 @@ std::string temporary_name(const std::string& path) {
 // errno kept for commit(), since std::ostream reports only that something failed.
 class AtomicFile::Buffer : public std::streambuf {
  public:
-  explicit Buffer(int fd) : fd_(fd), data_(1 << 16) { setp(data_.data(), data_.data() + data_.size()); }
+  explicit Buffer(int fd) : fd_(fd), data_(1 << 16) {
+    setp(data_.data(), data_.data() + data_.size());
+  }
   ~Buffer() override {
     if (fd_ >= 0) ::close(fd_);
   }
@@ -75,7 +77,8 @@ class AtomicFile::Buffer : public std::streambuf {
   std::vector<char> data_;
 };
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temporary_(temporary_name(path_)) {
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temporary_(temporary_name(path_)) {
   const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) fail(path_, "cannot create the output file", errno);
   buffer_ = std::make_unique<Buffer>(fd);

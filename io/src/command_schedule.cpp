@@ -22,17 +22,23 @@ CommandSchedule::CommandSchedule(std::vector<TimedCommand> commands) {
   bool stopped = false;
   for (const TimedCommand& c : commands) {
     if (!std::isfinite(c.time) || c.time < 0) {
-      throw std::invalid_argument("command time must be a finite number of seconds >= 0, got " + std::to_string(c.time));
+      throw std::invalid_argument("command time must be a finite number of seconds >= 0, got " +
+                                  std::to_string(c.time));
     }
     if (c.kind == TimedCommand::Kind::FeedOverride &&
-        !(c.factor >= planner::RealtimePlanner::kMinFeedOverride && c.factor <= planner::RealtimePlanner::kMaxFeedOverride)) {
-      throw std::invalid_argument("feed override at " + std::to_string(c.time) + " s must be between " +
-                                  std::to_string(planner::RealtimePlanner::kMinFeedOverride) + " and " +
-                                  std::to_string(planner::RealtimePlanner::kMaxFeedOverride) + ", got " + std::to_string(c.factor));
+        !(c.factor >= planner::RealtimePlanner::kMinFeedOverride &&
+          c.factor <= planner::RealtimePlanner::kMaxFeedOverride)) {
+      throw std::invalid_argument(
+          "feed override at " + std::to_string(c.time) + " s must be between " +
+          std::to_string(planner::RealtimePlanner::kMinFeedOverride) + " and " +
+          std::to_string(planner::RealtimePlanner::kMaxFeedOverride) + ", got " +
+          std::to_string(c.factor));
     }
     if (c.kind == TimedCommand::Kind::Stop) stopped = true;
     if (c.kind == TimedCommand::Kind::Resume) {
-      if (!stopped) throw std::invalid_argument("resume at " + std::to_string(c.time) + " s without an earlier stop");
+      if (!stopped)
+        throw std::invalid_argument("resume at " + std::to_string(c.time) +
+                                    " s without an earlier stop");
       stopped = false;
     }
     responses_.push_back({c});
@@ -40,7 +46,8 @@ CommandSchedule::CommandSchedule(std::vector<TimedCommand> commands) {
 }
 
 void CommandSchedule::deliver(planner::RealtimePlanner& planner, double now) {
-  while (next_ < responses_.size() && responses_[next_].command.time <= now + 0.5 * planner.options().period) {
+  while (next_ < responses_.size() &&
+         responses_[next_].command.time <= now + 0.5 * planner.options().period) {
     CommandResponse& r = responses_[next_++];
     switch (r.command.kind) {
       case TimedCommand::Kind::FeedOverride: planner.set_feed_override(r.command.factor); break;
@@ -52,7 +59,8 @@ void CommandSchedule::deliver(planner::RealtimePlanner& planner, double now) {
   }
 }
 
-void CommandSchedule::observe(const planner::RealtimePlanner& planner, planner::PlannerStatus status, double sample_time) {
+void CommandSchedule::observe(const planner::RealtimePlanner& planner,
+                              planner::PlannerStatus status, double sample_time) {
   if (next_ == 0) return;
   CommandResponse& r = responses_[next_ - 1];  // only the latest command is still being answered
   if (std::isnan(r.effect_s) && !std::isnan(planner.last_command_effect_time())) {
@@ -64,7 +72,8 @@ void CommandSchedule::observe(const planner::RealtimePlanner& planner, planner::
   bool reached = false;
   switch (r.command.kind) {
     case TimedCommand::Kind::FeedOverride:
-      reached = speed_at_delivery_ > cap ? speed <= cap * 1.01 : std::abs(speed - cap) <= 0.01 * cap;
+      reached =
+          speed_at_delivery_ > cap ? speed <= cap * 1.01 : std::abs(speed - cap) <= 0.01 * cap;
       break;
     case TimedCommand::Kind::Stop: reached = status == planner::PlannerStatus::Stopped; break;
     case TimedCommand::Kind::Resume: reached = speed > 0; break;

@@ -22,7 +22,8 @@ struct Field {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -31,7 +32,8 @@ std::vector<Field> split(std::string_view line) {
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = line.find(',', begin);
-    const std::string_view raw = line.substr(begin, comma == std::string_view::npos ? line.npos : comma - begin);
+    const std::string_view raw =
+        line.substr(begin, comma == std::string_view::npos ? line.npos : comma - begin);
     const std::size_t lead = std::min(raw.size(), raw.find_first_not_of(" \t"));
     fields.push_back({trim(raw), static_cast<int>(begin + lead) + 1});
     if (comma == std::string_view::npos) break;
@@ -60,7 +62,8 @@ class Reader {
  public:
   Reader(const std::string& name, const PositionTableRules& rules) : name_(name), rules_(rules) {}
 
-  [[noreturn]] void fail(int line, int column, const std::string& field, const std::string& what) const {
+  [[noreturn]] void fail(int line, int column, const std::string& field,
+                         const std::string& what) const {
     std::ostringstream m;
     m << name_;
     if (line > 0) m << ":" << line;
@@ -79,23 +82,29 @@ class Reader {
       if (name == "t") {
         role = kTime;
       } else if (name == "vf") {
-        if (!rules_.feeds_allowed) fail(line, f.column, name, "feeds are not accepted here, only times (a t column)");
+        if (!rules_.feeds_allowed)
+          fail(line, f.column, name, "feeds are not accepted here, only times (a t column)");
         role = kFeed;
       } else if (name.size() >= 2 && name.size() <= 4 && name[0] == 'q' && name[1] != '0' &&
                  name.find_first_not_of("0123456789", 1) == std::string::npos) {
         role = std::stoi(name.substr(1)) - 1;
         if (rules_.axes > 0 && role >= rules_.axes) {
-          fail(line, f.column, name, "the robot has " + std::to_string(rules_.axes) + " axes (q1..q" +
-                                         std::to_string(rules_.axes) + ")");
+          fail(line, f.column, name,
+               "the robot has " + std::to_string(rules_.axes) + " axes (q1..q" +
+                   std::to_string(rules_.axes) + ")");
         }
-        if (role >= planner::kMaxAxes) fail(line, f.column, name, "at most " + std::to_string(planner::kMaxAxes) + " axes are supported");
+        if (role >= planner::kMaxAxes)
+          fail(line, f.column, name,
+               "at most " + std::to_string(planner::kMaxAxes) + " axes are supported");
         highest = std::max(highest, role + 1);
       } else {
-        fail(line, f.column, name, "unknown column (expected q1..qN, and optionally t" +
-                                       std::string(rules_.feeds_allowed ? " or vf" : "") +
-                                       "); is the header line missing?");
+        fail(line, f.column, name,
+             "unknown column (expected q1..qN, and optionally t" +
+                 std::string(rules_.feeds_allowed ? " or vf" : "") +
+                 "); is the header line missing?");
       }
-      if (std::find(roles_.begin(), roles_.end(), role) != roles_.end()) fail(line, f.column, name, "column appears twice");
+      if (std::find(roles_.begin(), roles_.end(), role) != roles_.end())
+        fail(line, f.column, name, "column appears twice");
       roles_.push_back(role);
       names_.push_back(name);
     }
@@ -103,7 +112,8 @@ class Reader {
     if (table_.axes == 0) fail(line, 1, "", "the header names no position column q1..qN");
     for (int j = 0; j < table_.axes; ++j) {
       if (std::find(roles_.begin(), roles_.end(), j) == roles_.end()) {
-        fail(line, 1, "q" + std::to_string(j + 1), "column is missing (the header has q1..q" + std::to_string(table_.axes) + ")");
+        fail(line, 1, "q" + std::to_string(j + 1),
+             "column is missing (the header has q1..q" + std::to_string(table_.axes) + ")");
       }
     }
     const bool times = std::find(roles_.begin(), roles_.end(), kTime) != roles_.end();
@@ -113,19 +123,24 @@ class Reader {
 
   void row(int line, const std::vector<Field>& fields) {
     if (fields.size() != roles_.size()) {
-      fail(line, 0, "", "row has " + std::to_string(fields.size()) + " fields, the header has " + std::to_string(roles_.size()));
+      fail(line, 0, "",
+           "row has " + std::to_string(fields.size()) + " fields, the header has " +
+               std::to_string(roles_.size()));
     }
-    if (table_.waypoints.positions.size() == rules_.max_rows) fail(line, 0, "", "more than " + std::to_string(rules_.max_rows) + " rows");
+    if (table_.waypoints.positions.size() == rules_.max_rows)
+      fail(line, 0, "", "more than " + std::to_string(rules_.max_rows) + " rows");
     Eigen::VectorXd q(table_.axes);
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const double value = number(line, fields[c], names_[c]);
       if (roles_[c] >= 0) {
         q[roles_[c]] = value;
       } else if (roles_[c] == kTime) {
-        if (!table_.waypoints.times.empty() && !(value > table_.waypoints.times.back())) fail(line, fields[c].column, "t", "times must increase strictly");
+        if (!table_.waypoints.times.empty() && !(value > table_.waypoints.times.back()))
+          fail(line, fields[c].column, "t", "times must increase strictly");
         table_.waypoints.times.push_back(value);
       } else {
-        table_.waypoints.feeds.push_back(value);  // the last row's vf starts no segment: read, not used
+        table_.waypoints.feeds.push_back(
+            value);  // the last row's vf starts no segment: read, not used
       }
     }
     table_.waypoints.positions.push_back(std::move(q));
@@ -133,17 +148,22 @@ class Reader {
   }
 
   PositionTable finish(int last_line) {
-    if (roles_.empty()) fail(last_line, 0, "", "the file is empty: expected a header line q1,...,qN");
+    if (roles_.empty())
+      fail(last_line, 0, "", "the file is empty: expected a header line q1,...,qN");
     for (std::size_t i = 0; i + 1 < table_.waypoints.feeds.size(); ++i) {
-      if (!(table_.waypoints.feeds[i] > 0)) fail(table_.lines[i], 0, "vf", "feed velocity must be > 0, got " + std::to_string(table_.waypoints.feeds[i]));
+      if (!(table_.waypoints.feeds[i] > 0))
+        fail(table_.lines[i], 0, "vf",
+             "feed velocity must be > 0, got " + std::to_string(table_.waypoints.feeds[i]));
     }
     bool distinct = false;
     for (std::size_t i = 1; i < table_.waypoints.positions.size() && !distinct; ++i) {
-      distinct = !planner::is_repeated_point(table_.waypoints.positions[i], table_.waypoints.positions[0]);
+      distinct =
+          !planner::is_repeated_point(table_.waypoints.positions[i], table_.waypoints.positions[0]);
     }
     if (!distinct) {
-      fail(0, 0, "", "needs at least 2 distinct positions, found " +
-                         std::string(table_.waypoints.positions.empty() ? "no data rows" : "only one"));
+      fail(0, 0, "",
+           "needs at least 2 distinct positions, found " +
+               std::string(table_.waypoints.positions.empty() ? "no data rows" : "only one"));
     }
     return std::move(table_);
   }
@@ -157,7 +177,8 @@ class Reader {
     const char* last = first + f.text.size();
     if (!f.text.empty() && *first == '+') ++first;
     const auto [end, error] = std::from_chars(first, last, value);
-    if (f.text.empty() || error != std::errc() || end != last) fail(line, f.column, field, quoted(f.text) + " is not a number");
+    if (f.text.empty() || error != std::errc() || end != last)
+      fail(line, f.column, field, quoted(f.text) + " is not a number");
     if (!std::isfinite(value)) fail(line, f.column, field, "value is not finite");
     return value;
   }
@@ -171,13 +192,15 @@ class Reader {
 
 }  // namespace
 
-PositionTable read_position_table(std::istream& in, const std::string& name, const PositionTableRules& rules) {
+PositionTable read_position_table(std::istream& in, const std::string& name,
+                                  const PositionTableRules& rules) {
   Reader reader(name, rules);
   std::string text;
   int line = 0;
   while (std::getline(in, text)) {
     ++line;
-    if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
+    if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0)
+      text.erase(0, 3);  // a UTF-8 byte order mark
     const std::string_view trimmed = trim(text);
     if (trimmed.empty() || trimmed.front() == '#') continue;
     const std::vector<Field> fields = split(text);

@@ -7,8 +7,9 @@ namespace mrtsltp::planner {
 
 void DurationStats::add(double seconds) {
   const double clamped = std::max(seconds, kMinSeconds);
-  const int bucket = std::min(static_cast<int>(buckets_.size()) - 1,
-                              static_cast<int>(std::log10(clamped / kMinSeconds) * kBucketsPerDecade));
+  const int bucket =
+      std::min(static_cast<int>(buckets_.size()) - 1,
+               static_cast<int>(std::log10(clamped / kMinSeconds) * kBucketsPerDecade));
   ++buckets_[static_cast<std::size_t>(bucket)];
   ++count_;
   total_ += seconds;

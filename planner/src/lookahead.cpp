@@ -23,7 +23,8 @@ double reverse_bound(const WindowSegment& segment, double start_c, double start_
   double bound = std::min(start_cap, (std::max(beta, 0.0) * end_bound + d) / gamma);
   const double c_sum = start_c + segment.end_radius_per_speed_sq;
   if (beta > 0 && c_sum > 0) {
-    // lower bound of (dec) <= upper bound of (acc)  <=>  x (c_start + c_end) <= L  (L_c >= 0 at y = x)
+    // lower bound of (dec) <= upper bound of (acc)  <=>  x (c_start + c_end) <= L  (L_c >= 0 at y =
+    // x)
     bound = std::min(bound, segment.length / c_sum);
   }
   if (delta < 0) {

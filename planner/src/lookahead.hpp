@@ -11,10 +11,10 @@
 // segments, L_s <= min(L_j, L_{j+1}) / 2, corner tolerance). Adding the two gives L_c,j >= 0.
 //
 // Reverse pass (2.4). U_j is the largest w_j from which the rest of the window can still be brought
-// to rest at its end; the set of such w_j is the interval [0, U_j] (a projection of a convex set that
-// contains w = 0). U_{k} = 0, and U_{j-1} follows from U_j in closed form (reverse_bound below).
-// The paper's revision of a transition (eq. 11-13: radius (1-a) L_s, speed v_t sqrt(1-a)) is the
-// relation L_s = c v_t^2 at a lower v_t, which this formulation keeps by construction.
+// to rest at its end; the set of such w_j is the interval [0, U_j] (a projection of a convex set
+// that contains w = 0). U_{k} = 0, and U_{j-1} follows from U_j in closed form (reverse_bound
+// below). The paper's revision of a transition (eq. 11-13: radius (1-a) L_s, speed v_t sqrt(1-a))
+// is the relation L_s = c v_t^2 at a lower v_t, which this formulation keeps by construction.
 //
 // Forward pass (2.5). From the committed start w_0 (w_0 <= U_0), the end corner of the first
 // segment takes the largest w_1 in [0, U_1] that its straight part can reach (forward_bound).

@@ -35,17 +35,18 @@ void validate(const PlannerOptions& options) {
   }
 }
 
-bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b) {
+bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a,
+                       const Eigen::Ref<const Eigen::VectorXd>& b) {
   const double scale = 1 + std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());
   return (a - b).norm() <= RealtimePlanner::kRepeatTolerance * scale;
 }
-
 
 // Everything behind the interface: the window of segments (buffer 2), the block being executed
 // and the commands' state.
 class RealtimePlanner::Impl {
  public:
-  Impl(const AxisLimits& limits, const PlannerOptions& options, const Eigen::Ref<const Eigen::VectorXd>& start);
+  Impl(const AxisLimits& limits, const PlannerOptions& options,
+       const Eigen::Ref<const Eigen::VectorXd>& start);
 
   bool can_append() const;
   void append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed);
@@ -89,7 +90,7 @@ class RealtimePlanner::Impl {
 
   bool command_pending_ = false;  // a command arrived after the current block was planned
   double command_effect_time_;
-  double current_time_ = 0;       // time of the sample being computed
+  double current_time_ = 0;  // time of the sample being computed
   double path_speed_ = 0;
 
   std::int64_t sample_index_ = 0;
@@ -157,8 +158,9 @@ void RealtimePlanner::Impl::command_answered(double time) {
 
 void RealtimePlanner::Impl::set_feed_override(double factor) {
   if (!(factor >= kMinFeedOverride && factor <= kMaxFeedOverride)) {
-    throw std::invalid_argument("feed override must be between " + std::to_string(kMinFeedOverride) +
-                                " and " + std::to_string(kMaxFeedOverride) + ", got " + std::to_string(factor));
+    throw std::invalid_argument(
+        "feed override must be between " + std::to_string(kMinFeedOverride) + " and " +
+        std::to_string(kMaxFeedOverride) + ", got " + std::to_string(factor));
   }
   caps_.feed_override = factor;
   command_issued();
@@ -174,7 +176,8 @@ void RealtimePlanner::Impl::resume() {
   command_issued();
 }
 
-void RealtimePlanner::Impl::hold_at(const Eigen::Ref<const Eigen::VectorXd>& position, BlockState state) {
+void RealtimePlanner::Impl::hold_at(const Eigen::Ref<const Eigen::VectorXd>& position,
+                                    BlockState state) {
   block_.hold = position;
   block_.state = state;
 }
@@ -192,7 +195,8 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
   const int k = std::min(window_.count(), options_.lookahead);
   const double front_bound = window_.reverse_pass(k, caps_);
   const WindowSegment front_segment = window_.window_segment(0, k, caps_);
-  const double end_speed_sq = forward_bound(front_segment, start_speed_sq, start_offset, front_bound);
+  const double end_speed_sq =
+      forward_bound(front_segment, start_speed_sq, start_offset, front_bound);
 
   const double end_radius = front_segment.end_radius_per_speed_sq * end_speed_sq;
   const double straight_length = front.geometry.length - start_offset - end_radius;
@@ -213,7 +217,8 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
 
 void RealtimePlanner::Impl::advance_block() {
   const double end_speed = block_.corner_speed;
-  const double end_radius = end_speed > 0 ? transition_radius(window_.slot(0).end_corner, end_speed) : 0.0;
+  const double end_radius =
+      end_speed > 0 ? transition_radius(window_.slot(0).end_corner, end_speed) : 0.0;
   advance_block(block_.straight.duration() + block_.transition_time, end_speed, end_radius);
 }
 
@@ -253,7 +258,8 @@ void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
 
 double RealtimePlanner::Impl::corner_cap() const {
   if (caps_.stop) return 0;
-  return window_.count() > 1 ? std::min(speed_cap(window_.slot(0)), speed_cap(window_.slot(1))) : 0.0;
+  return window_.count() > 1 ? std::min(speed_cap(window_.slot(0)), speed_cap(window_.slot(1)))
+                             : 0.0;
 }
 
 ScaledTransition::End RealtimePlanner::Impl::advance_scaled(double local) {
@@ -269,7 +275,8 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   const double t = static_cast<double>(sample) * options_.period;
   current_time_ = t;
   Block& b = block_;
-  if (b.state == BlockState::Idle && window_.count() == 0 && window_.finished()) b.state = BlockState::Done;
+  if (b.state == BlockState::Idle && window_.count() == 0 && window_.finished())
+    b.state = BlockState::Done;
   if (b.state == BlockState::StoppedInTransition && !caps_.stop) {
     b.state = BlockState::ScaledTransition;  // resume inside the transition it stopped in
     b.scaled.resume_at(b.clock.local_time(sample));
@@ -294,7 +301,8 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
       end_block_at_rest();
       continue;
     }
-    if (b.state == BlockState::Straight && local >= b.straight.duration()) b.state = BlockState::Transition;
+    if (b.state == BlockState::Straight && local >= b.straight.duration())
+      b.state = BlockState::Transition;
     const double transition_end = b.straight.duration() + b.transition_time;
     if (b.state == BlockState::Transition && command_pending_ && b.corner_speed > 0 &&
         corner_cap() < b.corner_speed && local < transition_end) {
@@ -306,14 +314,15 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
       command_answered(t);
       const ScaledTransition::End end = advance_scaled(local);
       if (end == ScaledTransition::End::Transition) {
-        const double radius = transition_radius(window_.slot(0).end_corner, b.corner_speed);  // as committed
+        const double radius =
+            transition_radius(window_.slot(0).end_corner, b.corner_speed);  // as committed
         advance_block(b.scaled.local(), b.corner_speed * b.scaled.sigma(), radius);
         continue;
       }
       if (end == ScaledTransition::End::AtRest) {
         const Slot& front = window_.slot(0);
-        transition_position(window_.end_point(0), front.geometry, front.end_corner, b.corner_speed, b.scaled.tau(),
-                            b.hold);
+        transition_position(window_.end_point(0), front.geometry, front.end_corner, b.corner_speed,
+                            b.scaled.tau(), b.hold);
         b.state = BlockState::StoppedInTransition;
         continue;
       }
@@ -368,12 +377,18 @@ double RealtimePlanner::path_speed() const { return impl_->path_speed_; }
 double RealtimePlanner::current_speed_cap() const {
   return impl_->window_.count() > 0 ? impl_->speed_cap(impl_->window_.slot(0)) : 0.0;
 }
-PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) { return impl_->next_sample(out); }
+PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
+  return impl_->next_sample(out);
+}
 double RealtimePlanner::next_sample_time() const {
   return static_cast<double>(impl_->sample_index_) * impl_->options_.period;
 }
-std::int64_t RealtimePlanner::segments_appended() const { return impl_->window_.segments_appended(); }
-std::int64_t RealtimePlanner::segments_completed() const { return impl_->window_.segments_completed(); }
+std::int64_t RealtimePlanner::segments_appended() const {
+  return impl_->window_.segments_appended();
+}
+std::int64_t RealtimePlanner::segments_completed() const {
+  return impl_->window_.segments_completed();
+}
 const DurationStats& RealtimePlanner::replan_stats() const { return impl_->replan_stats_; }
 
 }  // namespace mrtsltp::planner

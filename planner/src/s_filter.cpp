@@ -8,7 +8,8 @@ namespace mrtsltp::planner {
 
 SFilter::SFilter(int taps, const Eigen::Ref<const Eigen::VectorXd>& initial)
     : taps_(taps), identical_run_(2 * taps - 1) {
-  if (taps < 1) throw std::invalid_argument("S-filter taps must be >= 1, got " + std::to_string(taps));
+  if (taps < 1)
+    throw std::invalid_argument("S-filter taps must be >= 1, got " + std::to_string(taps));
   first_ring_.assign(static_cast<std::size_t>(taps), initial);
   second_ring_.assign(static_cast<std::size_t>(taps), initial);
   first_sum_ = initial * taps;
@@ -33,7 +34,8 @@ void SFilter::push_stage(std::vector<Eigen::VectorXd>& ring, Eigen::VectorXd& su
   mean = sum / taps_;
 }
 
-void SFilter::push(const Eigen::Ref<const Eigen::VectorXd>& input, Eigen::Ref<Eigen::VectorXd> out) {
+void SFilter::push(const Eigen::Ref<const Eigen::VectorXd>& input,
+                   Eigen::Ref<Eigen::VectorXd> out) {
   identical_run_ = (input.array() == last_input_.array()).all() ? identical_run_ + 1 : 1;
   last_input_ = input;
   push_stage(first_ring_, first_sum_, first_pushes_, input, first_out_);
@@ -44,7 +46,8 @@ void SFilter::push(const Eigen::Ref<const Eigen::VectorXd>& input, Eigen::Ref<Ei
   if (settled()) out = input;
 }
 
-Eigen::VectorXd s_filter_jerk_bound(const Eigen::VectorXd& max_acceleration, int taps, double period) {
+Eigen::VectorXd s_filter_jerk_bound(const Eigen::VectorXd& max_acceleration, int taps,
+                                    double period) {
   return 2 * max_acceleration / (taps * period);
 }
 

@@ -6,8 +6,9 @@
 
 namespace mrtsltp::planner {
 
-void ScaledTransition::rate_bounds(const Parabola& parabola, const Eigen::VectorXd& max_acceleration,
-                                   double tau, double sigma, double& lo, double& hi) {
+void ScaledTransition::rate_bounds(const Parabola& parabola,
+                                   const Eigen::VectorXd& max_acceleration, double tau,
+                                   double sigma, double& lo, double& hi) {
   const Corner& corner = parabola.corner;
   lo = -std::numeric_limits<double>::infinity();
   hi = std::numeric_limits<double>::infinity();
@@ -24,8 +25,10 @@ void ScaledTransition::rate_bounds(const Parabola& parabola, const Eigen::Vector
   hi = std::max(hi, 0.0);
 }
 
-ScaledTransition::End ScaledTransition::advance(double local, double target, const Parabola& parabola,
-                                                const Eigen::VectorXd& max_acceleration, double period) {
+ScaledTransition::End ScaledTransition::advance(double local, double target,
+                                                const Parabola& parabola,
+                                                const Eigen::VectorXd& max_acceleration,
+                                                double period) {
   const double span = local - local_;
   if (span <= 0) return End::None;
   const int steps = std::max(1, static_cast<int>(std::ceil(span / (period / 16))));
@@ -42,7 +45,8 @@ ScaledTransition::End ScaledTransition::advance(double local, double target, con
       return 0.0;
     };
     const double first = rate_at(tau_, sigma_);
-    const double second = rate_at(tau_ + sigma_ * h + 0.5 * first * h * h, std::clamp(sigma_ + first * h, 0.0, 1.0));
+    const double second =
+        rate_at(tau_ + sigma_ * h + 0.5 * first * h * h, std::clamp(sigma_ + first * h, 0.0, 1.0));
     const double rate = std::abs(second) < std::abs(first) ? second : first;
     double dt = h;
     End end = End::None;

@@ -53,7 +53,8 @@ WindowSegment SegmentWindow::window_segment(int j, int k, const SpeedCaps& caps)
   if (j + 1 < k) {
     const Slot& next = slot(j + 1);
     // 2.3: the transition speed is capped by both segments.
-    const double cap = std::min(caps.of(s.feed, s.geometry.max_velocity), caps.of(next.feed, next.geometry.max_velocity));
+    const double cap = std::min(caps.of(s.feed, s.geometry.max_velocity),
+                                caps.of(next.feed, next.geometry.max_velocity));
     w.end_radius_per_speed_sq = s.end_corner.radius_per_speed_sq;
     w.end_speed_sq_cap = std::min(s.end_corner.geometric_speed_sq_cap, cap * cap);
   }

@@ -26,9 +26,9 @@ class SegmentWindow {
   struct Slot {
     Eigen::VectorXd start;  // position at the segment's start
     Segment geometry;
-    double feed = 0;        // V_F
-    Corner end_corner;      // the corner with the next segment (valid if there is one)
-    double end_bound = 0;   // U at end_corner from the last reverse pass that reached it
+    double feed = 0;       // V_F
+    Corner end_corner;     // the corner with the next segment (valid if there is one)
+    double end_bound = 0;  // U at end_corner from the last reverse pass that reached it
   };
 
   // Allocates the ring; `options` must be valid.
@@ -39,9 +39,13 @@ class SegmentWindow {
   bool full() const { return count_ == capacity(); }
   bool finished() const { return finished_; }
   // Segment i from the front (0: the one being executed), i < count().
-  const Slot& slot(int i) const { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
+  const Slot& slot(int i) const {
+    return slots_[static_cast<std::size_t>((front_ + i) % capacity())];
+  }
   // Where segment i ends.
-  const Eigen::VectorXd& end_point(int i) const { return i + 1 < count_ ? slot(i + 1).start : last_point_; }
+  const Eigen::VectorXd& end_point(int i) const {
+    return i + 1 < count_ ? slot(i + 1).start : last_point_;
+  }
   // The end of the last segment appended (the start before any).
   const Eigen::VectorXd& last_point() const { return last_point_; }
   // The last position appended, kept even when it was merged into the one before.

@@ -14,8 +14,8 @@ double phase_time(double distance, double v0, double v1) {
 }
 
 // Fills the profile from its three distances and the cruise speed^2.
-void finish(StraightProfile& p, double start_sq, double cruise_sq, double end_sq, double first_distance,
-            double cruise_distance, double last_distance) {
+void finish(StraightProfile& p, double start_sq, double cruise_sq, double end_sq,
+            double first_distance, double cruise_distance, double last_distance) {
   p.start_speed = std::sqrt(start_sq);
   p.cruise_speed = std::sqrt(cruise_sq);
   p.end_speed = std::sqrt(end_sq);
@@ -64,7 +64,8 @@ StraightProfile plan_straight(double length, double start_speed_sq, double end_s
   const double critical_sq = 0.5 * (start_speed_sq + end_speed_sq + 2 * accel * length);
   const double peak_sq = std::min(critical_sq, cap_sq);
   // Below max(v_s, v_t) only by rounding (the look-ahead keeps |w1 - w0| <= 2 A L).
-  if (peak_sq < std::max(start_speed_sq, end_speed_sq)) return single_phase(length, start_speed_sq, end_speed_sq);
+  if (peak_sq < std::max(start_speed_sq, end_speed_sq))
+    return single_phase(length, start_speed_sq, end_speed_sq);
   const double first = (peak_sq - start_speed_sq) / (2 * accel);
   const double last = (peak_sq - end_speed_sq) / (2 * accel);
   StraightProfile p;
@@ -72,7 +73,8 @@ StraightProfile plan_straight(double length, double start_speed_sq, double end_s
   p.first_rate = accel;
   p.last_rate = -accel;
   // The cruise is zero up to rounding when the peak is the critical velocity (a triangle).
-  finish(p, start_speed_sq, peak_sq, end_speed_sq, first, std::max(length - first - last, 0.0), last);
+  finish(p, start_speed_sq, peak_sq, end_speed_sq, first, std::max(length - first - last, 0.0),
+         last);
   return p;
 }
 

@@ -17,7 +17,7 @@ void describe_corner(const Segment& in, const Segment& out_segment, const AxisLi
     out.geometric_speed_sq_cap = std::numeric_limits<double>::infinity();
     return;
   }
-  out.accel_direction /= out.dr_norm;  // dDR
+  out.accel_direction /= out.dr_norm;                                              // dDR
   out.accel = largest_scale_within(out.accel_direction, limits.max_acceleration);  // A_p
   out.radius_per_speed_sq = out.dr_norm / (2 * out.accel);
   // L_s <= min(L_i, L_{i+1}) / 2  <=>  v_t^2 <= min(L_i, L_{i+1}) / (2 c)   (eq. 9 with 2.3's L_s)
@@ -29,12 +29,13 @@ void describe_corner(const Segment& in, const Segment& out_segment, const AxisLi
   out.geometric_speed_sq_cap = cap;
 }
 
-void transition_position(const Eigen::Ref<const Eigen::VectorXd>& corner_point,
-                         const Segment& in, const Corner& corner, double speed, double tau,
+void transition_position(const Eigen::Ref<const Eigen::VectorXd>& corner_point, const Segment& in,
+                         const Corner& corner, double speed, double tau,
                          Eigen::Ref<Eigen::VectorXd> out) {
   const double radius = transition_radius(corner, speed);
   const double half_a_tau_sq = 0.5 * corner.accel * tau * tau;
-  out = corner_point + in.direction * (speed * tau - radius) + corner.accel_direction * half_a_tau_sq;
+  out =
+      corner_point + in.direction * (speed * tau - radius) + corner.accel_direction * half_a_tau_sq;
 }
 
 }  // namespace mrtsltp::planner

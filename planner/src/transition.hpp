@@ -27,18 +27,18 @@
 namespace mrtsltp::planner {
 
 struct Corner {
-  double dr_norm = 0;                // ||dR||; 0 when both segments have the same direction
-  Eigen::VectorXd accel_direction;   // dDR = dR / ||dR||; zero vector when dr_norm == 0
-  double accel = 0;                  // A_p, generalized acceleration of the transition
-  double radius_per_speed_sq = 0;    // c = ||dR|| / (2 A_p), so that L_s = c v_t^2 (eq. 10)
-  double geometric_speed_sq_cap = 0; // largest v_t^2 allowed by the geometry (see describe_corner)
+  double dr_norm = 0;                 // ||dR||; 0 when both segments have the same direction
+  Eigen::VectorXd accel_direction;    // dDR = dR / ||dR||; zero vector when dr_norm == 0
+  double accel = 0;                   // A_p, generalized acceleration of the transition
+  double radius_per_speed_sq = 0;     // c = ||dR|| / (2 A_p), so that L_s = c v_t^2 (eq. 10)
+  double geometric_speed_sq_cap = 0;  // largest v_t^2 allowed by the geometry (see describe_corner)
 };
 
 // Fills `out` (its accel_direction must already have the axes' size) for the corner between
-// `in` and `out_segment`. The geometric cap on v_t^2 keeps L_s <= min(L_i, L_{i+1}) / 2 (section 2.3,
-// so adjacent transitions never overlap) and, when `corner_tolerance` is finite, keeps the corner
-// deviation L_s ||dR|| / 4 <= corner_tolerance. Identical directions (dR = 0, the special case of 2.3)
-// give c = 0 and no geometric cap: the segments join without a transition.
+// `in` and `out_segment`. The geometric cap on v_t^2 keeps L_s <= min(L_i, L_{i+1}) / 2
+// (section 2.3, so adjacent transitions never overlap) and, when `corner_tolerance` is finite,
+// keeps the corner deviation L_s ||dR|| / 4 <= corner_tolerance. Identical directions (dR = 0, the
+// special case of 2.3) give c = 0 and no geometric cap: the segments join without a transition.
 void describe_corner(const Segment& in, const Segment& out_segment, const AxisLimits& limits,
                      double corner_tolerance, Corner& out);
 
@@ -54,8 +54,8 @@ inline double transition_duration(const Corner& corner, double speed) {
 
 // Position at time tau in [0, t_m] after the transition start (eq. 23):
 //   q(tau) = q_ts + v_t R_i tau + 0.5 A_t tau^2,  q_ts = q_c - L_s R_i.
-void transition_position(const Eigen::Ref<const Eigen::VectorXd>& corner_point,
-                         const Segment& in, const Corner& corner, double speed, double tau,
+void transition_position(const Eigen::Ref<const Eigen::VectorXd>& corner_point, const Segment& in,
+                         const Corner& corner, double speed, double tau,
                          Eigen::Ref<Eigen::VectorXd> out);
 
 }  // namespace mrtsltp::planner

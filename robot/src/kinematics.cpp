@@ -62,17 +62,20 @@ double wrap(double a) {
 
 const RobotDescription& paper_robot() {
   // Table 1: a_{i-1} (mm), alpha_{i-1} (deg), theta_i offset (deg), d_i (mm), angle range (deg).
-  static const RobotDescription robot{
-      "MRTSLTP paper, section 4.3, table 1",
-      {{{0.0, 0.0, 0.0, 0.0},
-        {85.0, -90.0, -90.0, 0.0},
-        {380.0, 0.0, 0.0, 0.0},
-        {85.0, -90.0, 0.0, 425.0},
-        {0.0, 90.0, 0.0, 0.0},
-        {0.0, -90.0, 0.0, 0.0}}},
-      {{{-170.0, 170.0}, {-92.0, 135.0}, {-129.0, 116.0}, {-160.0, 160.0}, {-120.0, 120.0},
-        {-360.0, 360.0}}},
-      {0.0, 0.0, 0.0, 85.0}};
+  static const RobotDescription robot{"MRTSLTP paper, section 4.3, table 1",
+                                      {{{0.0, 0.0, 0.0, 0.0},
+                                        {85.0, -90.0, -90.0, 0.0},
+                                        {380.0, 0.0, 0.0, 0.0},
+                                        {85.0, -90.0, 0.0, 425.0},
+                                        {0.0, 90.0, 0.0, 0.0},
+                                        {0.0, -90.0, 0.0, 0.0}}},
+                                      {{{-170.0, 170.0},
+                                        {-92.0, 135.0},
+                                        {-129.0, 116.0},
+                                        {-160.0, 160.0},
+                                        {-120.0, 120.0},
+                                        {-360.0, 360.0}}},
+                                      {0.0, 0.0, 0.0, 85.0}};
   return robot;
 }
 
@@ -142,8 +145,8 @@ void check_solvable(const RobotDescription& robot) {
   std::string why;
   for (int i = 0; i < 6 && why.empty(); ++i) {
     if (j[i].alpha_deg != kAlpha[i]) {
-      why = "alpha_" + std::to_string(i) + " must be " + std::to_string(static_cast<int>(kAlpha[i])) +
-            " deg";
+      why = "alpha_" + std::to_string(i) + " must be " +
+            std::to_string(static_cast<int>(kAlpha[i])) + " deg";
     }
   }
   if (why.empty() && (j[0].a_mm != 0.0 || j[4].a_mm != 0.0 || j[5].a_mm != 0.0)) {
@@ -168,8 +171,8 @@ Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
   if (!m.allFinite()) throw KinematicsError("rotation matrix has a non-finite entry");
   const double det = m.determinant();
   if (!(det > 1e-9 * std::pow(std::max(1.0, m.cwiseAbs().maxCoeff()), 3))) {
-    throw KinematicsError("rotation matrix is singular or a reflection (det = " + std::to_string(det) +
-                          ")");
+    throw KinematicsError(
+        "rotation matrix is singular or a reflection (det = " + std::to_string(det) + ")");
   }
   // Newton's iteration for the orthogonal polar factor, X <- (X + X^-T) / 2: it converges
   // quadratically to the rotation nearest in the Frobenius norm, from any matrix with det > 0.
@@ -260,7 +263,8 @@ void solve_arm(const RobotDescription& robot, const Eigen::Vector3d& wc, double 
 // -90 of joints 4..6, R_36 = RotY(theta_4) RotZ(theta_5) RotY(theta_6) RotX(-90 deg), so
 // N = R_36 RotX(90 deg) is a Y-Z-Y Euler product with two branches (theta_5 and -theta_5). Appends
 // `arm` completed with each.
-void solve_wrist(const Eigen::Matrix3d& r36, const Thetas& arm, double theta4_hint, std::vector<Thetas>& out) {
+void solve_wrist(const Eigen::Matrix3d& r36, const Thetas& arm, double theta4_hint,
+                 std::vector<Thetas>& out) {
   Eigen::Matrix3d rx90;
   rx90 << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   const Eigen::Matrix3d n = r36 * rx90;
@@ -289,12 +293,13 @@ void solve_wrist(const Eigen::Matrix3d& r36, const Thetas& arm, double theta4_hi
 // Step 4: the joint values of one geometric solution at every 2 pi equivalent inside the ranges
 // (all combinations), appended unless already present; none, with the first violation in
 // `failure`, when some joint has no value in range.
-void append_in_range(const RobotDescription& robot, const Thetas& theta, std::vector<Vector6d>& solutions,
-                     std::string& failure) {
+void append_in_range(const RobotDescription& robot, const Thetas& theta,
+                     std::vector<Vector6d>& solutions, std::string& failure) {
   std::array<std::vector<double>, 6> choices;
   for (int i = 0; i < 6; ++i) {
     const double q = wrap(theta[i] - rad(robot.joints[i].theta_offset_deg));
-    in_range_equivalents(q, rad(robot.ranges[i].min_deg), rad(robot.ranges[i].max_deg), 1e-9, choices[i]);
+    in_range_equivalents(q, rad(robot.ranges[i].min_deg), rad(robot.ranges[i].max_deg), 1e-9,
+                         choices[i]);
     if (choices[i].empty()) {
       if (failure.empty()) {
         std::ostringstream os;
@@ -330,7 +335,8 @@ std::vector<Vector6d> inverse_kinematics(const RobotDescription& robot,
   if (!all_finite(tool_pose)) throw fail("the pose has a non-finite entry");
   if (!hint.allFinite()) throw fail("the hint " + vector_text(hint) + " has a non-finite entry");
   const Eigen::Matrix3d r_in = tool_pose.linear();
-  const double ortho_error = (r_in.transpose() * r_in - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const double ortho_error =
+      (r_in.transpose() * r_in - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (ortho_error > 1e-6 || r_in.determinant() < 0.0) {
     std::ostringstream os;
     os << "the rotation is not a proper orthonormal matrix (max |R^T R - I| = " << ortho_error
@@ -354,8 +360,10 @@ std::vector<Vector6d> inverse_kinematics(const RobotDescription& robot,
   std::vector<Thetas> geometric;
   for (const Thetas& arm : arms) {
     Eigen::Matrix3d r03 = Eigen::Matrix3d::Identity();
-    for (int i = 0; i < 3; ++i) r03 = r03 * dh_transform(j[i], arm[i] - rad(j[i].theta_offset_deg)).linear();
-    solve_wrist(r03.transpose() * flange.linear(), arm, hint(3) + rad(j[3].theta_offset_deg), geometric);
+    for (int i = 0; i < 3; ++i)
+      r03 = r03 * dh_transform(j[i], arm[i] - rad(j[i].theta_offset_deg)).linear();
+    solve_wrist(r03.transpose() * flange.linear(), arm, hint(3) + rad(j[3].theta_offset_deg),
+                geometric);
   }
 
   std::vector<Vector6d> solutions;
@@ -370,7 +378,8 @@ std::vector<Vector6d> inverse_kinematics(const RobotDescription& robot,
 }
 
 const Vector6d& nearest_solution(const std::vector<Vector6d>& solutions, const Vector6d& previous) {
-  if (solutions.empty()) throw std::invalid_argument("nearest_solution: no solutions to choose from");
+  if (solutions.empty())
+    throw std::invalid_argument("nearest_solution: no solutions to choose from");
   std::size_t best = 0;
   double best_d = (solutions[0] - previous).squaredNorm();
   for (std::size_t i = 1; i < solutions.size(); ++i) {

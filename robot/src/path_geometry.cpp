@@ -26,8 +26,9 @@ Eigen::Quaterniond key_orientation(const Eigen::Isometry3d& pose, const char* wh
   const Eigen::Matrix3d r = pose.linear();
   const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (error > 1e-6 || r.determinant() < 0.0) {
-    throw std::invalid_argument(std::string("path: the ") + which +
-                                " rotation is not orthonormal (use nearest_rotation for rounded data)");
+    throw std::invalid_argument(
+        std::string("path: the ") + which +
+        " rotation is not orthonormal (use nearest_rotation for rounded data)");
   }
   return Eigen::Quaterniond(r).normalized();
 }

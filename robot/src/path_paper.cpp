@@ -25,12 +25,13 @@ Eigen::Isometry3d paper_pose(std::initializer_list<double> rows) {
   return paper_pose(m.leftCols<3>(), m.col(3));
 }
 
-constexpr double kRoughPeriod = 0.002;      // section 4.3 and 5.2: 2 ms
-constexpr double kSlowRoughPeriod = 0.010;  // section 5.2: "set to 10 ms, that is slowing down five times"
+constexpr double kRoughPeriod = 0.002;  // section 4.3 and 5.2: 2 ms
+constexpr double kSlowRoughPeriod =
+    0.010;  // section 5.2: "set to 10 ms, that is slowing down five times"
 
 TaskPath section_4_3_arc() {
-  return TaskPath::arc(paper_pose({-0.898, 0.066, 0.435, 98.09,     //
-                                   -0.215, 0.798, -0.563, 55.47,    //
+  return TaskPath::arc(paper_pose({-0.898, 0.066, 0.435, 98.09,   //
+                                   -0.215, 0.798, -0.563, 55.47,  //
                                    -0.385, -0.599, -0.702, -537.73}),
                        paper_pose({-0.901, -0.001, 0.434, 53.26,  //
                                    0.003, 1.000, 0.009, 380.43,   //
@@ -79,7 +80,8 @@ PaperCase paper_case(const std::string& name) {
     // 202 samples at 2 ms span 201 periods; accelerate and brake for a third of that each, with
     // jerk phases a third of each (the paper states the S-type shape, not its limits).
     return {name, path,
-            SpeedProfile::s_type_with_duration(path.length_mm(), 201 * kRoughPeriod, 1.0 / 3.0, 1.0 / 3.0),
+            SpeedProfile::s_type_with_duration(path.length_mm(), 201 * kRoughPeriod, 1.0 / 3.0,
+                                               1.0 / 3.0),
             kRoughPeriod};
   }
   // Section 5.2's speeds, in mm/s; the slow runs keep the points and stretch the period.

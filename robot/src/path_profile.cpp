@@ -13,8 +13,8 @@ namespace {
 
 void require_positive(double value, const char* what) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(std::string("speed profile: ") + what + " must be finite and > 0, got " +
-                                std::to_string(value));
+    throw std::invalid_argument(std::string("speed profile: ") + what +
+                                " must be finite and > 0, got " + std::to_string(value));
   }
 }
 
@@ -51,7 +51,8 @@ SpeedProfile SpeedProfile::trapezoidal(double length_mm, double v_max, double a_
   const double v = std::min(v_max, std::sqrt(a_max * length_mm));
   const double ta = v / a_max;
   const double tv = (length_mm - v * v / a_max) / v;
-  return SpeedProfile(length_mm, 0.0, v, a_max, {{ta, a_max, 0.0}, {tv, 0.0, 0.0}, {ta, -a_max, 0.0}});
+  return SpeedProfile(length_mm, 0.0, v, a_max,
+                      {{ta, a_max, 0.0}, {tv, 0.0, 0.0}, {ta, -a_max, 0.0}});
 }
 
 SpeedProfile SpeedProfile::s_type(double length_mm, double v_max, double a_max, double j_max) {
@@ -70,7 +71,8 @@ SpeedProfile SpeedProfile::s_type(double length_mm, double v_max, double a_max, 
   if (v * accel_time(v) > length_mm) {
     // No cruise: the largest v with v T_a(v) = L. With a_max reached, v^2 + v a^2/j - a L = 0;
     // without, 2 v^1.5 / sqrt(j) = L.
-    const double with_a = (-v_corner + std::sqrt(v_corner * v_corner + 4.0 * a_max * length_mm)) / 2.0;
+    const double with_a =
+        (-v_corner + std::sqrt(v_corner * v_corner + 4.0 * a_max * length_mm)) / 2.0;
     v = with_a >= v_corner ? with_a : std::pow(length_mm * std::sqrt(j_max) / 2.0, 2.0 / 3.0);
   }
   const double a_p = v >= v_corner ? a_max : std::sqrt(v * j_max);
@@ -91,7 +93,8 @@ SpeedProfile SpeedProfile::s_type_with_duration(double length_mm, double duratio
                                                 double accel_fraction, double jerk_fraction) {
   require_positive(length_mm, "length");
   require_positive(duration_s, "duration");
-  if (!(accel_fraction > 0.0 && accel_fraction <= 0.5 && jerk_fraction > 0.0 && jerk_fraction <= 0.5)) {
+  if (!(accel_fraction > 0.0 && accel_fraction <= 0.5 && jerk_fraction > 0.0 &&
+        jerk_fraction <= 0.5)) {
     throw std::invalid_argument(
         "speed profile: need 0 < accel_fraction <= 0.5 and 0 < jerk_fraction <= 0.5");
   }

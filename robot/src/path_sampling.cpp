@@ -41,7 +41,7 @@ TaskSamples sample_path(const TaskPath& path, const SpeedProfile& profile, doubl
 }
 
 planner::Waypoints to_joint_path(const RobotDescription& robot, const TaskSamples& samples,
-                        const Vector6d& seed, double max_step_rad) {
+                                 const Vector6d& seed, double max_step_rad) {
   if (samples.poses.empty()) throw std::invalid_argument("to_joint_path: no samples");
   if (samples.times_s.size() != samples.poses.size()) {
     throw std::invalid_argument("to_joint_path: times and poses differ in number");

@@ -10,13 +10,16 @@
 namespace mrtsltp::app::testing {
 
 std::string temporary_directory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mrtsltp-cli-" + name + "-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("mrtsltp-cli-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
 }
 
-void write_file(const std::string& path, const std::string& content) { std::ofstream(path, std::ios::binary) << content; }
+void write_file(const std::string& path, const std::string& content) {
+  std::ofstream(path, std::ios::binary) << content;
+}
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -31,7 +34,8 @@ CliResult run_cli(const std::string& arguments) {
   static int counter = 0;
   const std::string dir = temporary_directory("run" + std::to_string(counter++));
   const std::string out = dir + "/stdout", err = dir + "/stderr";
-  const std::string command = std::string(MRTSLTP_CLI_PATH) + " " + arguments + " >" + out + " 2>" + err + " </dev/null";
+  const std::string command =
+      std::string(MRTSLTP_CLI_PATH) + " " + arguments + " >" + out + " 2>" + err + " </dev/null";
   const int raw = std::system(command.c_str());
   CliResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

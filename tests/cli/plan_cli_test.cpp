@@ -34,7 +34,9 @@ Rows parse_output(const std::string& csv) {
 
 class PlanCli : public ::testing::Test {
  protected:
-  void SetUp() override { dir_ = temporary_directory(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  void SetUp() override {
+    dir_ = temporary_directory(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
   std::string input(const std::string& content) {
     const std::string path = dir_ + "/in.csv";
     write_file(path, content);
@@ -57,9 +59,12 @@ TEST_F(PlanCli, WritesTheSampledTrajectoryFromFirstToLastAtRest) {
   const auto& last = rows.values.back();
   EXPECT_EQ(std::vector<double>(last.begin() + 1, last.end()), (std::vector<double>{1, 1}));
   EXPECT_EQ(std::vector<double>(last.begin() + 1, last.end()),
-            std::vector<double>(rows.values[rows.values.size() - 2].begin() + 1, rows.values[rows.values.size() - 2].end()));
-  for (std::size_t i = 0; i < rows.values.size(); ++i) EXPECT_NEAR(rows.values[i][0], i * 0.001, 1e-12);
-  for (const char* key : {"\"duration_s\":", "\"segments\":2", "\"samples\":", "\"plan_us_median\":", "\"plan_us_max\":"}) {
+            std::vector<double>(rows.values[rows.values.size() - 2].begin() + 1,
+                                rows.values[rows.values.size() - 2].end()));
+  for (std::size_t i = 0; i < rows.values.size(); ++i)
+    EXPECT_NEAR(rows.values[i][0], i * 0.001, 1e-12);
+  for (const char* key : {"\"duration_s\":", "\"segments\":2",
+                          "\"samples\":", "\"plan_us_median\":", "\"plan_us_max\":"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
 }
@@ -70,7 +75,9 @@ TEST_F(PlanCli, TimesGiveFeedsAndTheFeedSlowsTheMotion) {
   ASSERT_EQ(slow.status, 0) << slow.err;
   const auto fast = plan("q1\n0\n1\n", "--vmax 5 --amax 50 --json");
   ASSERT_EQ(fast.status, 0) << fast.err;
-  auto duration = [](const std::string& json) { return std::stod(json.substr(json.find("\"duration_s\":") + 13)); };
+  auto duration = [](const std::string& json) {
+    return std::stod(json.substr(json.find("\"duration_s\":") + 13));
+  };
   EXPECT_NEAR(duration(slow.out), 2.0 + 0.5 / 50, 2e-3);
   EXPECT_NEAR(duration(fast.out), 1.0 / 5 + 5.0 / 50, 2e-3);
   const auto vf = plan("q1,vf\n0,0.5\n1,0\n", "--vmax 5 --amax 50 --json");
@@ -109,22 +116,31 @@ const BadCsv kBadInputs[] = {
     {"NoHeader", "0,0\n1,1\n", "--vmax 1 --amax 1", "in.csv:1:1: 0: unknown column"},
     {"Empty", "", "--vmax 1 --amax 1", "the file is empty"},
     {"HeaderOnly", "q1,q2\n", "--vmax 1 --amax 1", "needs at least 2 distinct positions"},
-    {"Ragged", "q1,q2\n0,0\n1\n", "--vmax 1 --amax 1", "in.csv:3: row has 1 fields, the header has 2"},
-    {"NotANumber", "q1,q2\n0,0\n1,abc\n", "--vmax 1 --amax 1", "in.csv:3:3: q2: 'abc' is not a number"},
+    {"Ragged", "q1,q2\n0,0\n1\n", "--vmax 1 --amax 1",
+     "in.csv:3: row has 1 fields, the header has 2"},
+    {"NotANumber", "q1,q2\n0,0\n1,abc\n", "--vmax 1 --amax 1",
+     "in.csv:3:3: q2: 'abc' is not a number"},
     {"NaN", "q1,q2\n0,0\nnan,1\n", "--vmax 1 --amax 1", "in.csv:3:1: q1: value is not finite"},
     {"Infinite", "q1\n0\ninf\n", "--vmax 1 --amax 1", "in.csv:3:1: q1: value is not finite"},
-    {"OneDistinctPoint", "q1,q2\n1,1\n1,1\n", "--vmax 1 --amax 1", "needs at least 2 distinct positions"},
+    {"OneDistinctPoint", "q1,q2\n1,1\n1,1\n", "--vmax 1 --amax 1",
+     "needs at least 2 distinct positions"},
     {"MissingAxis", "q1,q3\n0,0\n1,1\n", "--vmax 1 --amax 1", "q2: column is missing"},
     {"DuplicateColumn", "q1,q1\n0,0\n1,1\n", "--vmax 1 --amax 1", "q1: column appears twice"},
-    {"TimesNotIncreasing", "t,q1\n0,0\n0,1\n", "--vmax 1 --amax 1", "in.csv:3:1: t: times must increase"},
-    {"BothTimeAndFeed", "t,vf,q1\n0,1,0\n1,1,1\n", "--vmax 1 --amax 1", "either a t or a vf column"},
-    {"ZeroFeed", "q1,vf\n0,0\n1,1\n", "--vmax 1 --amax 1", "in.csv:2: vf: feed velocity must be > 0"},
+    {"TimesNotIncreasing", "t,q1\n0,0\n0,1\n", "--vmax 1 --amax 1",
+     "in.csv:3:1: t: times must increase"},
+    {"BothTimeAndFeed", "t,vf,q1\n0,1,0\n1,1,1\n", "--vmax 1 --amax 1",
+     "either a t or a vf column"},
+    {"ZeroFeed", "q1,vf\n0,0\n1,1\n", "--vmax 1 --amax 1",
+     "in.csv:2: vf: feed velocity must be > 0"},
     {"ZeroLimit", "q1\n0\n1\n", "--vmax 0 --amax 1", "--vmax: '0' is not a finite number > 0"},
-    {"WrongLimitCount", "q1,q2\n0,0\n1,1\n", "--vmax 1,2,3 --amax 1", "--vmax: give one value or one per axis (2)"},
+    {"WrongLimitCount", "q1,q2\n0,0\n1,1\n", "--vmax 1,2,3 --amax 1",
+     "--vmax: give one value or one per axis (2)"},
     {"NaNLimit", "q1\n0\n1\n", "--vmax nan --amax 1", "--vmax: 'nan' is not a finite number > 0"},
     {"ZeroWindow", "q1\n0\n1\n", "--vmax 1 --amax 1 --lookahead 0", "lookahead must be between 1"},
-    {"ZeroPeriod", "q1\n0\n1\n", "--vmax 1 --amax 1 --period 0", "period must be a finite number of seconds > 0"},
-    {"TooManySamples", "q1\n0\n1000\n", "--vmax 1e-3 --amax 1 --max-samples 1000", "needs more than 1000 samples"},
+    {"ZeroPeriod", "q1\n0\n1\n", "--vmax 1 --amax 1 --period 0",
+     "period must be a finite number of seconds > 0"},
+    {"TooManySamples", "q1\n0\n1000\n", "--vmax 1e-3 --amax 1 --max-samples 1000",
+     "needs more than 1000 samples"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, PlanCliBadInput, ::testing::ValuesIn(kBadInputs),
@@ -166,7 +182,8 @@ class PlanCommandsCli : public ::testing::Test {
     write_file(dir_ + "/in.csv", "q1,q2\n0,0\n2,0\n2,2\n");
   }
   CliResult plan(const std::string& options) {
-    return run_cli("plan " + dir_ + "/in.csv -o " + dir_ + "/out.csv --vmax 1 --amax 10 --json " + options);
+    return run_cli("plan " + dir_ + "/in.csv -o " + dir_ + "/out.csv --vmax 1 --amax 10 --json " +
+                   options);
   }
   std::string dir_;
 };
@@ -174,7 +191,8 @@ class PlanCommandsCli : public ::testing::Test {
 TEST_F(PlanCommandsCli, OverrideStopAndResumeReportTheirResponse) {
   const auto r = plan("--override 0.5:0.1 --override 1.5:1 --stop-at 2.5 --resume-at 3");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* key : {"\"kind\":\"override\",\"time_s\":0.5,\"factor\":0.1,\"effect_s\":0.5,\"first_change_s\":0.501",
+  for (const char* key : {"\"kind\":\"override\",\"time_s\":0.5,\"factor\":0.1,\"effect_s\":0.5,"
+                          "\"first_change_s\":0.501",
                           "\"kind\":\"stop\"", "\"kind\":\"resume\"", "\"response_ms_max\":"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
@@ -189,7 +207,8 @@ TEST_F(PlanCommandsCli, AStopWithoutResumeEndsAtRestWhereItStopped) {
   const auto last = csv.rfind('\n', csv.size() - 2);
   const auto before = csv.rfind('\n', last - 1);
   const std::string a = csv.substr(before + 1, last - before - 1), b = csv.substr(last + 1);
-  EXPECT_EQ(a.substr(a.find(',')), b.substr(b.find(','), b.size() - b.find(',') - 1)) << "two rows at rest";
+  EXPECT_EQ(a.substr(a.find(',')), b.substr(b.find(','), b.size() - b.find(',') - 1))
+      << "two rows at rest";
   EXPECT_EQ(csv.find(",2,2\n"), std::string::npos) << "stopped before the end";
 }
 
@@ -203,8 +222,8 @@ TEST_F(PlanCommandsCli, AStopBeforeTheFirstSampleHoldsTheFirstPosition) {
 }
 
 TEST_F(PlanCommandsCli, BadCommandsAreUsageErrors) {
-  for (const char* bad : {"--override 1", "--override x:1", "--override 1:0", "--override 1:nan", "--resume-at 1",
-                          "--stop-at -1"}) {
+  for (const char* bad : {"--override 1", "--override x:1", "--override 1:0", "--override 1:nan",
+                          "--resume-at 1", "--stop-at -1"}) {
     const auto r = plan(bad);
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_NE(r.err.find("--"), std::string::npos) << bad << ": " << r.err;
@@ -221,10 +240,12 @@ TEST(PlanJerkCli, MaxJerkChoosesTheFilterTaps) {
   const std::string dir = temporary_directory("jerk");
   write_file(dir + "/in.csv", "q1,q2\n0,0\n1,0.5\n");
   // m = ceil(2 * 20 / (4000 * 0.001)) = 10.
-  auto r = run_cli("plan " + dir + "/in.csv -o " + dir + "/out.csv --vmax 2 --amax 20 --max-jerk 4000 --json");
+  auto r = run_cli("plan " + dir + "/in.csv -o " + dir +
+                   "/out.csv --vmax 2 --amax 20 --max-jerk 4000 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("\"filter_taps\":10"), std::string::npos) << r.out;
-  r = run_cli("plan " + dir + "/in.csv -o " + dir + "/out.csv --vmax 2 --amax 20 --max-jerk 4000 --filter-taps 3");
+  r = run_cli("plan " + dir + "/in.csv -o " + dir +
+              "/out.csv --vmax 2 --amax 20 --max-jerk 4000 --filter-taps 3");
   EXPECT_EQ(r.status, 2);
   r = run_cli("plan " + dir + "/in.csv -o " + dir + "/out.csv --vmax 2 --amax 20 --max-jerk 0");
   EXPECT_EQ(r.status, 2);

@@ -40,7 +40,8 @@ TEST(SegmentGeometry, GeneralizedLimitsAreTheLargestScaleWithinEveryAxis) {
     describe_segment(from, to, limits, s);
     EXPECT_NEAR(s.length, (to - from).norm(), 1e-15 * (1 + s.length));
     EXPECT_NEAR(s.direction.norm(), 1.0, 1e-15);
-    EXPECT_NEAR(s.max_velocity, bisect_scale(s.direction, limits.max_velocity), 1e-9 * s.max_velocity);
+    EXPECT_NEAR(s.max_velocity, bisect_scale(s.direction, limits.max_velocity),
+                1e-9 * s.max_velocity);
     EXPECT_NEAR(s.max_acceleration, bisect_scale(s.direction, limits.max_acceleration),
                 1e-9 * s.max_acceleration);
   }
@@ -72,7 +73,8 @@ CornerCase random_corner(std::mt19937_64& rng, int n) {
   c.in.direction.resize(n);
   c.out.direction.resize(n);
   c.corner.accel_direction.resize(n);
-  const Eigen::VectorXd a = uniform(rng, n, -1, 1), b = uniform(rng, n, -1, 1), p = uniform(rng, n, -1, 1);
+  const Eigen::VectorXd a = uniform(rng, n, -1, 1), b = uniform(rng, n, -1, 1),
+                        p = uniform(rng, n, -1, 1);
   c.point = b;
   describe_segment(a, b, c.limits, c.in);
   describe_segment(b, p, c.limits, c.out);
@@ -86,7 +88,8 @@ TEST(Transition, ParabolaJoinsBothSegmentsTangentiallyWithinTheAxisLimits) {
     const int n = 1 + trial % 7;
     const CornerCase c = random_corner(rng, n);
     if (c.corner.dr_norm == 0) continue;
-    const double speed = std::sqrt(c.corner.geometric_speed_sq_cap) * std::uniform_real_distribution<double>(0.01, 1)(rng);
+    const double speed = std::sqrt(c.corner.geometric_speed_sq_cap) *
+                         std::uniform_real_distribution<double>(0.01, 1)(rng);
     const double radius = transition_radius(c.corner, speed);
     const double tm = transition_duration(c.corner, speed);
     EXPECT_NEAR(tm, 2 * radius / speed, 1e-12 * tm);  // eq. 5 and 7 agree
@@ -96,7 +99,8 @@ TEST(Transition, ParabolaJoinsBothSegmentsTangentiallyWithinTheAxisLimits) {
     transition_position(c.point, c.in, c.corner, speed, 0, q);
     EXPECT_LT((q - (c.point - radius * c.in.direction)).norm(), 1e-12);
     transition_position(c.point, c.in, c.corner, speed, tm, q);
-    EXPECT_LT((q - (c.point + radius * c.out.direction)).norm(), 1e-12) << "eq. 6-7: the end is L_s along R_{i+1}";
+    EXPECT_LT((q - (c.point + radius * c.out.direction)).norm(), 1e-12)
+        << "eq. 6-7: the end is L_s along R_{i+1}";
     // The position is quadratic in t, so central differences are exact up to rounding.
     const double h = tm / 400;
     transition_position(c.point, c.in, c.corner, speed, tm - h, q_prev);
@@ -112,8 +116,11 @@ TEST(Transition, ParabolaJoinsBothSegmentsTangentiallyWithinTheAxisLimits) {
       const Eigen::VectorXd v = (q_next - q_prev) / (2 * h);
       const Eigen::VectorXd acc = (q_next - 2 * q + q_prev) / (h * h);
       for (int j = 0; j < n; ++j) {
-        EXPECT_LE(std::abs(v[j]), speed * std::max(std::abs(c.in.direction[j]), std::abs(c.out.direction[j])) + 1e-9);
-        EXPECT_LE(std::abs(acc[j]), c.limits.max_acceleration[j] * (1 + 1e-9) + 8e-16 * (1 + q.cwiseAbs().maxCoeff()) / (h * h));
+        EXPECT_LE(
+            std::abs(v[j]),
+            speed * std::max(std::abs(c.in.direction[j]), std::abs(c.out.direction[j])) + 1e-9);
+        EXPECT_LE(std::abs(acc[j]), c.limits.max_acceleration[j] * (1 + 1e-9) +
+                                        8e-16 * (1 + q.cwiseAbs().maxCoeff()) / (h * h));
       }
       farthest = std::max(farthest, (q - c.point).norm());
     }

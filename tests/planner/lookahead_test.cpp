@@ -16,9 +16,12 @@ struct Interval {
   double lo = 0, hi = 0;
   bool empty() const { return lo > hi; }
   void require(double a, double b) {  // a y <= b
-    if (a > 0) hi = std::min(hi, b / a);
-    else if (a < 0) lo = std::max(lo, b / a);
-    else if (b < -1e-12) lo = 1, hi = 0;  // 0 <= b, up to rounding
+    if (a > 0)
+      hi = std::min(hi, b / a);
+    else if (a < 0)
+      lo = std::max(lo, b / a);
+    else if (b < -1e-12)
+      lo = 1, hi = 0;  // 0 <= b, up to rounding
   }
 };
 
@@ -27,7 +30,7 @@ Interval reachable_ends(const WindowSegment& s, double start_c, double x, double
   Interval y{0, end_bound};
   const double two_a = 2 * s.accel, ce = s.end_radius_per_speed_sq;
   const double free_length = s.length - start_c * x;
-  y.require(ce, free_length);                        // L_c >= 0
+  y.require(ce, free_length);                          // L_c >= 0
   y.require(1 + two_a * ce, x + two_a * free_length);  // accelerate: y - x <= 2 A L_c
   y.require(two_a * ce - 1, two_a * free_length - x);  // decelerate: x - y <= 2 A L_c
   return y;
@@ -64,7 +67,8 @@ TEST(ReversePass, ClosedFormIsTheLargestStartFromWhichTheEndIsReachable) {
     EXPECT_TRUE(feasible(s, start_c, bound * (1 - 1e-12), end_bound)) << "trial " << trial;
     if (bound < start_cap * (1 - 1e-9)) {
       const double above = bound * (1 + 1e-9) + 1e-15;
-      EXPECT_FALSE(feasible(s, start_c, above, end_bound)) << "trial " << trial << ": not the largest";
+      EXPECT_FALSE(feasible(s, start_c, above, end_bound))
+          << "trial " << trial << ": not the largest";
     }
   }
   EXPECT_GT(sharp, 1000) << "the random corners must include many sharper than 90 degrees";

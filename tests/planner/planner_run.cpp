@@ -15,7 +15,8 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
   PlannedRun run;
   RealtimePlanner planner(limits, options, points.front());
   Waypoints waypoints{points, {}, {}};
-  if (!feeds.empty()) waypoints.feeds.assign(feeds.begin() + 1, feeds.end());  // the segment starting at each point
+  if (!feeds.empty())
+    waypoints.feeds.assign(feeds.begin() + 1, feeds.end());  // the segment starting at each point
   WaypointSource source(waypoints);
   Eigen::VectorXd q(limits.axes());
   std::vector<bool> delivered(commands.size(), false);
@@ -39,9 +40,11 @@ PlannedRun run_planner(const AxisLimits& limits, const PlannerOptions& options,
       ADD_FAILURE() << "stopped without a stop at t = " << planner.next_sample_time();
       break;
     }
-    if (status == PlannerStatus::Stopped && run.samples.size() >= 2 && run.samples.back() == run.samples[run.samples.size() - 2]) {
+    if (status == PlannerStatus::Stopped && run.samples.size() >= 2 &&
+        run.samples.back() == run.samples[run.samples.size() - 2]) {
       bool resume_ahead = false;
-      for (std::size_t i = 0; i < commands.size(); ++i) resume_ahead |= commands[i].kind == Command::Resume && !delivered[i];
+      for (std::size_t i = 0; i < commands.size(); ++i)
+        resume_ahead |= commands[i].kind == Command::Resume && !delivered[i];
       if (!resume_ahead) break;  // stopped for good: the run ends at rest where it stopped
     }
     // Starved is legitimate when the window's k segments were all used up within one period
@@ -74,7 +77,8 @@ std::vector<double> speeds(const std::vector<Eigen::VectorXd>& q, double period)
   return v;
 }
 
-std::vector<Eigen::VectorXd> filter_until_settled(const std::vector<Eigen::VectorXd>& samples, int taps) {
+std::vector<Eigen::VectorXd> filter_until_settled(const std::vector<Eigen::VectorXd>& samples,
+                                                  int taps) {
   SFilter filter(taps, samples.front());
   std::vector<Eigen::VectorXd> out;
   Eigen::VectorXd y(samples.front().size());

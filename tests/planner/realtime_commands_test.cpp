@@ -30,7 +30,8 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
   for (std::uint64_t seed = 1; seed <= 800; ++seed) {
     std::mt19937_64 rng(seed);
     const int n = 1 + static_cast<int>(seed % 6);
-    const AxisLimits limits{Eigen::VectorXd::Constant(n, 1 + 3 * u(rng)), Eigen::VectorXd::Constant(n, 5 + 40 * u(rng))};
+    const AxisLimits limits{Eigen::VectorXd::Constant(n, 1 + 3 * u(rng)),
+                            Eigen::VectorXd::Constant(n, 5 + 40 * u(rng))};
     PlannerOptions options;
     options.lookahead = 1 + static_cast<int>(seed % 12);
     if (seed % 4 == 0) options.corner_tolerance = 0.01;
@@ -38,9 +39,12 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     const int m = 3 + static_cast<int>(u(rng) * 20);
     for (int i = 0; i < m; ++i) {
       const double kind = u(rng);
-      if (kind < 0.1 && points.size() > 1) points.push_back(points[points.size() - 2]);  // reversal
-      else if (kind < 0.2) points.push_back(points.back() + random_vector(rng, n, 1e-4));
-      else points.push_back(points.back() + random_vector(rng, n, 0.6));
+      if (kind < 0.1 && points.size() > 1)
+        points.push_back(points[points.size() - 2]);  // reversal
+      else if (kind < 0.2)
+        points.push_back(points.back() + random_vector(rng, n, 1e-4));
+      else
+        points.push_back(points.back() + random_vector(rng, n, 0.6));
     }
     // Commands at random times from t = 0 (anywhere: before the first motion, within the first
     // period, straight parts, transitions, accelerating, braking), on and off the sample grid.
@@ -76,7 +80,8 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     in.max_velocity = limits.max_velocity;
     in.max_acceleration = limits.max_acceleration;
     in.corner_tolerance = options.corner_tolerance;
-    in.extra_deviation = s_filter_deviation_bound(limits.max_acceleration, taps, options.period).norm();
+    in.extra_deviation =
+        s_filter_deviation_bound(limits.max_acceleration, taps, options.period).norm();
     in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
     const auto f = testing::check_trajectory(in, filtered);
     ASSERT_TRUE(f.failures.empty()) << "seed " << seed << " filtered: " << f.failures.front();
@@ -93,15 +98,18 @@ TEST(RealtimeCommands, StopBeforeTheFirstMotionHoldsTheFirstPosition) {
   options.lookahead = 4;
   const auto free_run = testing::run_planner(limits, options, points);
   for (double stop_time : {0.0, 0.0002, 0.0005}) {
-    const auto held = testing::run_planner(limits, options, points, {}, 5'000'000, {{Command::Stop, stop_time}});
+    const auto held =
+        testing::run_planner(limits, options, points, {}, 5'000'000, {{Command::Stop, stop_time}});
     ASSERT_GE(held.samples.size(), 2u);
     for (const auto& q : held.samples) ASSERT_EQ(q, points.front()) << "stop at " << stop_time;
     EXPECT_EQ(held.statuses.back(), PlannerStatus::Stopped);
 
-    const auto resumed = testing::run_planner(limits, options, points, {}, 5'000'000,
-                                              {{Command::Stop, stop_time}, {Command::Resume, 0.25}});
+    const auto resumed =
+        testing::run_planner(limits, options, points, {}, 5'000'000,
+                             {{Command::Stop, stop_time}, {Command::Resume, 0.25}});
     const auto result = check_run(limits, options, points, resumed);
-    ASSERT_TRUE(result.failures.empty()) << "stop at " << stop_time << ": " << result.failures.front();
+    ASSERT_TRUE(result.failures.empty())
+        << "stop at " << stop_time << ": " << result.failures.front();
     EXPECT_EQ(resumed.samples.back(), points.back());
     for (std::size_t k = 0; k < 250; ++k) ASSERT_EQ(resumed.samples[k], points.front()) << k;
     // Held for 250 samples, then the same motion as without the stop.
@@ -115,8 +123,8 @@ TEST(RealtimeCommands, StoppingDistanceOnAStraightSegmentIsVSquaredOverTwoA) {
   const Eigen::Vector2d end(6, 8);  // R = (0.6, 0.8): V = min(1/0.6, 2/0.8) = 1.667, A = 8.333
   const double v = 1 / 0.6, a = 5 / 0.6;
   const double stop_time = 2.0;
-  const auto run = testing::run_planner(limits, PlannerOptions{}, {Eigen::Vector2d(0, 0), end}, {}, 5'000'000,
-                                        {{Command::Stop, stop_time}});
+  const auto run = testing::run_planner(limits, PlannerOptions{}, {Eigen::Vector2d(0, 0), end}, {},
+                                        5'000'000, {{Command::Stop, stop_time}});
   const std::size_t k = static_cast<std::size_t>(std::lround(stop_time / 1e-3));
   const double at_command = run.samples[k].norm();
   ASSERT_EQ(run.statuses.back(), PlannerStatus::Stopped);
@@ -134,12 +142,14 @@ TEST(RealtimeCommands, StopAcrossCornersWhenOneSegmentIsNotEnough) {
   for (int i = 0; i < 40; ++i) points.push_back(Eigen::Vector2d(0.1 * i, 0.02 * (i % 2)));
   testing::PlannedRun free_run = testing::run_planner(limits, PlannerOptions{}, points);
   const double stop_time = 0.5 * free_run.samples.size() * 1e-3;
-  const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000, {{Command::Stop, stop_time}});
+  const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000,
+                                        {{Command::Stop, stop_time}});
   ASSERT_EQ(run.statuses.back(), PlannerStatus::Stopped);
   const auto result = check_run(limits, PlannerOptions{}, points, run);
   EXPECT_TRUE(result.failures.empty()) << result.failures.front();
   const std::size_t k = static_cast<std::size_t>(stop_time / 1e-3);
-  EXPECT_GT(run.samples.back()[0] - run.samples[k][0], 0.1) << "the stop spans more than one segment";
+  EXPECT_GT(run.samples.back()[0] - run.samples[k][0], 0.1)
+      << "the stop spans more than one segment";
 }
 
 TEST(RealtimeCommands, ResumeReachesTheSameEnd) {
@@ -165,8 +175,9 @@ TEST(RealtimeCommands, PaperVelocityTuningCaseHasItsShape) {
   const Eigen::VectorXd dir = Eigen::VectorXd::LinSpaced(6, 1, 2).normalized();
   for (int i = 0; i <= 200; ++i) points.push_back(dir * (0.03 * i));
   std::vector<double> feeds(points.size(), 1.5);
-  const auto run = testing::run_planner(limits, PlannerOptions{}, points, feeds, 5'000'000,
-                                        {{Command::Override, 0.4, 0.1}, {Command::Override, 1.5, 1.0}});
+  const auto run =
+      testing::run_planner(limits, PlannerOptions{}, points, feeds, 5'000'000,
+                           {{Command::Override, 0.4, 0.1}, {Command::Override, 1.5, 1.0}});
   const auto v = speeds(run.samples, 1e-3);
   const double a = 30 / dir.maxCoeff();
   EXPECT_NEAR(v[390], 1.5, 1e-6);
@@ -210,7 +221,8 @@ TEST(RealtimeCommands, StopDuringATransitionBrakesOnItsParabola) {
   // limits. (At a symmetric 90-degree corner both axes are saturated and one of them opposes any
   // braking until the transition ends: there the limits do not allow it earlier.)
   const AxisLimits limits{Eigen::Vector2d(2, 2), Eigen::Vector2d(10, 10)};
-  const std::vector<Eigen::VectorXd> points{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(2, 1)};
+  const std::vector<Eigen::VectorXd> points{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0),
+                                            Eigen::Vector2d(2, 1)};
   const auto free_run = testing::run_planner(limits, PlannerOptions{}, points);
   // The samples off both segments are the transition's.
   std::vector<std::size_t> inside;
@@ -220,12 +232,14 @@ TEST(RealtimeCommands, StopDuringATransitionBrakesOnItsParabola) {
   }
   ASSERT_GT(inside.size(), 40u) << "the transition must be long enough to test";
   const std::size_t at = inside[inside.size() / 2];
-  const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000, {{Command::Stop, at * 1e-3}});
+  const auto run = testing::run_planner(limits, PlannerOptions{}, points, {}, 5'000'000,
+                                        {{Command::Stop, at * 1e-3}});
   EXPECT_EQ(run.statuses.back(), PlannerStatus::Stopped);
   EXPECT_TRUE(check_run(limits, PlannerOptions{}, points, run).failures.empty());
   const auto v_free = speeds(free_run.samples, 1e-3), v_stop = speeds(run.samples, 1e-3);
   bool braked_in_transition = false;
-  for (std::size_t k = at; k <= inside.back(); ++k) braked_in_transition |= v_stop[k] < v_free[k] * 0.99;
+  for (std::size_t k = at; k <= inside.back(); ++k)
+    braked_in_transition |= v_stop[k] < v_free[k] * 0.99;
   EXPECT_TRUE(braked_in_transition) << "the speed falls before the transition's planned end";
 }
 

@@ -1,5 +1,6 @@
 // Property tests of the streaming planner (MRTSLTP): thousands of seeded random polylines, each
-// checked for every invariant of docs/architecture.md by the independent checker (trajectory_check).
+// checked for every invariant of docs/architecture.md by the independent checker
+// (trajectory_check).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,8 +14,8 @@
 namespace mrtsltp::planner {
 namespace {
 
-using testing::CheckInput;
 using testing::check_trajectory;
+using testing::CheckInput;
 using testing::distinct_points;
 using testing::run_planner;
 
@@ -37,7 +38,9 @@ struct RandomCase {
 // repeated points, collinear and nearly collinear runs, tiny and long segments.
 RandomCase random_case(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0, 1);
-  auto pick = [&](std::initializer_list<int> v) { return *(v.begin() + static_cast<int>(u(rng) * v.size())); };
+  auto pick = [&](std::initializer_list<int> v) {
+    return *(v.begin() + static_cast<int>(u(rng) * v.size()));
+  };
   RandomCase c;
   const int n = pick({1, 2, 3, 6, 6, 7});
   c.limits.max_velocity = Eigen::VectorXd(n);
@@ -64,7 +67,8 @@ RandomCase random_case(std::mt19937_64& rng) {
     } else if (kind < 0.3 && c.points.size() >= 2) {
       next = last + (last - c.points[c.points.size() - 2]) * (0.1 + 2 * u(rng));  // collinear
     } else if (kind < 0.38 && c.points.size() >= 2) {
-      next = last + (last - c.points[c.points.size() - 2]) * (0.3 + u(rng)) + random_vector(rng, n) * 1e-7;
+      next = last + (last - c.points[c.points.size() - 2]) * (0.3 + u(rng)) +
+             random_vector(rng, n) * 1e-7;
     } else if (kind < 0.45) {
       next = last + random_vector(rng, n) * 1e-6;  // tiny segment
     } else {
@@ -73,7 +77,8 @@ RandomCase random_case(std::mt19937_64& rng) {
     c.points.push_back(next);
     c.feeds.push_back(with_feeds ? 0.05 + 3 * u(rng) : std::numeric_limits<double>::infinity());
   }
-  if (distinct_points(c.points).size() < 2) c.points.push_back(c.points.back() + Eigen::VectorXd::Ones(n) * 0.1), c.feeds.push_back(1);
+  if (distinct_points(c.points).size() < 2)
+    c.points.push_back(c.points.back() + Eigen::VectorXd::Ones(n) * 0.1), c.feeds.push_back(1);
   if (!with_feeds) c.feeds.clear();
   return c;
 }
@@ -87,9 +92,9 @@ void expect_valid(const RandomCase& c, const char* label, std::uint64_t seed) {
   in.period = c.options.period;
   in.corner_tolerance = c.options.corner_tolerance;
   const auto result = check_trajectory(in, run.samples);
-  ASSERT_TRUE(result.failures.empty()) << label << " seed " << seed << ": " << result.failures.front()
-                                       << " (axes " << c.limits.axes() << ", points " << c.points.size()
-                                       << ", k " << c.options.lookahead << ")";
+  ASSERT_TRUE(result.failures.empty())
+      << label << " seed " << seed << ": " << result.failures.front() << " (axes "
+      << c.limits.axes() << ", points " << c.points.size() << ", k " << c.options.lookahead << ")";
   EXPECT_EQ(run.segments, static_cast<std::int64_t>(in.polyline.size()) - 1);
 }
 
@@ -119,7 +124,8 @@ TEST(RealtimePlannerProperty, CornerToleranceIsHonouredAtEveryCorner) {
   for (std::uint64_t seed = 1; seed <= 500; ++seed) {
     std::mt19937_64 rng(seed * 7919);
     RandomCase c = random_case(rng);
-    c.options.corner_tolerance = std::pow(10.0, -1 - 4 * std::uniform_real_distribution<double>(0, 1)(rng));
+    c.options.corner_tolerance =
+        std::pow(10.0, -1 - 4 * std::uniform_real_distribution<double>(0, 1)(rng));
     expect_valid(c, "tolerance", seed);
     if (HasFatalFailure()) return;
   }
@@ -260,9 +266,11 @@ TEST(RealtimePlannerStreaming, BadInputIsRejectedWithAClearError) {
   bad.period = 0;
   EXPECT_THROW(RealtimePlanner(limits, bad, Eigen::Vector2d(0, 0)), std::invalid_argument);
   const AxisLimits zero{Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)};
-  EXPECT_THROW(RealtimePlanner(zero, PlannerOptions{}, Eigen::Vector2d(0, 0)), std::invalid_argument);
+  EXPECT_THROW(RealtimePlanner(zero, PlannerOptions{}, Eigen::Vector2d(0, 0)),
+               std::invalid_argument);
   const AxisLimits nan{Eigen::Vector2d(1, 1), Eigen::Vector2d(1, NAN)};
-  EXPECT_THROW(RealtimePlanner(nan, PlannerOptions{}, Eigen::Vector2d(0, 0)), std::invalid_argument);
+  EXPECT_THROW(RealtimePlanner(nan, PlannerOptions{}, Eigen::Vector2d(0, 0)),
+               std::invalid_argument);
 }
 
 TEST(RealtimePlannerTiming, SingleSegmentTakesTheTimeOptimalDuration) {
@@ -285,10 +293,12 @@ TEST(RealtimePlannerTiming, CollinearPointsDoNotSlowTheMotion) {
   // Splitting a segment into collinear pieces must give the same duration (no transitions).
   const AxisLimits limits{Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(5, 5, 5)};
   std::vector<Eigen::VectorXd> split;
-  for (int i = 0; i <= 50; ++i) split.push_back(Eigen::Vector3d(1, 2, -1) * (i / 50.0) * (i / 50.0));
+  for (int i = 0; i <= 50; ++i)
+    split.push_back(Eigen::Vector3d(1, 2, -1) * (i / 50.0) * (i / 50.0));
   const auto one = testing::run_planner(limits, PlannerOptions{}, {split.front(), split.back()});
   const auto many = testing::run_planner(limits, PlannerOptions{}, split);
-  EXPECT_NEAR(static_cast<double>(many.samples.size()), static_cast<double>(one.samples.size()), 1.0);
+  EXPECT_NEAR(static_cast<double>(many.samples.size()), static_cast<double>(one.samples.size()),
+              1.0);
 }
 
 }  // namespace
@@ -300,7 +310,8 @@ namespace {
 TEST(RealtimePlannerEnd, EndsExactlyAtTheLastPositionEvenWhenItRepeatsThePreviousOne) {
   const AxisLimits limits{Eigen::VectorXd::Constant(2, 1.0), Eigen::VectorXd::Constant(2, 10.0)};
   const Eigen::Vector2d near_end(1 + 1e-14, 1);  // within the repeat tolerance of (1, 1)
-  const auto run = testing::run_planner(limits, PlannerOptions{}, {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), near_end});
+  const auto run = testing::run_planner(limits, PlannerOptions{},
+                                        {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), near_end});
   EXPECT_EQ(run.segments, 1);
   EXPECT_EQ(run.samples.back(), near_end);
   EXPECT_EQ(run.samples[run.samples.size() - 2], near_end);

@@ -34,14 +34,17 @@ TEST(SFilter, OneTapPassesTheInputThrough) {
   EXPECT_EQ(out, Eigen::Vector2d(3, -4));
 }
 
-TEST(SFilter, RejectsZeroTaps) { EXPECT_THROW(SFilter(0, Eigen::VectorXd::Zero(1)), std::invalid_argument); }
+TEST(SFilter, RejectsZeroTaps) {
+  EXPECT_THROW(SFilter(0, Eigen::VectorXd::Zero(1)), std::invalid_argument);
+}
 
 TEST(SFilter, TapsForJerkMeetTheLimit) {
   const Eigen::Vector3d accel(30, 10, 5), jerk(500, 1000, 50);
   const int m = s_filter_taps_for_jerk(accel, jerk, 0.001);
   EXPECT_TRUE((s_filter_jerk_bound(accel, m, 0.001).array() <= jerk.array()).all());
   EXPECT_FALSE((s_filter_jerk_bound(accel, m - 1, 0.001).array() <= jerk.array()).all());
-  EXPECT_THROW(s_filter_taps_for_jerk(accel, Eigen::Vector3d(1, 0, 1), 0.001), std::invalid_argument);
+  EXPECT_THROW(s_filter_taps_for_jerk(accel, Eigen::Vector3d(1, 0, 1), 0.001),
+               std::invalid_argument);
 }
 
 TEST(SFilter, FilteredPlansKeepLimitsJerkBoundAndExactEnd) {
@@ -49,7 +52,8 @@ TEST(SFilter, FilteredPlansKeepLimitsJerkBoundAndExactEnd) {
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 1 + trial % 6, m = 1 + trial % 40;
-    AxisLimits limits{Eigen::VectorXd::Constant(n, 1.5 + u(rng)), Eigen::VectorXd::Constant(n, 20 + 10 * u(rng))};
+    AxisLimits limits{Eigen::VectorXd::Constant(n, 1.5 + u(rng)),
+                      Eigen::VectorXd::Constant(n, 20 + 10 * u(rng))};
     PlannerOptions options;
     options.lookahead = 1 + trial % 20;
     std::vector<Eigen::VectorXd> points;
@@ -73,16 +77,19 @@ TEST(SFilter, FilteredPlansKeepLimitsJerkBoundAndExactEnd) {
     // Jerk by third differences.
     const Eigen::VectorXd jerk_bound = s_filter_jerk_bound(limits.max_acceleration, m, T);
     for (std::size_t k = 3; k < out.size(); ++k) {
-      const Eigen::VectorXd jerk = (out[k] - 3 * out[k - 1] + 3 * out[k - 2] - out[k - 3]) / (T * T * T);
+      const Eigen::VectorXd jerk =
+          (out[k] - 3 * out[k - 1] + 3 * out[k - 2] - out[k - 3]) / (T * T * T);
       for (int j = 0; j < n; ++j) {
-        ASSERT_LE(std::abs(jerk[j]), jerk_bound[j] * (1 + 1e-6) + 64e-16 / (T * T * T)) << "trial " << trial << " k " << k;
+        ASSERT_LE(std::abs(jerk[j]), jerk_bound[j] * (1 + 1e-6) + 64e-16 / (T * T * T))
+            << "trial " << trial << " k " << k;
       }
     }
     // Corner cutting: |filtered - input delayed by m - 1| within A T^2 (m^2 - 1) / 12 per axis.
     const Eigen::VectorXd cut = s_filter_deviation_bound(limits.max_acceleration, m, T);
     for (std::size_t k = m - 1; k < run.samples.size(); ++k) {
       const Eigen::VectorXd diff = out[k] - run.samples[k - (m - 1)];
-      for (int j = 0; j < n; ++j) ASSERT_LE(std::abs(diff[j]), cut[j] * (1 + 1e-9) + 1e-12) << trial;
+      for (int j = 0; j < n; ++j)
+        ASSERT_LE(std::abs(diff[j]), cut[j] * (1 + 1e-9) + 1e-12) << trial;
     }
   }
 }

@@ -18,7 +18,8 @@ TEST(StraightProfile, ReachesTheEndAtTheEndSpeedWithinTheRate) {
     const double cap = 0.05 + 5 * u(rng);
     const double v0 = cap * u(rng);
     // An end speed the length can reach: |v1^2 - v0^2| <= 2 A L.
-    const double lo = std::max(0.0, v0 * v0 - 2 * accel * length), hi = std::min(cap * cap, v0 * v0 + 2 * accel * length);
+    const double lo = std::max(0.0, v0 * v0 - 2 * accel * length),
+                 hi = std::min(cap * cap, v0 * v0 + 2 * accel * length);
     const double w1 = lo + (hi - lo) * u(rng);
     const StraightProfile p = plan_straight(length, v0 * v0, w1, cap, accel);
     EXPECT_NEAR(p.distance_at(p.duration()), length, 1e-12 * (1 + length));
@@ -46,7 +47,8 @@ TEST(StraightProfile, SingleSegmentFromRestToRestIsTimeOptimal) {
     for (double cap : {0.1, 1.0, 4.0}) {
       const double accel = 7.5;
       const StraightProfile p = plan_straight(length, 0, 0, cap, accel);
-      const double optimal = length >= cap * cap / accel ? length / cap + cap / accel : 2 * std::sqrt(length / accel);
+      const double optimal =
+          length >= cap * cap / accel ? length / cap + cap / accel : 2 * std::sqrt(length / accel);
       EXPECT_NEAR(p.duration(), optimal, 1e-12 * optimal);
     }
   }

@@ -47,7 +47,8 @@ Grid resample(const std::vector<Eigen::VectorXd>& path, double step) {
 }
 
 // The interval of s-ddot allowed at grid point i for s-dot^2 = x (empty: lo > hi).
-void acceleration_range(const Grid& g, std::size_t i, double x, const Eigen::VectorXd& amax, double& lo, double& hi) {
+void acceleration_range(const Grid& g, std::size_t i, double x, const Eigen::VectorXd& amax,
+                        double& lo, double& hi) {
   lo = -std::numeric_limits<double>::infinity();
   hi = std::numeric_limits<double>::infinity();
   for (Eigen::Index j = 0; j < amax.size(); ++j) {

@@ -12,7 +12,8 @@ namespace mrtsltp::planner::testing {
 
 // `path`: points of the geometric path in order (e.g. the samples of a trajectory; repeated
 // points are ignored). Returns the minimum time from rest to rest along it.
-double time_optimal_duration(const std::vector<Eigen::VectorXd>& path, const Eigen::VectorXd& max_velocity,
+double time_optimal_duration(const std::vector<Eigen::VectorXd>& path,
+                             const Eigen::VectorXd& max_velocity,
                              const Eigen::VectorXd& max_acceleration, double grid_step);
 
 }  // namespace mrtsltp::planner::testing

@@ -12,20 +12,24 @@
 namespace mrtsltp::planner {
 namespace {
 
-double ratio_to_optimal(const AxisLimits& limits, const std::vector<Eigen::VectorXd>& points, PlannerOptions options = {}) {
+double ratio_to_optimal(const AxisLimits& limits, const std::vector<Eigen::VectorXd>& points,
+                        PlannerOptions options = {}) {
   const auto run = testing::run_planner(limits, options, points);
   std::size_t end = run.samples.size() - 1;
   while (end > 0 && run.samples[end - 1] == run.samples.back()) --end;
   const double planned = static_cast<double>(end) * options.period;
-  const double optimal = testing::time_optimal_duration(run.samples, limits.max_velocity, limits.max_acceleration, 1e-4);
-  std::printf("  planned %.4f s, time-optimal on the same path %.4f s, ratio %.3f\n", planned, optimal, planned / optimal);
+  const double optimal = testing::time_optimal_duration(run.samples, limits.max_velocity,
+                                                        limits.max_acceleration, 1e-4);
+  std::printf("  planned %.4f s, time-optimal on the same path %.4f s, ratio %.3f\n", planned,
+              optimal, planned / optimal);
   // The reference sees the path through chords between the samples, so it is accurate to about 2 %
   // (the planner's own samples are the path); nothing may beat it by more.
   EXPECT_GE(planned, optimal * 0.97) << "nothing beats the optimum: the reference is wrong";
   return planned / optimal;
 }
 
-const AxisLimits kPaperLimits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+const AxisLimits kPaperLimits{Eigen::VectorXd::Constant(6, 4.0),
+                              Eigen::VectorXd::Constant(6, 30.0)};
 
 TEST(TimeOptimality, DenseSmoothCurve) {
   std::vector<Eigen::VectorXd> q;

@@ -11,8 +11,8 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-double distance_to_segment(const Eigen::VectorXd& p, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                           double* parameter) {
+double distance_to_segment(const Eigen::VectorXd& p, const Eigen::VectorXd& a,
+                           const Eigen::VectorXd& b, double* parameter) {
   const Eigen::VectorXd ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   if (parameter) *parameter = t;
@@ -59,7 +59,8 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
       r.max_velocity_ratio = std::max(r.max_velocity_ratio, ratio);
       if (std::abs(v[j]) > in.max_velocity[j] * (1 + 1e-9) + pos_round / T) {
         std::ostringstream s;
-        s << "velocity of axis " << j + 1 << " at sample " << k << " is " << v[j] << " > " << in.max_velocity[j];
+        s << "velocity of axis " << j + 1 << " at sample " << k << " is " << v[j] << " > "
+          << in.max_velocity[j];
         fail(s.str());
       }
     }
@@ -79,10 +80,12 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
   if (q.front() != poly.front()) fail("the first sample is not the first position");
   if (q.back() != poly.back() && !in.ends_stopped) {
     std::ostringstream s;
-    s << "the last sample is not exactly the last position (off by " << (q.back() - poly.back()).norm() << ")";
+    s << "the last sample is not exactly the last position (off by "
+      << (q.back() - poly.back()).norm() << ")";
     fail(s.str());
   }
-  if (q[q.size() - 2] != q.back()) fail("the trajectory does not end at rest (last two samples differ)");
+  if (q[q.size() - 2] != q.back())
+    fail("the trajectory does not end at rest (last two samples differ)");
 
   // Corner bounds: the largest radius L_s,max = min(L_i, L_{i+1}) / 2 (section 2.3), and the
   // deviation L_s ||dR|| / 4, or the tolerance given to the planner when smaller.
@@ -120,7 +123,8 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
         // Staying on a segment: forwards along it (the path may retrace a segment after a reversal;
         // then the sample belongs to a later one).
         if (state == cur && param * length + tol < last_param * length) continue;
-        if (state == cur && k > 0 && (q[k] - q[k - 1]).dot(poly[s + 1] - poly[s]) < -tol * length) continue;
+        if (state == cur && k > 0 && (q[k] - q[k - 1]).dot(poly[s + 1] - poly[s]) < -tol * length)
+          continue;
         if (state != cur) last_param = 0;
         last_param = std::max(last_param, param);
         r.worst_deviation_excess = std::max(r.worst_deviation_excess, d - in.extra_deviation);

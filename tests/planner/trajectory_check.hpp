@@ -21,10 +21,10 @@ struct CheckInput {
 };
 
 struct CheckResult {
-  double max_velocity_ratio = 0;      // max_j,k |v_j| / V_max^j
-  double max_acceleration_ratio = 0;  // max_j,k |a_j| / A_max^j
+  double max_velocity_ratio = 0;           // max_j,k |v_j| / V_max^j
+  double max_acceleration_ratio = 0;       // max_j,k |a_j| / A_max^j
   double worst_deviation_excess = -1e300;  // max over samples of (distance - allowed)
-  std::vector<std::string> failures;  // empty when every invariant holds
+  std::vector<std::string> failures;       // empty when every invariant holds
 };
 
 // Removes points that repeat the previous one (as the planner merges them).

@@ -9,8 +9,8 @@ namespace {
 
 struct Fixture {
   AxisLimits limits{Eigen::Vector2d(1, 1), Eigen::Vector2d(10, 10)};
-  std::vector<Eigen::VectorXd> points{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1),
-                                      Eigen::Vector2d(0, 0)};
+  std::vector<Eigen::VectorXd> points{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0),
+                                      Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 0)};
   testing::CheckInput input() const {
     testing::CheckInput in;
     in.polyline = points;
@@ -18,7 +18,9 @@ struct Fixture {
     in.max_acceleration = limits.max_acceleration;
     return in;
   }
-  std::vector<Eigen::VectorXd> plan() const { return testing::run_planner(limits, PlannerOptions{}, points).samples; }
+  std::vector<Eigen::VectorXd> plan() const {
+    return testing::run_planner(limits, PlannerOptions{}, points).samples;
+  }
 };
 
 TEST(TrajectoryCheck, AcceptsAValidPlan) {
@@ -53,7 +55,8 @@ TEST(TrajectoryCheck, CatchesCornerCuttingAndGoingBack) {
   EXPECT_FALSE(testing::check_trajectory(in, f.plan()).failures.empty());
   auto samples = f.plan();
   std::vector<Eigen::VectorXd> backwards(samples.begin(), samples.begin() + 400);
-  backwards.insert(backwards.end(), samples.begin() + 300, samples.end());  // jumps back along the path
+  backwards.insert(backwards.end(), samples.begin() + 300,
+                   samples.end());  // jumps back along the path
   EXPECT_FALSE(testing::check_trajectory(f.input(), backwards).failures.empty());
 }
 

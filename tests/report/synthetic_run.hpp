@@ -19,7 +19,7 @@ struct SyntheticRun {
   double duration_s = 2.0;
   bool input_times = true;  // false: input.csv's t is empty (unlimited feed)
   std::string model = std::string(MRTSLTP_MODELS_DIR) + "/robot6.xml";  // mrtsltp::sim defines it
-  std::string frame_times_json = "[0.0, 0.5, 1.0, 1.5, 2.0]";  // "[]": the report chooses
+  std::string frame_times_json = "[0.0, 0.5, 1.0, 1.5, 2.0]";           // "[]": the report chooses
 };
 
 namespace synthetic {
@@ -107,8 +107,8 @@ inline void write_synthetic_run(const std::string& dir, const SyntheticRun& run 
         v_max[j] = std::max(v_max[j], std::abs(preset[i][j] - preset[i - 1][j]) / 0.001);
       }
       if (i >= 2) {
-        a_max[j] = std::max(a_max[j], std::abs(preset[i][j] - 2 * preset[i - 1][j] +
-                                               preset[i - 2][j]) / 1e-6);
+        a_max[j] = std::max(
+            a_max[j], std::abs(preset[i][j] - 2 * preset[i - 1][j] + preset[i - 2][j]) / 1e-6);
       }
     }
     const Eigen::Vector3d c = synthetic::tool_mm(preset[i]);
@@ -135,13 +135,15 @@ inline void write_synthetic_run(const std::string& dir, const SyntheticRun& run 
   summary << R"({
   "scenario": "synthetic-two-segments", "scenario_file": "/nowhere/synthetic.yaml",
   "description": "two joint-space segments, a servo lag, an override, a stop and a fault",
-  "model": ")" << run.model << R"(", "passed": false,
-  "duration_s": )" << move_s + 0.18 << R"(, "end": "finished",
+  "model": ")"
+          << run.model << R"(", "passed": false,
+  "duration_s": )"
+          << move_s + 0.18 << R"(, "end": "finished",
   "max_joint_error_rad": {"overall": 0.012, "per_axis": [0.012, 0.006, 0.006, 0.005, 0.004, 0.007]},
   "max_cartesian_error_mm": 6.5,
   "max_vel_ratio": [0.8, 0.5, 0.5, 0.7, 0.4, 0.8], "max_acc_ratio": [0.8, 0.7, 0.6, 0.8, 0.5, 0.8],
-  "limits": {"max_velocity": )" << array(v_max, 1.25) << R"(, "max_acceleration": )"
-          << array(a_max, 1.25) << R"(},
+  "limits": {"max_velocity": )"
+          << array(v_max, 1.25) << R"(, "max_acceleration": )" << array(a_max, 1.25) << R"(},
   "thresholds": [
     {"name": "max_joint_error_rad", "limit": 0.02, "value": 0.012, "passed": true},
     {"name": "max_cartesian_error_mm", "limit": 5.0, "value": 6.5, "passed": false},
@@ -156,7 +158,8 @@ inline void write_synthetic_run(const std::string& dir, const SyntheticRun& run 
   "realtime_factor": 350.0,
   "planner": {"replans": 70, "plan_us_median": 12.5, "plan_us_max": 48.0},
   "bus": {"round_trip_cycles": 3, "lost_frames": 0},
-  "render": {"frame_times_s": )" << run.frame_times_json << "}\n}\n";
+  "render": {"frame_times_s": )"
+          << run.frame_times_json << "}\n}\n";
 }
 
 }  // namespace mrtsltp::report::test

@@ -19,7 +19,8 @@ double rad(double deg) { return deg * kPi / 180.0; }
 Vector6d random_in_range(const RobotDescription& robot, std::mt19937_64& rng) {
   Vector6d q;
   for (int i = 0; i < 6; ++i) {
-    std::uniform_real_distribution<double> u(rad(robot.ranges[i].min_deg), rad(robot.ranges[i].max_deg));
+    std::uniform_real_distribution<double> u(rad(robot.ranges[i].min_deg),
+                                             rad(robot.ranges[i].max_deg));
     q(i) = u(rng);
   }
   return q;
@@ -52,7 +53,8 @@ bool near_singularity(const RobotDescription& robot, const Vector6d& q) {
   const double theta5 = q(4) + rad(robot.joints[4].theta_offset_deg);
   const double phi = std::atan2(robot.joints[3].d_mm, robot.joints[3].a_mm);
   const double beta = q(2) + rad(robot.joints[2].theta_offset_deg) + phi;
-  return std::abs(std::sin(theta5)) < 1e-3 || wc.head<2>().norm() < 1.0 || std::abs(std::sin(beta)) < 1e-3;
+  return std::abs(std::sin(theta5)) < 1e-3 || wc.head<2>().norm() < 1.0 ||
+         std::abs(std::sin(beta)) < 1e-3;
 }
 
 // A random robot of the structure the analytic IK solves, with every free parameter used.
@@ -110,7 +112,8 @@ TEST(Kinematics, HomePoseByHand) {
       0, -1, 0, 0,           //
       1, 0, 0, 465,          //
       0, 0, 0, 1;
-  EXPECT_LT((forward_kinematics(paper_robot(), Vector6d::Zero()).matrix() - expected).norm(), 1e-12);
+  EXPECT_LT((forward_kinematics(paper_robot(), Vector6d::Zero()).matrix() - expected).norm(),
+            1e-12);
 }
 
 TEST(Kinematics, ForwardMatchesElementaryTransforms) {
@@ -118,7 +121,8 @@ TEST(Kinematics, ForwardMatchesElementaryTransforms) {
   for (int n = 0; n < 2000; ++n) {
     const RobotDescription robot = n % 2 ? paper_robot() : random_robot(rng);
     const Vector6d q = random_in_range(robot, rng);
-    ASSERT_LT(pose_error(forward_kinematics(robot, q), reference_fk(robot, q)), 1e-9) << q.transpose();
+    ASSERT_LT(pose_error(forward_kinematics(robot, q), reference_fk(robot, q)), 1e-9)
+        << q.transpose();
   }
 }
 
@@ -140,7 +144,8 @@ TEST(Kinematics, InverseRoundTripOnRandomConfigurations) {
           << "q = " << q.transpose() << " solution " << solutions[i].transpose();
       nearest = std::min(nearest, (solutions[i] - q).cwiseAbs().maxCoeff());
       for (std::size_t j = 0; j < i; ++j) {
-        ASSERT_GT((solutions[i] - solutions[j]).cwiseAbs().maxCoeff(), 1e-9) << "duplicate solution";
+        ASSERT_GT((solutions[i] - solutions[j]).cwiseAbs().maxCoeff(), 1e-9)
+            << "duplicate solution";
       }
     }
     if (!near_singularity(robot, q)) {
@@ -159,7 +164,8 @@ TEST(Kinematics, Joint6RangeGivesBothTurns) {
   std::mt19937_64 rng(7);
   for (int n = 0; n < 1000; ++n) {
     Vector6d q = random_in_range(paper_robot(), rng);
-    const auto solutions = inverse_kinematics(paper_robot(), forward_kinematics(paper_robot(), q), q);
+    const auto solutions =
+        inverse_kinematics(paper_robot(), forward_kinematics(paper_robot(), q), q);
     for (const Vector6d& s : solutions) {
       Vector6d other = s;
       other(5) += s(5) > 0 ? -2 * kPi : 2 * kPi;
@@ -182,7 +188,8 @@ TEST(Kinematics, InverseRoundTripOnRandomRobotsOfTheSameStructure) {
     double nearest = 1e9;
     for (const Vector6d& s : solutions) {
       ASSERT_TRUE(in_range(robot, s));
-      ASSERT_LT(pose_error(forward_kinematics(robot, s), pose), 1e-7) << "robot " << n << " " << s.transpose();
+      ASSERT_LT(pose_error(forward_kinematics(robot, s), pose), 1e-7)
+          << "robot " << n << " " << s.transpose();
       nearest = std::min(nearest, (s - q).cwiseAbs().maxCoeff());
     }
     if (!near_singularity(robot, q)) {
@@ -202,7 +209,8 @@ TEST(Kinematics, WristSingularityKeepsTheHintedQ4) {
     const auto solutions = inverse_kinematics(paper_robot(), pose, q);
     const Vector6d& best = nearest_solution(solutions, q);
     EXPECT_LT((best - q).cwiseAbs().maxCoeff(), 1e-7) << q.transpose();
-    for (const Vector6d& s : solutions) ASSERT_LT(pose_error(forward_kinematics(paper_robot(), s), pose), 1e-8);
+    for (const Vector6d& s : solutions)
+      ASSERT_LT(pose_error(forward_kinematics(paper_robot(), s), pose), 1e-8);
   }
 }
 
@@ -215,7 +223,8 @@ TEST(Kinematics, ShoulderSingularityKeepsTheHintedQ1) {
   const auto radial = [&](double q3) {
     Vector6d t = q;
     t(2) = q3;
-    return forward_frames(robot, t)[3].translation().head<2>().dot(Eigen::Vector2d(std::cos(0.4), std::sin(0.4)));
+    return forward_frames(robot, t)[3].translation().head<2>().dot(
+        Eigen::Vector2d(std::cos(0.4), std::sin(0.4)));
   };
   double lo = -1.5;
   double hi = 0.0;
@@ -229,7 +238,8 @@ TEST(Kinematics, ShoulderSingularityKeepsTheHintedQ1) {
   const Eigen::Isometry3d pose = forward_kinematics(robot, q);
   const auto solutions = inverse_kinematics(robot, pose, q);
   EXPECT_LT((nearest_solution(solutions, q) - q).cwiseAbs().maxCoeff(), 1e-6);
-  for (const Vector6d& s : solutions) EXPECT_LT(pose_error(forward_kinematics(robot, s), pose), 1e-7);
+  for (const Vector6d& s : solutions)
+    EXPECT_LT(pose_error(forward_kinematics(robot, s), pose), 1e-7);
 }
 
 TEST(Kinematics, NoSolutionIsEverOutOfRangeAndRangeFailuresSaySo) {
@@ -372,7 +382,8 @@ TEST(Kinematics, ChooserPassesTheWristSingularityContinuously) {
     target(3) = 0.4 + 0.002 * k;
     target(5) = -0.5 + 0.003 * k;
     tracked = solve_continuous(robot, forward_kinematics(robot, target), tracked, 0.35);
-    EXPECT_LT(pose_error(forward_kinematics(robot, tracked), forward_kinematics(robot, target)), 1e-8);
+    EXPECT_LT(pose_error(forward_kinematics(robot, tracked), forward_kinematics(robot, target)),
+              1e-8);
     if (k != 30) {
       EXPECT_LT((tracked - target).cwiseAbs().maxCoeff(), 1e-6) << k;
     }

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/planner/realtime.hpp"
+#include "mrtsltp/robot/path.hpp"
 #include "planner_run.hpp"
 
 namespace mrtsltp::robot {
@@ -21,16 +21,21 @@ TEST(RealtimeCommands, PaperSection43ArcWithVelocityTuning) {
   // 1500 ms. Expected shape (Figs. 22-24): the same path, slower between the commands, the
   // limits kept throughout, and a longer duration than without tuning.
   const planner::Waypoints arc = paper_joint_path("4.3-arc");
-  const planner::AxisLimits limits{Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
+  const planner::AxisLimits limits{Eigen::VectorXd::Constant(6, 4.0),
+                                   Eigen::VectorXd::Constant(6, 30.0)};
   std::vector<double> feeds(arc.positions.size(), 0);
-  for (std::size_t i = 1; i < arc.positions.size(); ++i) feeds[i] = (arc.positions[i] - arc.positions[i - 1]).norm() / 0.002;
-  const auto plain = planner::testing::run_planner(limits, planner::PlannerOptions{}, arc.positions, feeds);
-  const auto tuned = planner::testing::run_planner(limits, planner::PlannerOptions{}, arc.positions, feeds, 5'000'000,
-                                          {{Command::Override, 0.4, 0.1}, {Command::Override, 1.5, 1.0}});
+  for (std::size_t i = 1; i < arc.positions.size(); ++i)
+    feeds[i] = (arc.positions[i] - arc.positions[i - 1]).norm() / 0.002;
+  const auto plain =
+      planner::testing::run_planner(limits, planner::PlannerOptions{}, arc.positions, feeds);
+  const auto tuned = planner::testing::run_planner(
+      limits, planner::PlannerOptions{}, arc.positions, feeds, 5'000'000,
+      {{Command::Override, 0.4, 0.1}, {Command::Override, 1.5, 1.0}});
   EXPECT_TRUE(check_run(limits, planner::PlannerOptions{}, arc.positions, tuned).failures.empty());
   EXPECT_GT(tuned.samples.size(), plain.samples.size() + 500);
   const auto v_plain = speeds(plain.samples, 1e-3), v_tuned = speeds(tuned.samples, 1e-3);
-  for (std::size_t k = 0; k < 400; ++k) ASSERT_EQ(v_tuned[k], v_plain[k]) << "identical before the command";
+  for (std::size_t k = 0; k < 400; ++k)
+    ASSERT_EQ(v_tuned[k], v_plain[k]) << "identical before the command";
   // Braking from at most 4 rad/s per axis at 30 rad/s^2 takes < 0.25 s: from 0.65 s to 1.5 s the
   // generalized speed is within a tenth of the largest segment cap min(V_F, V_max,i) (eq. 3).
   double largest_cap = 0;

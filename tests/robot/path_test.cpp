@@ -24,7 +24,9 @@ Eigen::Vector3d random_point(std::mt19937_64& rng) {
   return {u(rng), u(rng), u(rng)};
 }
 
-double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a.angularDistance(b); }
+double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.angularDistance(b);
+}
 
 TEST(Path, LineSamplesLieOnTheSegmentAtTheirArcLength) {
   std::mt19937_64 rng(1);
@@ -39,7 +41,7 @@ TEST(Path, LineSamplesLieOnTheSegmentAtTheirArcLength) {
       const double s = line.length_mm() * k / 50.0;
       const Eigen::Vector3d p = line.position(s);
       ASSERT_LT((p - a - dir * dir.dot(p - a)).norm(), 1e-9);  // on the line
-      ASSERT_NEAR((p - a).norm(), s, 1e-9);                  // at its arc length from the start
+      ASSERT_NEAR((p - a).norm(), s, 1e-9);                    // at its arc length from the start
     }
     ASSERT_EQ(line.position(line.length_mm()), b);
   }
@@ -58,7 +60,8 @@ TEST(Path, ArcSamplesLieOnTheCircleThroughTheThreePoints) {
     m.row(0) = 2.0 * (b - a).transpose();
     m.row(1) = 2.0 * (c - a).transpose();
     m.row(2) = normal.transpose();
-    const Eigen::Vector3d rhs(b.squaredNorm() - a.squaredNorm(), c.squaredNorm() - a.squaredNorm(), normal.dot(a));
+    const Eigen::Vector3d rhs(b.squaredNorm() - a.squaredNorm(), c.squaredNorm() - a.squaredNorm(),
+                              normal.dot(a));
     const Eigen::Vector3d centre = m.fullPivLu().solve(rhs);
     const double radius = (a - centre).norm();
 
@@ -91,7 +94,8 @@ TEST(Path, OrientationSlerpsThroughTheMiddlePose) {
     const Eigen::Quaterniond q0 = Eigen::Quaterniond::UnitRandom();
     const Eigen::Quaterniond qm = Eigen::Quaterniond::UnitRandom();
     const Eigen::Quaterniond q1 = Eigen::Quaterniond::UnitRandom();
-    const Eigen::Vector3d a(0, 0, 0), b(100, 100, 0), c(200, 0, 0);  // middle at a quarter turn of 180
+    const Eigen::Vector3d a(0, 0, 0), b(100, 100, 0),
+        c(200, 0, 0);  // middle at a quarter turn of 180
     const TaskPath through = TaskPath::arc(pose_at(a, q0), pose_at(b, qm), pose_at(c, q1), true);
     const TaskPath direct = TaskPath::arc(pose_at(a, q0), pose_at(b, qm), pose_at(c, q1), false);
     const double half = through.length_mm() / 2.0;  // b is halfway along this semicircle
@@ -101,15 +105,18 @@ TEST(Path, OrientationSlerpsThroughTheMiddlePose) {
     // Constant angular rate on each half (slerp), i.e. angle proportional to arc length.
     for (int k = 0; k <= 20; ++k) {
       const double f = k / 20.0;
-      ASSERT_NEAR(angle_between(through.orientation(f * half), q0), f * angle_between(qm, q0), 1e-9);
-      ASSERT_NEAR(angle_between(direct.orientation(f * direct.length_mm()), q0), f * angle_between(q1, q0), 1e-9);
+      ASSERT_NEAR(angle_between(through.orientation(f * half), q0), f * angle_between(qm, q0),
+                  1e-9);
+      ASSERT_NEAR(angle_between(direct.orientation(f * direct.length_mm()), q0),
+                  f * angle_between(q1, q0), 1e-9);
     }
   }
 }
 
 TEST(Path, DegenerateGeometryIsRejected) {
   const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  const auto arc_error = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const auto arc_error = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c) {
     try {
       TaskPath::arc(pose_at(a, q), pose_at(b, q), pose_at(c, q));
     } catch (const std::invalid_argument& e) {
@@ -149,7 +156,8 @@ void expect_profile_within(const SpeedProfile& p, double v_max, double a_max, do
     // The derivative of the position is the velocity (mid-point difference).
     ASSERT_NEAR((s - previous_s) / dt, p.velocity(t - dt / 2), 1e-6 * v_max + a_max * dt);
     if (j_max > 0) {
-      ASSERT_LE(std::abs(p.acceleration(t) - p.acceleration(t - dt)) / dt, j_max * (1 + 1e-6)) << "t = " << t;
+      ASSERT_LE(std::abs(p.acceleration(t) - p.acceleration(t - dt)) / dt, j_max * (1 + 1e-6))
+          << "t = " << t;
     }
     previous_s = s;
   }
@@ -217,7 +225,8 @@ TEST(Path, SamplingEveryPeriodEndsAtTheEnd) {
 
 // A joint path that is continuous, in range, reproduces the sampled poses by FK, and starts and
 // ends where the paper's poses say.
-void expect_continuous_in_range(const planner::Waypoints& path, const TaskSamples& task, double max_step) {
+void expect_continuous_in_range(const planner::Waypoints& path, const TaskSamples& task,
+                                double max_step) {
   ASSERT_EQ(path.positions.size(), task.poses.size());
   ASSERT_EQ(path.times, task.times_s);
   for (std::size_t k = 0; k < path.positions.size(); ++k) {
@@ -240,14 +249,19 @@ TEST(Path, PaperSection43ArcIs202PointsAt2ms) {
   ASSERT_EQ(path.positions.size(), 202u);
   for (std::size_t k = 0; k < path.times.size(); ++k) EXPECT_NEAR(path.times[k], 0.002 * k, 1e-12);
   expect_continuous_in_range(path, task, 0.05);
-  EXPECT_LT((task.poses.front().translation() - Eigen::Vector3d(98.09, 55.47, -537.73)).norm(), 1e-9);
-  EXPECT_LT((task.poses.back().translation() - Eigen::Vector3d(228.00, 87.47, -396.72)).norm(), 1e-9);
+  EXPECT_LT((task.poses.front().translation() - Eigen::Vector3d(98.09, 55.47, -537.73)).norm(),
+            1e-9);
+  EXPECT_LT((task.poses.back().translation() - Eigen::Vector3d(228.00, 87.47, -396.72)).norm(),
+            1e-9);
   // Passes the middle point: within half the largest sample spacing of it.
   double closest = 1e9;
   double spacing = 0.0;
   for (std::size_t k = 0; k < task.poses.size(); ++k) {
-    closest = std::min(closest, (task.poses[k].translation() - Eigen::Vector3d(53.26, 380.43, -419.81)).norm());
-    if (k > 0) spacing = std::max(spacing, (task.poses[k].translation() - task.poses[k - 1].translation()).norm());
+    closest = std::min(
+        closest, (task.poses[k].translation() - Eigen::Vector3d(53.26, 380.43, -419.81)).norm());
+    if (k > 0)
+      spacing =
+          std::max(spacing, (task.poses[k].translation() - task.poses[k - 1].translation()).norm());
   }
   EXPECT_LT(closest, spacing / 2 + 1e-9);
   // S-type: starts and ends at rest, the end of tool speed peaks in the middle.
@@ -262,15 +276,17 @@ TEST(Path, PaperSection52LineAndArc) {
     Eigen::Vector3d start, end;
     double speed_mm_s;
   };
-  for (const Expected& e : {Expected{"5.2-line", {93.59, 214, -63.34}, {98.09, 55.47, -537.7}, 1250.0},
-                            Expected{"5.2-arc", {98.09, 55.47, -537.7}, {245.8, 17.6, -270.1}, 800.0}}) {
+  for (const Expected& e :
+       {Expected{"5.2-line", {93.59, 214, -63.34}, {98.09, 55.47, -537.7}, 1250.0},
+        Expected{"5.2-arc", {98.09, 55.47, -537.7}, {245.8, 17.6, -270.1}, 800.0}}) {
     SCOPED_TRACE(e.name);
     const PaperCase c = paper_case(e.name);
     const TaskSamples task = sample_path(c.path, c.profile, c.period_s);
     const planner::Waypoints path = paper_joint_path(e.name);
     // Every 2 ms a step of speed * 2 ms, and the end: ceil(L / step) + 1 points.
     const double step = e.speed_mm_s * 0.002;
-    ASSERT_EQ(path.positions.size(), static_cast<std::size_t>(std::ceil(c.path.length_mm() / step)) + 1);
+    ASSERT_EQ(path.positions.size(),
+              static_cast<std::size_t>(std::ceil(c.path.length_mm() / step)) + 1);
     expect_continuous_in_range(path, task, 0.05);
     EXPECT_LT((task.poses.front().translation() - e.start).norm(), 1e-9);
     EXPECT_LT((task.poses.back().translation() - e.end).norm(), 1e-9);
@@ -302,7 +318,8 @@ TEST(Path, JointPathFailuresNameTheSample) {
     b.translation() = to;
     const TaskPath line = TaskPath::line(a, b);
     try {
-      to_joint_path(paper_robot(), sample_path(line, SpeedProfile::constant(line.length_mm(), 1000.0), 0.01));
+      to_joint_path(paper_robot(),
+                    sample_path(line, SpeedProfile::constant(line.length_mm(), 1000.0), 0.01));
     } catch (const KinematicsError& e) {
       return std::string(e.what());
     }

@@ -90,9 +90,9 @@ CsvTable::CsvTable(const std::string& path) : path_(path) {
       continue;
     }
     if (cells.size() != names_.size()) {
-      fail_at(path, line_no, 0, "",
-              std::to_string(cells.size()) + " cells, the header has " +
-                  std::to_string(names_.size()));
+      fail_at(
+          path, line_no, 0, "",
+          std::to_string(cells.size()) + " cells, the header has " + std::to_string(names_.size()));
     }
     for (std::size_t i = 0; i < cells.size(); ++i) {
       double v = std::numeric_limits<double>::quiet_NaN();

@@ -30,8 +30,8 @@ RunTrajectory read_trajectory_csv(const std::string& path) {
     traj.act_xyz[k] = csv.numbers(csv.require(std::string("act_") + xyz[k]));
   }
   if (csv.rows() < 2) {
-    fail_at(path, 0, 0, "", "needs at least 2 rows (control cycles), has " +
-                                std::to_string(csv.rows()));
+    fail_at(path, 0, 0, "",
+            "needs at least 2 rows (control cycles), has " + std::to_string(csv.rows()));
   }
   csv.require_increasing(t);
   return traj;

@@ -211,9 +211,9 @@ ThresholdRow read_threshold(const Fields& f) {
     row.value_text = detail;
   }
   const std::string comparison = f.optional_text("comparison");
-  row.comparison = !comparison.empty()                                 ? comparison
+  row.comparison = !comparison.empty()                                ? comparison
                    : row.value_text.empty() && row.limit_text.empty() ? "<="
-                                                                        : "=";
+                                                                      : "=";
   return row;
 }
 

@@ -36,7 +36,7 @@ struct RunInput {
 struct RunEvent {
   std::string kind;  // "override", "stop", "resume" (others are shown as given)
   double time_s = 0.0;
-  std::optional<double> factor;  // override only
+  std::optional<double> factor;                                 // override only
   std::optional<double> effect_s, first_change_s, new_speed_s;  // absent or null: never happened
 };
 

@@ -61,9 +61,11 @@ std::string drives_csv(const RunOutput& run) {
   char hex[8];
   for (std::size_t k = 0; k < r.t.size(); ++k) {
     number(out, r.t[k]);
-    for (int j = 0; j < 6; ++j) std::snprintf(hex, sizeof hex, ",0x%04X", r.statusword[k][j]), out += hex;
+    for (int j = 0; j < 6; ++j)
+      std::snprintf(hex, sizeof hex, ",0x%04X", r.statusword[k][j]), out += hex;
     for (int j = 0; j < 6; ++j) out += ',', number(out, r.following_error[k](j));
-    for (int j = 0; j < 6; ++j) std::snprintf(hex, sizeof hex, ",0x%04X", r.error_code[k][j]), out += hex;
+    for (int j = 0; j < 6; ++j)
+      std::snprintf(hex, sizeof hex, ",0x%04X", r.error_code[k][j]), out += hex;
     out += '\n';
   }
   return out;
@@ -73,7 +75,8 @@ std::string input_csv(const planner::Waypoints& input) {
   std::string out = "t,q1,q2,q3,q4,q5,q6\n";
   for (std::size_t i = 0; i < input.positions.size(); ++i) {
     if (!input.times.empty()) number(out, input.times[i]);
-    for (Eigen::Index j = 0; j < input.positions[i].size(); ++j) out += ',', number(out, input.positions[i][j]);
+    for (Eigen::Index j = 0; j < input.positions[i].size(); ++j)
+      out += ',', number(out, input.positions[i][j]);
     out += '\n';
   }
   return out;
@@ -99,10 +102,12 @@ std::string junit_xml(const RunOutput& run) {
   for (const auto& t : thresholds) failures += !t.passed;
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<testsuites><testsuite name=\"" << xml_escape(run.scenario.name) << "\" tests=\"" << thresholds.size()
-    << "\" failures=\"" << failures << "\" time=\"" << run.record.wall_s << "\">\n";
+    << "<testsuites><testsuite name=\"" << xml_escape(run.scenario.name) << "\" tests=\""
+    << thresholds.size() << "\" failures=\"" << failures << "\" time=\"" << run.record.wall_s
+    << "\">\n";
   for (const auto& t : thresholds) {
-    x << "  <testcase classname=\"" << xml_escape(run.scenario.name) << "\" name=\"" << xml_escape(t.name) << "\">";
+    x << "  <testcase classname=\"" << xml_escape(run.scenario.name) << "\" name=\""
+      << xml_escape(t.name) << "\">";
     if (!t.passed) x << "<failure message=\"" << xml_escape(t.detail) << "\"/>";
     x << "</testcase>\n";
   }
@@ -123,7 +128,8 @@ std::string summary_json(const RunOutput& run) {
   s["passed"] = m.passed;
   s["end"] = sim::run_end_name(r.end);
   s["duration_s"] = r.duration_s;
-  s["max_joint_error_rad"] = {{"overall", m.max_joint_error_overall_rad}, {"per_axis", vector_json(m.max_joint_error_rad)}};
+  s["max_joint_error_rad"] = {{"overall", m.max_joint_error_overall_rad},
+                              {"per_axis", vector_json(m.max_joint_error_rad)}};
   s["max_cartesian_error_mm"] = m.max_cartesian_error_mm;
   s["max_vel_ratio"] = vector_json(m.max_velocity_ratio);
   s["max_acc_ratio"] = vector_json(m.max_acceleration_ratio);
@@ -131,14 +137,20 @@ std::string summary_json(const RunOutput& run) {
                  {"max_acceleration", vector_json(run.scenario.limits.max_acceleration)}};
   json thresholds = json::array();
   for (const auto& t : m.thresholds) {
-    thresholds.push_back({{"name", t.name}, {"limit", maybe(t.limit)}, {"value", maybe(t.value)},
-                          {"passed", t.passed}, {"detail", t.detail}});
+    thresholds.push_back({{"name", t.name},
+                          {"limit", maybe(t.limit)},
+                          {"value", maybe(t.value)},
+                          {"passed", t.passed},
+                          {"detail", t.detail}});
   }
   s["thresholds"] = thresholds;
   json events = json::array();
   for (const auto& e : r.events) {
-    json j = {{"kind", io::command_kind_name(e.command.kind)}, {"time_s", e.command.time}, {"effect_s", maybe(e.effect_s)},
-              {"first_change_s", maybe(e.first_change_s)}, {"new_speed_s", maybe(e.new_speed_s)}};
+    json j = {{"kind", io::command_kind_name(e.command.kind)},
+              {"time_s", e.command.time},
+              {"effect_s", maybe(e.effect_s)},
+              {"first_change_s", maybe(e.first_change_s)},
+              {"new_speed_s", maybe(e.new_speed_s)}};
     if (e.command.kind == io::TimedCommand::Kind::FeedOverride) j["factor"] = e.command.factor;
     events.push_back(j);
   }
@@ -147,10 +159,14 @@ std::string summary_json(const RunOutput& run) {
   for (const auto& f : r.faults) {
     char code[8];
     std::snprintf(code, sizeof code, "0x%04X", static_cast<unsigned>(f.code));
-    faults.push_back({{"time_s", f.time_s}, {"axis", f.axis + 1}, {"code", code}, {"what", sim::fault_kind_name(f.kind)}});
+    faults.push_back({{"time_s", f.time_s},
+                      {"axis", f.axis + 1},
+                      {"code", code},
+                      {"what", sim::fault_kind_name(f.kind)}});
   }
   s["faults"] = faults;
-  s["realtime_factor"] = r.wall_s > 0 ? r.t.size() * run.scenario.planner.options.period / r.wall_s : 0.0;
+  s["realtime_factor"] =
+      r.wall_s > 0 ? r.t.size() * run.scenario.planner.options.period / r.wall_s : 0.0;
   s["planner"] = {{"replans", r.replans.count()},
                   {"plan_us_median", r.replans.quantile_seconds(0.5) * 1e6},
                   {"plan_us_max", r.replans.max_seconds() * 1e6}};
@@ -165,7 +181,8 @@ void write_run_output(const std::string& directory, const RunOutput& run) {
   io::write_file_atomic(directory + "/input.csv", input_csv(run.input));
   io::write_file_atomic(directory + "/drives.csv", drives_csv(run));
   io::write_file_atomic(directory + "/junit.xml", junit_xml(run));
-  io::write_file_atomic(directory + "/summary.json", summary_json(run));  // last: its presence means complete
+  io::write_file_atomic(directory + "/summary.json",
+                        summary_json(run));  // last: its presence means complete
 }
 
 }  // namespace mrtsltp::report

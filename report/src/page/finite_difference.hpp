@@ -1,7 +1,8 @@
 // Velocities and accelerations of sampled positions, for the plots. The first difference of two
 // consecutive samples is the exact mean slope between them, so it is placed at their midpoint;
-// the planner's velocity limit is checked on exactly these values (docs/architecture.md, "The planner's invariants"), and a plot
-// of them shows what the check saw. Sample spacing may vary (input.csv's times).
+// the planner's velocity limit is checked on exactly these values (docs/architecture.md, "The
+// planner's invariants"), and a plot of them shows what the check saw. Sample spacing may vary
+// (input.csv's times).
 #pragma once
 
 #include <vector>

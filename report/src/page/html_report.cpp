@@ -38,23 +38,12 @@ std::string escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
     }
   }
   return out;
@@ -165,8 +154,8 @@ void write_html_report(const std::string& path, const HtmlReport& report) {
        << "<title>" << escape(report.title) << "</title>\n<style>" << kStyle << "</style>\n"
        << "</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n"
        << "<p><span class=\"verdict " << (verdict ? "pass" : "fail") << "\">"
-       << (verdict ? "PASS" : "FAIL") << "</span> " << passed << " of "
-       << report.thresholds.size() << " thresholds passed</p>\n";
+       << (verdict ? "PASS" : "FAIL") << "</span> " << passed << " of " << report.thresholds.size()
+       << " thresholds passed</p>\n";
   if (!report.facts.empty()) {
     html << "<dl class=\"facts\">\n";
     for (const auto& [key, value] : report.facts) {

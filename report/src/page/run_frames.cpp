@@ -130,9 +130,9 @@ std::string time_label(double t) {
 
 }  // namespace
 
-ReportSection write_run_frames(OffscreenContext& ctx, RunModel& robot,
-                               const RunTrajectory& tr, const RunSummary& summary,
-                               const RunReportOptions& options, const std::string& run_dir) {
+ReportSection write_run_frames(OffscreenContext& ctx, RunModel& robot, const RunTrajectory& tr,
+                               const RunSummary& summary, const RunReportOptions& options,
+                               const std::string& run_dir) {
   const std::vector<std::size_t> rows = frame_rows(tr.t, summary);
   const std::vector<Point> preset = path_m(tr.cmd_xyz, tr.t.size());
   const std::vector<Point> actual = path_m(tr.act_xyz, tr.t.size());

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "mrtsltp/report/page/html_report.hpp"
-#include "mrtsltp/report/render/offscreen_context.hpp"
-#include "mrtsltp/report/page/run_report.hpp"
 #include "files/run_data.hpp"
+#include "mrtsltp/report/page/html_report.hpp"
+#include "mrtsltp/report/page/run_report.hpp"
+#include "mrtsltp/report/render/offscreen_context.hpp"
 #include "run_model.hpp"
 
 namespace mrtsltp::report::detail {

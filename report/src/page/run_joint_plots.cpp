@@ -72,9 +72,9 @@ ReportSection input_plots(PlotSink& sink, const RunInput& in, const RunSummary& 
         "unlimited, so there are no input velocities or accelerations)"));
     return section;
   }
-  section.images.push_back(
-      sink.plot(six_joints("Input joint positions", in.t, in.q, "time [s]"), "input_positions",
-                "Fig. 16: input joint positions (input.csv)"));
+  section.images.push_back(sink.plot(six_joints("Input joint positions", in.t, in.q, "time [s]"),
+                                     "input_positions",
+                                     "Fig. 16: input joint positions (input.csv)"));
   section.images.push_back(sink.grid(
       joint_panels("input velocity", "[rad/s]", "time [s]",
                    [&](int j, PlotSpec& p) {
@@ -135,27 +135,27 @@ ReportSection preset_plots(PlotSink& sink, const RunTrajectory& tr, const RunSum
 ReportSection tracking_plots(PlotSink& sink, const RunTrajectory& tr, const RunSummary& s) {
   const std::vector<EventMarker> markers = run_markers(s);
   ReportSection section{"Preset vs actual: what the drives were sent and what the robot did", {}};
-  section.images.push_back(sink.grid(
-      joint_panels("position", "[rad]", "time [s]",
-                   [&](int j, PlotSpec& p) {
-                     p.series = {{"preset", kPresetColor, tr.t, tr.cmd_q[j]},
-                                 {"actual", kActualColor, tr.t, tr.act_q[j]}};
-                     p.events = markers;
-                   }),
-      kJointGridColumns, kJointGridWidth, kJointGridHeight, "tracking_positions",
-      "Figs. 35-36: preset vs actual joint positions"));
-  section.images.push_back(sink.grid(
-      joint_panels("velocity", "[rad/s]", "time [s]",
-                   [&](int j, PlotSpec& p) {
-                     const Sampled cmd = first_difference(tr.t, tr.cmd_q[j]);
-                     const Sampled act = first_difference(tr.t, tr.act_q[j]);
-                     p.series = {{"preset", kPresetColor, cmd.t, cmd.y},
-                                 {"actual", kActualColor, act.t, act.y}};
-                     p.limits = velocity_limit(s, j);
-                     p.events = markers;
-                   }),
-      kJointGridColumns, kJointGridWidth, kJointGridHeight, "tracking_velocities",
-      "Figs. 37-38: preset vs actual joint velocities and the limits +-Vmax"));
+  section.images.push_back(
+      sink.grid(joint_panels("position", "[rad]", "time [s]",
+                             [&](int j, PlotSpec& p) {
+                               p.series = {{"preset", kPresetColor, tr.t, tr.cmd_q[j]},
+                                           {"actual", kActualColor, tr.t, tr.act_q[j]}};
+                               p.events = markers;
+                             }),
+                kJointGridColumns, kJointGridWidth, kJointGridHeight, "tracking_positions",
+                "Figs. 35-36: preset vs actual joint positions"));
+  section.images.push_back(
+      sink.grid(joint_panels("velocity", "[rad/s]", "time [s]",
+                             [&](int j, PlotSpec& p) {
+                               const Sampled cmd = first_difference(tr.t, tr.cmd_q[j]);
+                               const Sampled act = first_difference(tr.t, tr.act_q[j]);
+                               p.series = {{"preset", kPresetColor, cmd.t, cmd.y},
+                                           {"actual", kActualColor, act.t, act.y}};
+                               p.limits = velocity_limit(s, j);
+                               p.events = markers;
+                             }),
+                kJointGridColumns, kJointGridWidth, kJointGridHeight, "tracking_velocities",
+                "Figs. 37-38: preset vs actual joint velocities and the limits +-Vmax"));
   // Errors are a thousandth of the positions: mrad gives tick labels without long decimals.
   const ThresholdRow* limit = numeric_threshold(s, "max_joint_error_rad");
   section.images.push_back(sink.grid(

@@ -41,10 +41,10 @@ std::string after(const std::optional<double>& t, double command_s) {
 }
 
 ReportTable events_table(const std::vector<RunEvent>& events) {
-  ReportTable table{"Events and their response",
-                    {"command", "at [s]", "factor", "took effect", "first changed sample",
-                     "new speed reached"},
-                    {}};
+  ReportTable table{
+      "Events and their response",
+      {"command", "at [s]", "factor", "took effect", "first changed sample", "new speed reached"},
+      {}};
   for (const RunEvent& e : events) {
     table.rows.push_back({e.kind, fixed(e.time_s, 3), e.factor ? general(*e.factor) : "",
                           after(e.effect_s, e.time_s), after(e.first_change_s, e.time_s),
@@ -56,9 +56,8 @@ ReportTable events_table(const std::vector<RunEvent>& events) {
 ReportTable faults_table(const std::vector<RunFault>& faults) {
   ReportTable table{"Faults", {"at [s]", "joint", "code", "what"}, {}};
   for (const RunFault& f : faults) {
-    table.rows.push_back({fixed(f.time_s, 3),
-                          f.joint > 0 ? std::to_string(f.joint) : "controller", f.code,
-                          f.what});
+    table.rows.push_back(
+        {fixed(f.time_s, 3), f.joint > 0 ? std::to_string(f.joint) : "controller", f.code, f.what});
   }
   return table;
 }

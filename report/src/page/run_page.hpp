@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "mrtsltp/report/page/html_report.hpp"
 #include "files/run_data.hpp"
+#include "mrtsltp/report/page/html_report.hpp"
 
 namespace mrtsltp::report::detail {
 

@@ -16,8 +16,8 @@ ReportImage PlotSink::plot(const PlotSpec& spec, const std::string& name,
   return {rel, caption};
 }
 
-ReportImage PlotSink::grid(const std::vector<PlotSpec>& panels, int columns, int width,
-                           int height, const std::string& name, const std::string& caption) {
+ReportImage PlotSink::grid(const std::vector<PlotSpec>& panels, int columns, int width, int height,
+                           const std::string& name, const std::string& caption) {
   const std::string rel = "plots/" + name + ".png";
   write_plot_grid(ctx, panels, columns, run_dir + "/" + rel, width, height);
   return {rel, caption};

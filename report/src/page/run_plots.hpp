@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "mrtsltp/report/render/figure_plot.hpp"
-#include "mrtsltp/report/page/html_report.hpp"
-#include "mrtsltp/report/render/offscreen_context.hpp"
 #include "files/run_data.hpp"
+#include "mrtsltp/report/page/html_report.hpp"
+#include "mrtsltp/report/render/figure_plot.hpp"
+#include "mrtsltp/report/render/offscreen_context.hpp"
 
 namespace mrtsltp::report::detail {
 

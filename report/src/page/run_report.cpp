@@ -34,8 +34,8 @@ void render_run_report(const std::string& run_dir, const RunReportOptions& optio
     std::error_code error;
     fs::create_directories(fs::path(run_dir) / sub, error);
     if (error) {
-      throw RunReportError(run_dir + "/" + sub + ": cannot create the directory: " +
-                           error.message());
+      throw RunReportError(run_dir + "/" + sub +
+                           ": cannot create the directory: " + error.message());
     }
   }
 
@@ -46,8 +46,7 @@ void render_run_report(const std::string& run_dir, const RunReportOptions& optio
   std::vector<ReportSection> sections =
       detail::write_joint_plots(plots, trajectory, input, summary);
   sections.push_back(detail::write_tool_plots(plots, trajectory, input, summary));
-  sections.push_back(
-      detail::write_run_frames(ctx, robot, trajectory, summary, options, run_dir));
+  sections.push_back(detail::write_run_frames(ctx, robot, trajectory, summary, options, run_dir));
   write_html_report(run_dir + "/index.html", detail::run_page(summary, std::move(sections)));
 }
 

@@ -56,8 +56,7 @@ std::array<int, 3> by_extent(const RunTrajectory& tr) {
     extent[k] = *hi - *lo;
   }
   std::array<int, 3> order{0, 1, 2};
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return extent[a] > extent[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return extent[a] > extent[b]; });
   return order;
 }
 
@@ -110,8 +109,8 @@ ReportSection write_tool_plots(PlotSink& sink, const RunTrajectory& tr, const Ru
     distance[i] = std::sqrt(sum);
   }
   for (int k = 0; k < 3; ++k) {
-    error.series.push_back({std::string("e") + kAxisNames[k], palette_color(k), tr.t,
-                            component[k]});
+    error.series.push_back(
+        {std::string("e") + kAxisNames[k], palette_color(k), tr.t, component[k]});
   }
   error.series.push_back({"distance", colors::black, tr.t, distance});
   const ThresholdRow* limit = numeric_threshold(s, "max_cartesian_error_mm");

@@ -30,7 +30,7 @@ Image shrink(const Image& src, int n) {
 }  // namespace
 
 Image contact_sheet(const std::vector<Image>& tiles, int columns, int downscale, int gap,
-                   Color background) {
+                    Color background) {
   if (tiles.empty() || columns < 1 || gap < 0 || downscale < 1) {
     throw std::invalid_argument(
         "contact sheet: needs at least one tile, one column, downscale >= 1 and gap >= 0");
@@ -62,7 +62,7 @@ Image contact_sheet(const std::vector<Image>& tiles, int columns, int downscale,
 }
 
 void write_contact_sheet(const std::vector<Image>& tiles, int columns, const std::string& path,
-                       int downscale, int gap, Color background) {
+                         int downscale, int gap, Color background) {
   write_png(path, contact_sheet(tiles, columns, downscale, gap, background));
 }
 

@@ -48,8 +48,8 @@ std::vector<std::size_t> decimate_min_max(const std::vector<double>& y, std::siz
 
 std::vector<std::size_t> simplify_in_pixels(const std::vector<double>& x,
                                             const std::vector<double>& y,
-                                            const std::vector<std::size_t>& indices,
-                                            double x_scale, double y_scale, double tolerance_px) {
+                                            const std::vector<std::size_t>& indices, double x_scale,
+                                            double y_scale, double tolerance_px) {
   const std::size_t n = indices.size();
   if (n <= 2) {
     return indices;
@@ -57,12 +57,13 @@ std::vector<std::size_t> simplify_in_pixels(const std::vector<double>& x,
   auto px = [&](std::size_t k) { return x[indices[k]] * x_scale; };
   auto py = [&](std::size_t k) { return y[indices[k]] * y_scale; };
   // Distance to the chord's line; to its start point if the chord has no length.
-  const std::vector<bool> keep = douglas_peucker(n, tolerance_px, [&](std::size_t k, std::size_t first, std::size_t last) {
-    const double dx = px(last) - px(first), dy = py(last) - py(first);
-    const double ex = px(k) - px(first), ey = py(k) - py(first);
-    const double len = std::hypot(dx, dy);
-    return len > 0.0 ? std::abs(ex * dy - ey * dx) / len : std::hypot(ex, ey);
-  });
+  const std::vector<bool> keep =
+      douglas_peucker(n, tolerance_px, [&](std::size_t k, std::size_t first, std::size_t last) {
+        const double dx = px(last) - px(first), dy = py(last) - py(first);
+        const double ex = px(k) - px(first), ey = py(k) - py(first);
+        const double len = std::hypot(dx, dy);
+        return len > 0.0 ? std::abs(ex * dy - ey * dx) / len : std::hypot(ex, ey);
+      });
   std::vector<std::size_t> out;
   for (std::size_t k = 0; k < n; ++k) {
     if (keep[k]) {

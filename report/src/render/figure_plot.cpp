@@ -452,8 +452,8 @@ Image render_panel(OffscreenContext& ctx, const PlotSpec& spec, int width, int h
   if (apart(fig_rect)) {
     // The title row of mjr_figure: charHeight/2 below the top edge.
     detail::draw_text(con, fig_rect.left + margin,
-                     fig_rect.bottom + fig_rect.height - margin - con.charHeight, y_label,
-                     colors::black);
+                      fig_rect.bottom + fig_rect.height - margin - con.charHeight, y_label,
+                      colors::black);
   }
   if (placement != LegendPlacement::none) {
     detail::draw_legend(con, legend, legend_x, legend_top);
@@ -468,7 +468,7 @@ Image render_plot(OffscreenContext& ctx, const PlotSpec& spec, int width, int he
 }
 
 Image render_plot_grid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
-                     int width, int height) {
+                       int width, int height) {
   if (panels.empty() || columns <= 0) {
     throw std::invalid_argument("plot grid: needs at least one panel and one column");
   }
@@ -486,12 +486,12 @@ Image render_plot_grid(OffscreenContext& ctx, const std::vector<PlotSpec>& panel
 }
 
 void write_plot(OffscreenContext& ctx, const PlotSpec& spec, const std::string& path, int width,
-               int height) {
+                int height) {
   write_png(path, render_plot(ctx, spec, width, height));
 }
 
 void write_plot_grid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
-                   const std::string& path, int width, int height) {
+                     const std::string& path, int width, int height) {
   write_png(path, render_plot_grid(ctx, panels, columns, width, height));
 }
 

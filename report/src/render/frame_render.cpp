@@ -51,8 +51,8 @@ double distance_to_segment(const Point& p, const Point& a, const Point& b) {
 // Straight runs become one tube segment and arcs a few dozen, which keeps geoms (and render time)
 // low for a path of any sampling rate.
 std::vector<Point> simplify(const std::vector<Point>& points, double tolerance) {
-  const std::vector<bool> keep =
-      douglas_peucker(points.size(), tolerance, [&](std::size_t i, std::size_t first, std::size_t last) {
+  const std::vector<bool> keep = douglas_peucker(
+      points.size(), tolerance, [&](std::size_t i, std::size_t first, std::size_t last) {
         return distance_to_segment(points[i], points[first], points[last]);
       });
   std::vector<Point> kept;
@@ -145,7 +145,7 @@ void set_camera(const mjModel* model, const FreeCamera& c, mjvCamera* cam) {
 }  // namespace
 
 Image render_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
-                  int width, int height) {
+                   int width, int height) {
   validate(ctx, model, data, spec);
   ctx.require_fits(width, height, "render_frame");
   ctx.make_current();
@@ -187,7 +187,7 @@ Image render_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, co
 }
 
 void write_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
-                const std::string& path, int width, int height) {
+                 const std::string& path, int width, int height) {
   write_png(path, render_frame(ctx, model, data, spec, width, height));
 }
 

@@ -114,7 +114,7 @@ void draw_text(const mjrContext& con, int x, int y, const std::string& ascii_tex
 }
 
 int draw_text_box(const mjrContext& con, int x, int y, const std::string& ascii_text, Color text,
-                Color box, int pad) {
+                  Color box, int pad) {
   const int w = text_width(con, ascii_text) + 2 * pad;
   fill_rect(x, y, w, con.charHeight + 2 * pad, box);
   draw_text(con, x + pad, y + pad, ascii_text, text);
@@ -183,8 +183,8 @@ void draw_legend(const mjrContext& con, const std::vector<LegendEntry>& entries,
     const int line_y = row_bottom + m.row / 2;
     // Solid swatches are drawn twice as thick as the plotted line so the colour reads at a glance.
     draw_hline(x + m.pad, x + m.pad + m.swatch, line_y,
-              entries[i].style == LineStyle::solid ? 2 * thickness : thickness, entries[i].style,
-              entries[i].color);
+               entries[i].style == LineStyle::solid ? 2 * thickness : thickness, entries[i].style,
+               entries[i].color);
     draw_text(con, x + m.pad + m.swatch + m.gap, text_y, entries[i].text, colors::black);
   }
 }

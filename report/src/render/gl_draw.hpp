@@ -30,7 +30,7 @@ void stroke_rect(int x, int y, int w, int h, int thickness, Color c);
 void draw_text(const mjrContext& con, int x, int y, const std::string& ascii_text, Color c);
 // Text on a filled box with `pad` pixels around it; returns the box width.
 int draw_text_box(const mjrContext& con, int x, int y, const std::string& ascii_text, Color text,
-                Color box, int pad);
+                  Color box, int pad);
 
 // Width of plotted lines and limit lines: 2 px at 100%, more for larger fonts.
 int line_thickness(const mjrContext& con);

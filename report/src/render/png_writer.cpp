@@ -95,7 +95,8 @@ std::vector<std::uint8_t> encode_png(const Image& image, int zlib_level) {
 
 void write_png(const std::string& path, const Image& image, int zlib_level) {
   const std::vector<std::uint8_t> png = encode_png(image, zlib_level);
-  io::write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  io::write_file_atomic(path,
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace mrtsltp::report

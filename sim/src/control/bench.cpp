@@ -12,7 +12,8 @@ constexpr int kStartupCycleLimit = 500;
 constexpr int kSubsteps = 1;
 }  // namespace
 
-Bench::Bench(const Scenario& scenario, const Eigen::VectorXd& start) : robot_(scenario.model_file, kSubsteps) {
+Bench::Bench(const Scenario& scenario, const Eigen::VectorXd& start)
+    : robot_(scenario.model_file, kSubsteps) {
   robot_.set_joint_positions(robot::Vector6d(start));
   robot_.set_ctrl(robot::Vector6d(start));
   axes_.reserve(kAxes);  // the drives keep references: no reallocation
@@ -30,18 +31,21 @@ Bench::Bench(const Scenario& scenario, const Eigen::VectorXd& start) : robot_(sc
   }
   master_->enable();
   for (int c = 0; !master_->enabled(); ++c) {
-    if (c == kStartupCycleLimit) throw std::runtime_error("the drives did not reach Operation enabled");
+    if (c == kStartupCycleLimit)
+      throw std::runtime_error("the drives did not reach Operation enabled");
     hold(start);
   }
 }
 
 void Bench::hold(const Eigen::VectorXd& start) {
-  for (int i = 0; i < kAxes; ++i) master_->set_target(i, ethercat::rad_to_bus_counts(start[i], counts_per_rad_));
+  for (int i = 0; i < kAxes; ++i)
+    master_->set_target(i, ethercat::rad_to_bus_counts(start[i], counts_per_rad_));
   master_->cycle();
   robot_.step();
 }
 
-bool Bench::exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset, double period) {
+bool Bench::exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset,
+                     double period) {
   for (int i = 0; i < kAxes; ++i) {
     const double velocity = (preset[i] - previous_preset[i]) / period;
     master_->set_target(i, ethercat::rad_to_bus_counts(preset[i], counts_per_rad_),

@@ -29,7 +29,8 @@ class Bench {
 
   // Buffer 4 -> RxPDO: the preset as target positions in counts, with the velocity offset from
   // its slope since the previous preset; then one bus cycle. Returns whether a frame came back.
-  bool exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset, double period);
+  bool exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset,
+                double period);
 
   Robot& robot() { return robot_; }
   MujocoAxis& axis(int i) { return axes_[static_cast<std::size_t>(i)]; }

@@ -10,12 +10,13 @@ planner::PlannerOptions planner_options(const PlannerConfig& config) {
 }
 }  // namespace
 
-Controller::Controller(const planner::AxisLimits& limits, const PlannerConfig& config, planner::Waypoints input,
-                       std::vector<io::TimedCommand> commands)
+Controller::Controller(const planner::AxisLimits& limits, const PlannerConfig& config,
+                       planner::Waypoints input, std::vector<io::TimedCommand> commands)
     : config_(config),
       input_(std::move(input)),
       source_(input_),
-      planner_(std::make_unique<planner::RealtimePlanner>(limits, planner_options(config), input_.positions.front())),
+      planner_(std::make_unique<planner::RealtimePlanner>(limits, planner_options(config),
+                                                          input_.positions.front())),
       schedule_(std::move(commands)),
       fifo_(limits.axes(), config.buffer_samples),
       filter_(std::max(config.filter_taps, 1), input_.positions.front()),
@@ -26,7 +27,8 @@ bool Controller::planner_done() const {
   // Stopped counts as done only while the stop holds and no resume is still to come (a resume
   // just delivered has not produced a sample yet).
   return last_status_ == planner::PlannerStatus::Finished ||
-         (last_status_ == planner::PlannerStatus::Stopped && planner_->stop_requested() && !schedule_.resume_pending());
+         (last_status_ == planner::PlannerStatus::Stopped && planner_->stop_requested() &&
+          !schedule_.resume_pending());
 }
 
 void Controller::planning_task(double now) {

@@ -11,8 +11,8 @@ namespace mrtsltp::sim {
 
 class EndDetector {
  public:
-  static constexpr int kRestCycles = 20;         // consecutive cycles at rest that end the run
-  static constexpr double kFaultSettleS = 2.0;   // s
+  static constexpr int kRestCycles = 20;        // consecutive cycles at rest that end the run
+  static constexpr double kFaultSettleS = 2.0;  // s
 
   bool faulted() const { return faulted_; }
   // The first fault, at t: the motion ends in a controlled stop.
@@ -25,7 +25,8 @@ class EndDetector {
   std::optional<RunEnd> check(double t, bool at_rest, bool done, bool stopped) {
     const bool settling = faulted_ || done;
     rest_cycles_ = settling && at_rest ? rest_cycles_ + 1 : 0;
-    if (rest_cycles_ < kRestCycles && !(faulted_ && t - fault_time_ > kFaultSettleS)) return std::nullopt;
+    if (rest_cycles_ < kRestCycles && !(faulted_ && t - fault_time_ > kFaultSettleS))
+      return std::nullopt;
     return faulted_ ? RunEnd::Fault : stopped ? RunEnd::Stopped : RunEnd::Finished;
   }
 

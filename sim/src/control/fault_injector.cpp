@@ -12,9 +12,11 @@ void FaultInjector::inject_due(double t, Bench& bench) {
     injected_[f] = true;
     if (fault.kind == FaultInjection::Kind::BlockJoint) bench.axis(fault.axis).block();
     if (fault.kind == FaultInjection::Kind::LoseFrames) {
-      bench.master().lose_frames(static_cast<std::uint64_t>(std::lround(fault.duration_s / period_)));
+      bench.master().lose_frames(
+          static_cast<std::uint64_t>(std::lround(fault.duration_s / period_)));
     }
-    if (fault.kind == FaultInjection::Kind::StallPlanner) planner_stalled_until_ = fault.time_s + fault.duration_s;
+    if (fault.kind == FaultInjection::Kind::StallPlanner)
+      planner_stalled_until_ = fault.time_s + fault.duration_s;
   }
 }
 

@@ -24,7 +24,8 @@ FaultKind drive_fault_kind(std::uint16_t code) {
 }  // namespace
 
 Recorder::Recorder(RunRecord& record, std::size_t max_cycles) : record_(record) {
-  for (auto* v : {&record_.preset, &record_.command, &record_.actual}) v->reserve(std::min<std::size_t>(max_cycles, 100000));
+  for (auto* v : {&record_.preset, &record_.command, &record_.actual})
+    v->reserve(std::min<std::size_t>(max_cycles, 100000));
 }
 
 void Recorder::sample_sync(Bench& bench) {

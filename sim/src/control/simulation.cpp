@@ -26,12 +26,14 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
   const double period = scenario.planner.options.period;
   // Task scheduling (section 5.1): the communication task every cycle, the planning task every
   // planning_cycles of them unless a stall holds it.
-  const auto planning_cycles = static_cast<std::size_t>(std::lround(scenario.planner.planning_period_s / period));
+  const auto planning_cycles =
+      static_cast<std::size_t>(std::lround(scenario.planner.planning_period_s / period));
   Bench bench(scenario, input.positions.front());
   Controller controller(scenario.limits, scenario.planner, input, scenario.events);
   FaultInjector faults(scenario.faults, period);
   RunRecord record;
-  record.round_trip_cycles = static_cast<int>(scenario.bus.output_delay_cycles + scenario.bus.input_delay_cycles);
+  record.round_trip_cycles =
+      static_cast<int>(scenario.bus.output_delay_cycles + scenario.bus.input_delay_cycles);
   const std::size_t max_cycles = static_cast<std::size_t>(scenario.max_sim_time_s / period);
   Recorder recorder(record, max_cycles);
   EndDetector end;
@@ -60,13 +62,15 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
       end.fault_at(t);
       bench.master().quick_stop();
     }
-    if (const std::optional<RunEnd> ended = end.check(t, at_rest, controller.done(), controller.planner().stop_requested())) {
+    if (const std::optional<RunEnd> ended =
+            end.check(t, at_rest, controller.done(), controller.planner().stop_requested())) {
       record.end = *ended;
       record.duration_s = t - (EndDetector::kRestCycles - 1) * period;
       break;
     }
   }
-  record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  record.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   record.events = controller.commands().responses();
   record.replans = controller.planner().replan_stats();
   return record;

@@ -25,8 +25,7 @@ Transition apply_command(State s, Command c, QuickStopOption option) {
   const Transition stay{s, -1};
   switch (s) {
     case State::kNotReadyToSwitchOn:
-    case State::kFaultReactionActive:
-      return stay;  // both leave only by internal events (1, 14)
+    case State::kFaultReactionActive: return stay;  // both leave only by internal events (1, 14)
     case State::kSwitchOnDisabled:
       return c == Command::kShutdown ? Transition{State::kReadyToSwitchOn, 2} : stay;
     case State::kReadyToSwitchOn:
@@ -70,20 +69,20 @@ Transition apply_command(State s, Command c, QuickStopOption option) {
 std::uint16_t state_bits(State s) {
   namespace b = statusword;
   switch (s) {
-    case State::kNotReadyToSwitchOn: return 0;                                       // x0xx 0000
-    case State::kSwitchOnDisabled: return b::kSwitchOnDisabled;                      // x1xx 0000
-    case State::kReadyToSwitchOn:                                                    // x01x 0001
+    case State::kNotReadyToSwitchOn: return 0;                   // x0xx 0000
+    case State::kSwitchOnDisabled: return b::kSwitchOnDisabled;  // x1xx 0000
+    case State::kReadyToSwitchOn:                                // x01x 0001
       return b::kQuickStop | b::kVoltageEnabled | b::kReadyToSwitchOn;
-    case State::kSwitchedOn:                                                         // x01x 0011
+    case State::kSwitchedOn:  // x01x 0011
       return b::kQuickStop | b::kVoltageEnabled | b::kReadyToSwitchOn | b::kSwitchedOn;
-    case State::kOperationEnabled:                                                   // x01x 0111
+    case State::kOperationEnabled:  // x01x 0111
       return b::kQuickStop | b::kVoltageEnabled | b::kReadyToSwitchOn | b::kSwitchedOn |
              b::kOperationEnabled;
-    case State::kQuickStopActive:                                                    // x00x 0111
+    case State::kQuickStopActive:  // x00x 0111
       return b::kVoltageEnabled | b::kReadyToSwitchOn | b::kSwitchedOn | b::kOperationEnabled;
-    case State::kFaultReactionActive:                                                // x0xx 1111
+    case State::kFaultReactionActive:  // x0xx 1111
       return b::kReadyToSwitchOn | b::kSwitchedOn | b::kOperationEnabled | b::kFault;
-    case State::kFault: return b::kFault;                                            // x0xx 1000
+    case State::kFault: return b::kFault;  // x0xx 1000
   }
   return 0;
 }

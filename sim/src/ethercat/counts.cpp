@@ -29,8 +29,7 @@ std::int32_t wrap_counts(std::int64_t counts) {
   // Unsigned arithmetic is modulo 2^32 by definition; the mapping back to the signed range is
   // spelled out because a narrowing signed conversion is implementation-defined before C++20.
   const std::uint32_t u = static_cast<std::uint32_t>(static_cast<std::uint64_t>(counts));
-  return u < 0x80000000u ? static_cast<std::int32_t>(u)
-                         : -static_cast<std::int32_t>(~u) - 1;
+  return u < 0x80000000u ? static_cast<std::int32_t>(u) : -static_cast<std::int32_t>(~u) - 1;
 }
 
 std::int32_t counts_delta(std::int32_t from, std::int32_t to) {

@@ -168,9 +168,7 @@ void Drive::drive_axis(std::int64_t actual, bool entered) {
       if (!entered) state_ = State::kFault;  // 14: fault reaction (disable) completed
       disable_axis();
       return;
-    default:
-      disable_axis();
-      return;
+    default: disable_axis(); return;
   }
 }
 

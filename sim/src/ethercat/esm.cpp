@@ -6,9 +6,7 @@
 namespace mrtsltp::sim::ethercat {
 namespace {
 
-bool known(std::uint8_t s) {
-  return s == 0x01 || s == 0x02 || s == 0x03 || s == 0x04 || s == 0x08;
-}
+bool known(std::uint8_t s) { return s == 0x01 || s == 0x02 || s == 0x03 || s == 0x04 || s == 0x08; }
 
 // The next state up from `s` (Init -> Pre-Op -> Safe-Op -> Op): the only upward steps allowed.
 AlState step_up(AlState s) {

@@ -4,9 +4,7 @@
 
 namespace mrtsltp::sim {
 
-MujocoAxis::MujocoAxis(Robot& robot, int joint) : robot_(&robot), joint_(joint) {
-  disable();
-}
+MujocoAxis::MujocoAxis(Robot& robot, int joint) : robot_(&robot), joint_(joint) { disable(); }
 
 void MujocoAxis::block() {
   blocked_ = true;
@@ -17,7 +15,9 @@ double MujocoAxis::position() const { return robot_->joint_positions()(joint_); 
 
 double MujocoAxis::velocity() const { return robot_->joint_velocities()(joint_); }
 
-double MujocoAxis::torque() const { return robot_->actuator_forces()(joint_) + feedforward_torque_; }
+double MujocoAxis::torque() const {
+  return robot_->actuator_forces()(joint_) + feedforward_torque_;
+}
 
 void MujocoAxis::command(const ethercat::AxisCommand& command) {
   if (braked_) robot_->set_joint_held(joint_, blocked_);  // power stage on: the brake releases
@@ -34,7 +34,8 @@ void MujocoAxis::command(const ethercat::AxisCommand& command) {
   // themselves (anti-windup).
   const double error = command.position_rad - position();
   const double limit = robot_->force_limit(joint_);
-  integral_torque_ = std::clamp(integral_torque_ + kp * error * Robot::kControlPeriod / kIntegralTime, -limit, limit);
+  integral_torque_ = std::clamp(
+      integral_torque_ + kp * error * Robot::kControlPeriod / kIntegralTime, -limit, limit);
   feedforward_torque_ = std::clamp(command.torque_ff_nm + integral_torque_, -limit, limit);
   robot_->set_feedforward_torque(joint_, feedforward_torque_);
 }

@@ -10,7 +10,8 @@ namespace mrtsltp::sim {
 namespace {
 
 void require_finite(const robot::Vector6d& v, const char* what) {
-  if (!v.allFinite()) throw std::invalid_argument(std::string("Robot: ") + what + " has a non-finite entry");
+  if (!v.allFinite())
+    throw std::invalid_argument(std::string("Robot: ") + what + " has a non-finite entry");
 }
 
 }  // namespace
@@ -31,7 +32,8 @@ Robot::Robot(const std::string& mjcf_path, int substeps) : path_(mjcf_path), sub
     const std::string joint = "j" + std::to_string(i + 1);
     const std::string actuator = "act" + std::to_string(i + 1);
     const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
-    if (j < 0) throw ModelError("MJCF model '" + mjcf_path + "' has no joint named '" + joint + "'");
+    if (j < 0)
+      throw ModelError("MJCF model '" + mjcf_path + "' has no joint named '" + joint + "'");
     if (m->jnt_type[j] != mjJNT_HINGE) {
       throw ModelError("MJCF model '" + mjcf_path + "': joint '" + joint + "' is not a hinge");
     }
@@ -47,9 +49,10 @@ Robot::Robot(const std::string& mjcf_path, int substeps) : path_(mjcf_path), sub
     dof_adr_[i] = m->jnt_dofadr[j];
     actuator_[i] = a;
     model_damping_[i] = m->dof_damping[m->jnt_dofadr[j]];
-    model_force_limit_[i] = m->actuator_forcelimited[a]
-                                ? std::min(-m->actuator_forcerange[2 * a], m->actuator_forcerange[2 * a + 1])
-                                : std::numeric_limits<double>::infinity();
+    model_force_limit_[i] =
+        m->actuator_forcelimited[a]
+            ? std::min(-m->actuator_forcerange[2 * a], m->actuator_forcerange[2 * a + 1])
+            : std::numeric_limits<double>::infinity();
   }
   tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
   if (tcp_site_ < 0) throw ModelError("MJCF model '" + mjcf_path + "' has no site named 'tcp'");
@@ -127,7 +130,8 @@ int Robot::checked_joint(int joint) const {
     throw std::invalid_argument("Robot: joint index " + std::to_string(joint) + " is not in 0..5");
   }
   const int a = actuator_[joint];
-  if (model_->actuator_gaintype[a] != mjGAIN_FIXED || model_->actuator_biastype[a] != mjBIAS_AFFINE) {
+  if (model_->actuator_gaintype[a] != mjGAIN_FIXED ||
+      model_->actuator_biastype[a] != mjBIAS_AFFINE) {
     throw ModelError("MJCF model '" + path_ + "': actuator act" + std::to_string(joint + 1) +
                      " is not an affine position servo (gaintype fixed, biastype affine)");
   }
@@ -146,7 +150,9 @@ void Robot::set_servo_gains(int joint, double kp, double kv) {
   model_->actuator_biasprm[a * mjNBIAS + 2] = -kv;
 }
 
-double Robot::servo_kp(int joint) const { return model_->actuator_gainprm[checked_joint(joint) * mjNGAIN]; }
+double Robot::servo_kp(int joint) const {
+  return model_->actuator_gainprm[checked_joint(joint) * mjNGAIN];
+}
 
 double Robot::servo_kv(int joint) const {
   return -model_->actuator_biasprm[checked_joint(joint) * mjNBIAS + 2];
@@ -160,8 +166,9 @@ void Robot::step() {
   mj_kinematics(m, d);
   // MuJoCo resets the state silently when the accelerations blow up; that must not pass unseen.
   if (d->warning[mjWARN_BADQACC].number != bad_before) {
-    throw std::runtime_error("simulation of '" + path_ + "' diverged (bad accelerations) near t = " +
-                             std::to_string(d->time) + " s");
+    throw std::runtime_error("simulation of '" + path_ +
+                             "' diverged (bad accelerations) near t = " + std::to_string(d->time) +
+                             " s");
   }
 }
 
@@ -171,7 +178,8 @@ Eigen::Vector3d Robot::tcp_position_mm() const {
 
 Eigen::Isometry3d Robot::tcp_pose_mm() const {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * tcp_site_);
+  t.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat +
+                                                                              9 * tcp_site_);
   t.translation() = tcp_position_mm();
   return t;
 }

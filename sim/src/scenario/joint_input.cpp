@@ -18,13 +18,15 @@ planner::Waypoints task_space_input(const Scenario& scenario) {
   double start_time = 0;
   for (std::size_t i = 0; i < scenario.path.pieces.size(); ++i) {
     const TaskPiece& piece = scenario.path.pieces[i];
-    const std::string where =
-        scenario.file + ":" + std::to_string(piece.line) + ": path.pieces[" + std::to_string(i) + "]: ";
+    const std::string where = scenario.file + ":" + std::to_string(piece.line) + ": path.pieces[" +
+                              std::to_string(i) + "]: ";
     planner::Waypoints joints;
     try {
       const robot::TaskPath path = scenario_detail::piece_path(piece);
       const robot::SpeedProfile profile = scenario_detail::piece_profile(piece, path.length_mm());
-      joints = robot::to_joint_path(robot::paper_robot(), robot::sample_path(path, profile, scenario.path.rough_period_s), seed);
+      joints = robot::to_joint_path(robot::paper_robot(),
+                                    robot::sample_path(path, profile, scenario.path.rough_period_s),
+                                    seed);
     } catch (const robot::KinematicsError& e) {
       throw ScenarioError(where + e.what());
     } catch (const std::invalid_argument& e) {
@@ -32,10 +34,13 @@ planner::Waypoints task_space_input(const Scenario& scenario) {
     }
     if (i > 0) {
       Eigen::Index axis = 0;
-      const double jump = (joints.positions.front() - input.positions.back()).cwiseAbs().maxCoeff(&axis);
+      const double jump =
+          (joints.positions.front() - input.positions.back()).cwiseAbs().maxCoeff(&axis);
       if (jump > robot::kDefaultMaxJointStep) {
-        throw ScenarioError(where + "no inverse kinematics solution continues the previous piece's branch: joint " +
-                            std::to_string(axis + 1) + " would jump by " + number_text(jump) + " rad where they join");
+        throw ScenarioError(
+            where + "no inverse kinematics solution continues the previous piece's branch: joint " +
+            std::to_string(axis + 1) + " would jump by " + number_text(jump) +
+            " rad where they join");
       }
     }
     for (std::size_t k = i > 0 ? 1 : 0; k < joints.positions.size(); ++k) {
@@ -56,7 +61,8 @@ planner::Waypoints joint_input(const Scenario& scenario) {
     case PathConfig::Source::PaperCase:
       try {
         return robot::paper_joint_path(scenario.path.paper_case);
-      } catch (const std::exception& e) {  // KinematicsError, or invalid_argument for an unknown case
+      } catch (
+          const std::exception& e) {  // KinematicsError, or invalid_argument for an unknown case
         throw ScenarioError(scenario.file + ": path.paper_case: " + e.what());
       }
     case PathConfig::Source::TaskSpace: return task_space_input(scenario);

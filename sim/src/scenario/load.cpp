@@ -36,7 +36,9 @@ std::string read_text(const std::string& path) {
   const fs::file_status status = fs::status(path, error);
   if (!fs::exists(status)) fail(path, 0, 0, "", "file not found");
   if (!fs::is_regular_file(status)) fail(path, 0, 0, "", "not a regular file");
-  if (fs::file_size(path, error) > kMaxScenarioBytes) fail(path, 0, 0, "", "the file is larger than 1 MiB (long joint paths belong in a CSV file, path.joints.csv)");
+  if (fs::file_size(path, error) > kMaxScenarioBytes)
+    fail(path, 0, 0, "",
+         "the file is larger than 1 MiB (long joint paths belong in a CSV file, path.joints.csv)");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -48,14 +50,19 @@ std::string read_text(const std::string& path) {
 // to characters that are safe in a file name on every system.
 bool valid_name(const std::string& name) {
   return !name.empty() && name.size() <= 100 && name.front() != '.' &&
-         name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") == std::string::npos;
+         name.find_first_not_of(
+             "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") ==
+             std::string::npos;
 }
 
 std::string read_name(const std::optional<Value>& value, const std::string& file) {
-  constexpr const char* kRule = "must be 1 to 100 letters, digits, '.', '_' or '-', not starting with '.'";
+  constexpr const char* kRule =
+      "must be 1 to 100 letters, digits, '.', '_' or '-', not starting with '.'";
   if (!value) {
     const std::string stem = fs::path(file).stem().string();
-    if (!valid_name(stem)) fail(file, 0, 0, "name", std::string("not given, and the file's name ") + quoted(stem) + " " + kRule);
+    if (!valid_name(stem))
+      fail(file, 0, 0, "name",
+           std::string("not given, and the file's name ") + quoted(stem) + " " + kRule);
     return stem;
   }
   const std::string name = value->text();
@@ -63,7 +70,8 @@ std::string read_name(const std::optional<Value>& value, const std::string& file
   return name;
 }
 
-std::string read_model(const std::optional<Value>& value, const std::string& file, const fs::path& directory) {
+std::string read_model(const std::optional<Value>& value, const std::string& file,
+                       const fs::path& directory) {
   if (value) return resolve_file(*value, directory);
   // Scenarios live in scenarios/, the models next to it in models/; a scenario elsewhere gets the
   // robot of the source tree this program was built from.
@@ -72,8 +80,9 @@ std::string read_model(const std::optional<Value>& value, const std::string& fil
   std::error_code error;
   if (fs::is_regular_file(beside, error)) return beside.string();
   if (fs::is_regular_file(built, error)) return built.string();
-  fail(file, 0, 0, "model", "not given, and neither default exists: " + beside.string() + " (../models/robot6.xml " +
-                                "relative to the scenario) nor " + built.string());
+  fail(file, 0, 0, "model",
+       "not given, and neither default exists: " + beside.string() + " (../models/robot6.xml " +
+           "relative to the scenario) nor " + built.string());
 }
 
 }  // namespace
@@ -84,8 +93,8 @@ Scenario load_scenario(const std::string& path) {
   const std::string text = read_text(path);
   const YAML::Node document = parse_document(path, text);
   const Map top = root_value(&path, document)
-                      .map({"name", "description", "model", "max_sim_time_s", "limits", "planner", "path", "events",
-                            "drive", "bus", "faults", "thresholds", "render"});
+                      .map({"name", "description", "model", "max_sim_time_s", "limits", "planner",
+                            "path", "events", "drive", "bus", "faults", "thresholds", "render"});
   Scenario scenario;
   std::error_code error;
   const fs::path file = fs::absolute(path, error).lexically_normal();
@@ -97,7 +106,8 @@ Scenario load_scenario(const std::string& path) {
   // Read first: every time in the file must lie within the run.
   if (auto v = top.get("max_sim_time_s")) {
     scenario.max_sim_time_s = v->positive();
-    if (scenario.max_sim_time_s > kMaxSimTime) v->fail("must be at most " + number_text(kMaxSimTime) + " s, got " + v->text());
+    if (scenario.max_sim_time_s > kMaxSimTime)
+      v->fail("must be at most " + number_text(kMaxSimTime) + " s, got " + v->text());
   }
   scenario.limits = read_limits(top.get("limits"));
   scenario.planner = read_planner(top.get("planner"));
@@ -105,7 +115,8 @@ Scenario load_scenario(const std::string& path) {
   scenario.events = read_events(top.get("events"), scenario.max_sim_time_s);
   scenario.drive = read_drive(top.get("drive"));
   scenario.bus = read_bus(top.get("bus"), scenario.max_sim_time_s, scenario.drive.cycle_time_s);
-  scenario.faults = read_faults(top.get("faults"), scenario.max_sim_time_s, scenario.drive.cycle_time_s);
+  scenario.faults =
+      read_faults(top.get("faults"), scenario.max_sim_time_s, scenario.drive.cycle_time_s);
   scenario.thresholds = read_thresholds(top.get("thresholds"));
   scenario.render = read_render(top.get("render"), scenario.max_sim_time_s);
   return scenario;

@@ -3,9 +3,9 @@
 // `pieces` lists task-space lines and arcs for joint_input to interpolate and invert.
 #include <cmath>
 
+#include "joint_csv.hpp"
 #include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/robot/path.hpp"
-#include "joint_csv.hpp"
 #include "sections.hpp"
 
 namespace mrtsltp::sim::scenario_detail {
@@ -19,8 +19,9 @@ std::optional<std::string> range_violation(int axis, double q) {
   const double low = range.min_deg * kPi / 180, high = range.max_deg * kPi / 180;
   constexpr double kTolerance = 1e-9;  // as in_range()
   if (q >= low - kTolerance && q <= high + kTolerance) return std::nullopt;
-  return "q" + std::to_string(axis + 1) + " = " + number_text(q) + " rad is outside the joint's range [" +
-         number_text(low) + ", " + number_text(high) + "] rad (table 1)";
+  return "q" + std::to_string(axis + 1) + " = " + number_text(q) +
+         " rad is outside the joint's range [" + number_text(low) + ", " + number_text(high) +
+         "] rad (table 1)";
 }
 
 bool has_distinct_positions(const std::vector<Eigen::VectorXd>& positions) {
@@ -57,14 +58,16 @@ void read_inline_joints(const Map& joints, PathConfig& path) {
     path.joints.positions.push_back(q);
   }
   if (!has_distinct_positions(path.joints.positions)) {
-    positions.fail("needs at least 2 distinct positions, got " + std::to_string(rows.size()) + " position" +
-                   (rows.size() == 1 ? "" : "s") + (rows.size() > 1 ? ", all equal" : ""));
+    positions.fail("needs at least 2 distinct positions, got " + std::to_string(rows.size()) +
+                   " position" + (rows.size() == 1 ? "" : "s") +
+                   (rows.size() > 1 ? ", all equal" : ""));
   }
   if (const std::optional<Value> times = joints.get("times_s")) {
     for (const Value& t : times->list(rows.size())) {
       const double value = t.number();
       if (!path.joints.times.empty() && !(value > path.joints.times.back())) {
-        t.fail("times must increase strictly, got " + t.text() + " after " + number_text(path.joints.times.back()));
+        t.fail("times must increase strictly, got " + t.text() + " after " +
+               number_text(path.joints.times.back()));
       }
       path.joints.times.push_back(value);
     }
@@ -75,7 +78,8 @@ void read_joints(const Value& value, const std::filesystem::path& directory, Pat
   const Map joints = value.map({"csv", "positions", "times_s"});
   if (const std::optional<Value> csv = joints.get("csv")) {
     for (const char* inline_key : {"positions", "times_s"}) {
-      if (auto v = joints.get(inline_key)) v->fail("give either csv (with its own t column) or positions");
+      if (auto v = joints.get(inline_key))
+        v->fail("give either csv (with its own t column) or positions");
     }
     read_csv_joints(*csv, directory, path);
   } else {
@@ -89,7 +93,8 @@ PathConfig read_path(const Value& section, const std::filesystem::path& director
   const Map map = section.map({"joints", "paper_case", "pieces", "rough_period_s", "ik_seed_rad"});
   const auto sources = map.present({"joints", "paper_case", "pieces"});
   if (sources.empty()) section.fail("needs one of joints, paper_case or pieces");
-  if (sources.size() > 1) sources[1].second.fail("a path has one source; " + sources[0].first + " is given too");
+  if (sources.size() > 1)
+    sources[1].second.fail("a path has one source; " + sources[0].first + " is given too");
   const std::string source = sources[0].first;
   if (source != "pieces") {
     for (const char* key : {"rough_period_s", "ik_seed_rad"}) {

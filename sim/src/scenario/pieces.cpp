@@ -28,11 +28,14 @@ Eigen::Vector3d read_point(const Value& value) {
 Eigen::Matrix3d read_orientation(const Value& value) {
   if (value.is_map()) {
     const std::vector<double> rpy = value.map({"rpy_rad"}).require("rpy_rad").numbers(3);
-    return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+    return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
             Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
         .toRotationMatrix();
   }
-  if (!value.is_list()) value.fail("expected a rotation (3 rows of 3 numbers, or {rpy_rad: [r, p, y]}), got " + value.describe());
+  if (!value.is_list())
+    value.fail("expected a rotation (3 rows of 3 numbers, or {rpy_rad: [r, p, y]}), got " +
+               value.describe());
   Eigen::Matrix3d r;
   const std::vector<Value> rows = value.list(3);
   for (int i = 0; i < 3; ++i) {
@@ -64,17 +67,21 @@ Eigen::Matrix3d interpolated_middle(const TaskPiece& p) {
   const double to_end = angle_between(p.middle - p.start, p.end - p.start);
   // Collinear points have no circle: any fraction will do, TaskPath::arc rejects them.
   const double fraction = to_middle + to_end > 0 ? to_middle / (to_middle + to_end) : 0.5;
-  return Eigen::Quaterniond(p.start_orientation).slerp(fraction, Eigen::Quaterniond(p.end_orientation)).toRotationMatrix();
+  return Eigen::Quaterniond(p.start_orientation)
+      .slerp(fraction, Eigen::Quaterniond(p.end_orientation))
+      .toRotationMatrix();
 }
 
-const std::vector<std::string> kOrientationKeys = {"orientation", "start_orientation", "middle_orientation",
-                                                   "end_orientation"};
+const std::vector<std::string> kOrientationKeys = {"orientation", "start_orientation",
+                                                   "middle_orientation", "end_orientation"};
 
-void read_orientations(const Map& map, TaskPiece& piece, const TaskPiece* previous, const std::string& previous_name) {
+void read_orientations(const Map& map, TaskPiece& piece, const TaskPiece* previous,
+                       const std::string& previous_name) {
   const std::optional<Value> whole = map.get("orientation");
   if (whole) {
     for (std::size_t k = 1; k < kOrientationKeys.size(); ++k) {
-      if (auto v = map.get(kOrientationKeys[k])) v->fail("give either orientation (the whole piece) or start/middle/end_orientation");
+      if (auto v = map.get(kOrientationKeys[k]))
+        v->fail("give either orientation (the whole piece) or start/middle/end_orientation");
     }
   }
   const std::optional<Value> start = whole ? whole : map.get("start_orientation");
@@ -83,8 +90,10 @@ void read_orientations(const Map& map, TaskPiece& piece, const TaskPiece* previo
     if (previous) {
       const double angle = rotation_angle(previous->end_orientation, piece.start_orientation);
       if (angle > kJoinTolerance) {
-        start->fail("the piece starts turned " + number_text(angle) + " rad from where " + previous_name +
-                    " ends; leave the start orientation out and give end_orientation to turn along the piece");
+        start->fail("the piece starts turned " + number_text(angle) + " rad from where " +
+                    previous_name +
+                    " ends; leave the start orientation out and give end_orientation to turn along "
+                    "the piece");
       }
     }
   } else if (previous) {
@@ -106,12 +115,13 @@ void read_orientations(const Map& map, TaskPiece& piece, const TaskPiece* previo
   }
 }
 
-void read_positions(const Map& map, TaskPiece& piece, const TaskPiece* previous, const std::string& previous_name) {
+void read_positions(const Map& map, TaskPiece& piece, const TaskPiece* previous,
+                    const std::string& previous_name) {
   if (const std::optional<Value> start = map.get("start_mm")) {
     piece.start = read_point(*start);
     if (previous && (piece.start - previous->end).norm() > kJoinTolerance) {
-      start->fail("the piece starts " + number_text((piece.start - previous->end).norm()) + " mm from where " +
-                  previous_name + " ends; leave start_mm out to join them");
+      start->fail("the piece starts " + number_text((piece.start - previous->end).norm()) +
+                  " mm from where " + previous_name + " ends; leave start_mm out to join them");
     }
   } else if (previous) {
     piece.start = previous->end;
@@ -129,7 +139,8 @@ void read_positions(const Map& map, TaskPiece& piece, const TaskPiece* previous,
 void read_profile(const Map& map, TaskPiece& piece) {
   piece.speed_mm_s = map.require("speed_mm_s").positive();
   std::string profile = "constant";
-  if (const std::optional<Value> v = map.get("profile")) profile = v->choice({"constant", "trapezoidal", "s_type"});
+  if (const std::optional<Value> v = map.get("profile"))
+    profile = v->choice({"constant", "trapezoidal", "s_type"});
   piece.profile = profile == "constant"      ? TaskPiece::Profile::Constant
                   : profile == "trapezoidal" ? TaskPiece::Profile::Trapezoidal
                                              : TaskPiece::Profile::SType;
@@ -157,17 +168,21 @@ robot::TaskPath piece_path(const TaskPiece& piece) {
     return t;
   };
   if (piece.kind == TaskPiece::Kind::Line) {
-    return robot::TaskPath::line(pose(piece.start, piece.start_orientation), pose(piece.end, piece.end_orientation));
+    return robot::TaskPath::line(pose(piece.start, piece.start_orientation),
+                                 pose(piece.end, piece.end_orientation));
   }
-  return robot::TaskPath::arc(pose(piece.start, piece.start_orientation), pose(piece.middle, piece.middle_orientation),
-                       pose(piece.end, piece.end_orientation), true);
+  return robot::TaskPath::arc(pose(piece.start, piece.start_orientation),
+                              pose(piece.middle, piece.middle_orientation),
+                              pose(piece.end, piece.end_orientation), true);
 }
 
 robot::SpeedProfile piece_profile(const TaskPiece& piece, double length_mm) {
   switch (piece.profile) {
-    case TaskPiece::Profile::Trapezoidal: return robot::SpeedProfile::trapezoidal(length_mm, piece.speed_mm_s, piece.accel_mm_s2);
+    case TaskPiece::Profile::Trapezoidal:
+      return robot::SpeedProfile::trapezoidal(length_mm, piece.speed_mm_s, piece.accel_mm_s2);
     case TaskPiece::Profile::SType:
-      return robot::SpeedProfile::s_type(length_mm, piece.speed_mm_s, piece.accel_mm_s2, piece.jerk_mm_s3);
+      return robot::SpeedProfile::s_type(length_mm, piece.speed_mm_s, piece.accel_mm_s2,
+                                         piece.jerk_mm_s3);
     case TaskPiece::Profile::Constant: break;
   }
   return robot::SpeedProfile::constant(length_mm, piece.speed_mm_s);
@@ -180,19 +195,22 @@ std::vector<TaskPiece> read_pieces(const Value& list, double rough_period_s) {
   double positions = 0;  // rough-interpolation points the pieces will make
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Value& entry = entries[i];
-    const Map map = entry.map({"kind", "start_mm", "middle_mm", "end_mm", "orientation", "start_orientation",
-                               "middle_orientation", "end_orientation", "speed_mm_s", "profile", "accel_mm_s2",
-                               "jerk_mm_s3"});
+    const Map map = entry.map({"kind", "start_mm", "middle_mm", "end_mm", "orientation",
+                               "start_orientation", "middle_orientation", "end_orientation",
+                               "speed_mm_s", "profile", "accel_mm_s2", "jerk_mm_s3"});
     TaskPiece piece;
     piece.line = entry.line();
-    piece.kind = map.require("kind").choice({"line", "arc"}) == "line" ? TaskPiece::Kind::Line : TaskPiece::Kind::Arc;
+    piece.kind = map.require("kind").choice({"line", "arc"}) == "line" ? TaskPiece::Kind::Line
+                                                                       : TaskPiece::Kind::Arc;
     const TaskPiece* previous = pieces.empty() ? nullptr : &pieces.back();
     const std::string previous_name = list.field() + "[" + std::to_string(i - 1) + "]";
     read_positions(map, piece, previous, previous_name);
     read_orientations(map, piece, previous, previous_name);
     read_profile(map, piece);
     double duration = 0;
-    check_with_library(entry, [&] { duration = piece_profile(piece, piece_path(piece).length_mm()).duration_s(); });
+    check_with_library(entry, [&] {
+      duration = piece_profile(piece, piece_path(piece).length_mm()).duration_s();
+    });
     positions += duration / rough_period_s + 1;
     if (positions > static_cast<double>(kMaxPositions)) {
       entry.fail("the pieces up to this one make more than " + std::to_string(kMaxPositions) +

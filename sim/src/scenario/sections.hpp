@@ -34,7 +34,8 @@ Thresholds read_thresholds(const std::optional<Value>& section);
 RenderConfig read_render(const std::optional<Value>& section, double max_sim_time_s);
 
 // timeline.cpp: sorted by time; times within [0, max_sim_time_s].
-std::vector<io::TimedCommand> read_events(const std::optional<Value>& section, double max_sim_time_s);
+std::vector<io::TimedCommand> read_events(const std::optional<Value>& section,
+                                          double max_sim_time_s);
 std::vector<FaultInjection> read_faults(const std::optional<Value>& section, double max_sim_time_s,
                                         double cycle_time_s);
 

@@ -20,12 +20,15 @@ constexpr std::uint64_t kMaxU64 = std::numeric_limits<std::uint64_t>::max();
 constexpr int kMaxBufferSamples = 1'000'000;
 
 planner::AxisLimits paper_limits() {
-  return {Eigen::VectorXd::Constant(kAxes, kPaperMaxVelocity), Eigen::VectorXd::Constant(kAxes, kPaperMaxAcceleration)};
+  return {Eigen::VectorXd::Constant(kAxes, kPaperMaxVelocity),
+          Eigen::VectorXd::Constant(kAxes, kPaperMaxAcceleration)};
 }
 
 // One number for all axes, or a list of one per axis; each checked by validate(AxisLimits).
-void read_axis_values(const Value& value, Eigen::VectorXd planner::AxisLimits::*member, planner::AxisLimits& limits) {
-  const std::vector<Value> elements = value.is_list() ? value.list(kAxes) : std::vector<Value>(kAxes, value);
+void read_axis_values(const Value& value, Eigen::VectorXd planner::AxisLimits::*member,
+                      planner::AxisLimits& limits) {
+  const std::vector<Value> elements =
+      value.is_list() ? value.list(kAxes) : std::vector<Value>(kAxes, value);
   for (int j = 0; j < kAxes; ++j) {
     const double x = elements[static_cast<std::size_t>(j)].number();
     planner::AxisLimits probe = paper_limits();
@@ -35,7 +38,8 @@ void read_axis_values(const Value& value, Eigen::VectorXd planner::AxisLimits::*
   }
 }
 
-std::optional<Map> section_map(const std::optional<Value>& section, std::initializer_list<const char*> keys) {
+std::optional<Map> section_map(const std::optional<Value>& section,
+                               std::initializer_list<const char*> keys) {
   if (!section) return std::nullopt;
   return section->map(keys);
 }
@@ -46,8 +50,10 @@ planner::AxisLimits read_limits(const std::optional<Value>& section) {
   planner::AxisLimits limits = paper_limits();
   const auto map = section_map(section, {"max_velocity_rad_s", "max_acceleration_rad_s2"});
   if (!map) return limits;
-  if (auto v = map->get("max_velocity_rad_s")) read_axis_values(*v, &planner::AxisLimits::max_velocity, limits);
-  if (auto v = map->get("max_acceleration_rad_s2")) read_axis_values(*v, &planner::AxisLimits::max_acceleration, limits);
+  if (auto v = map->get("max_velocity_rad_s"))
+    read_axis_values(*v, &planner::AxisLimits::max_velocity, limits);
+  if (auto v = map->get("max_acceleration_rad_s2"))
+    read_axis_values(*v, &planner::AxisLimits::max_acceleration, limits);
   return limits;
 }
 
@@ -60,7 +66,8 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
   // are valid by then, so the message is about this one).
   planner::PlannerOptions& options = config.options;
   if (auto v = map->get("lookahead")) {
-    options.lookahead = static_cast<int>(v->integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    options.lookahead = static_cast<int>(
+        v->integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     check_with_library(*v, [&] { planner::validate(options); });
   }
   if (auto v = map->get("interpolation_period_s")) {
@@ -68,7 +75,8 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
     check_with_library(*v, [&] { planner::validate(options); });
     // The communication task feeds the drives one sample per bus cycle (the paper's 1 ms).
     if (std::abs(options.period - ethercat::DriveParameters{}.cycle_time_s) > 1e-12) {
-      v->fail("must equal the drives' cycle of " + number_text(ethercat::DriveParameters{}.cycle_time_s) +
+      v->fail("must equal the drives' cycle of " +
+              number_text(ethercat::DriveParameters{}.cycle_time_s) +
               " s (one sample per EtherCAT cycle), got " + number_text(options.period));
     }
   }
@@ -83,36 +91,43 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
   const double cycles = std::round(ratio);
   const Value at = map->has("planning_period_s") ? *map->get("planning_period_s") : map->self();
   const auto fail_planning_period = [&](const std::string& what) {
-    scenario_detail::fail(at.file(), at.line(), at.column(), map->field_of("planning_period_s"), what);
+    scenario_detail::fail(at.file(), at.line(), at.column(), map->field_of("planning_period_s"),
+                          what);
   };
   if (cycles < 1 || std::abs(ratio - cycles) > 1e-9 * ratio) {
-    fail_planning_period("must be a whole multiple of interpolation_period_s (" + number_text(T) + " s), got " +
-                         number_text(config.planning_period_s) + " s");
+    fail_planning_period("must be a whole multiple of interpolation_period_s (" + number_text(T) +
+                         " s), got " + number_text(config.planning_period_s) + " s");
   }
   if (cycles > kMaxBufferSamples) {
-    fail_planning_period("is " + number_text(cycles) + " interpolation periods, more than buffer 3 can hold (" +
+    fail_planning_period("is " + number_text(cycles) +
+                         " interpolation periods, more than buffer 3 can hold (" +
                          std::to_string(kMaxBufferSamples) + ")");
   }
   // Buffer 3 is refilled once per planning period, and the communication task drains `cycles` of
   // it in that time: less would underrun by construction.
   if (auto v = map->get("buffer_samples")) {
-    config.buffer_samples = static_cast<int>(v->integer(static_cast<long long>(cycles), kMaxBufferSamples));
+    config.buffer_samples =
+        static_cast<int>(v->integer(static_cast<long long>(cycles), kMaxBufferSamples));
   } else {
     config.buffer_samples = std::max(config.buffer_samples, static_cast<int>(cycles));
   }
-  // Each tap delays the trajectory by one period; 10000 of them (10 s at 1 ms) is no filter any more.
-  if (auto v = map->get("filter_taps")) config.filter_taps = static_cast<int>(v->integer(0, 10'000));
+  // Each tap delays the trajectory by one period; 10000 of them (10 s at 1 ms) is no filter any
+  // more.
+  if (auto v = map->get("filter_taps"))
+    config.filter_taps = static_cast<int>(v->integer(0, 10'000));
   return config;
 }
 
 ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
   ethercat::DriveParameters drive;
-  const auto map = section_map(section, {"use_velocity_offset", "use_torque_offset", "max_missed_frames",
-                                         "following_error_window_rad", "following_error_timeout_ms"});
+  const auto map =
+      section_map(section, {"use_velocity_offset", "use_torque_offset", "max_missed_frames",
+                            "following_error_window_rad", "following_error_timeout_ms"});
   if (!map) return drive;
   if (auto v = map->get("use_velocity_offset")) drive.use_velocity_offset = v->flag();
   if (auto v = map->get("use_torque_offset")) drive.use_torque_offset = v->flag();
-  if (auto v = map->get("max_missed_frames")) drive.max_missed_frames = static_cast<std::uint32_t>(v->unsigned_integer(kMaxU32));
+  if (auto v = map->get("max_missed_frames"))
+    drive.max_missed_frames = static_cast<std::uint32_t>(v->unsigned_integer(kMaxU32));
   if (auto v = map->get("following_error_timeout_ms")) {
     drive.following_error_timeout_ms = static_cast<std::uint32_t>(v->unsigned_integer(kMaxU32));
   }
@@ -121,19 +136,23 @@ ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
     const double per_rad = ethercat::counts_per_rad(drive.encoder_bits, drive.gear_ratio);
     const double counts = std::round(v->non_negative() * per_rad);
     const std::string context = " (" + v->text() + " rad is " + number_text(counts) + " counts)";
-    if (counts > kMaxU32) v->fail("too large for the drive's 32-bit following error window" + context);
+    if (counts > kMaxU32)
+      v->fail("too large for the drive's 32-bit following error window" + context);
     ethercat::DriveParameters probe;
     probe.following_error_window_counts = static_cast<std::uint32_t>(counts);
-    check_with_library(*v, [&] { ethercat::validate(probe); }, context);
+    check_with_library(
+        *v, [&] { ethercat::validate(probe); }, context);
     drive.following_error_window_counts = probe.following_error_window_counts;
   }
   return drive;
 }
 
-ethercat::BusParameters read_bus(const std::optional<Value>& section, double max_sim_time_s, double cycle_time_s) {
+ethercat::BusParameters read_bus(const std::optional<Value>& section, double max_sim_time_s,
+                                 double cycle_time_s) {
   ethercat::BusParameters bus;
-  const auto map = section_map(section, {"output_delay_cycles", "input_delay_cycles", "jitter_probability",
-                                         "loss_probability", "lost_cycles", "seed"});
+  const auto map =
+      section_map(section, {"output_delay_cycles", "input_delay_cycles", "jitter_probability",
+                            "loss_probability", "lost_cycles", "seed"});
   if (!map) return bus;
   const auto checked = [](const Value& v, auto member, auto value) {
     ethercat::BusParameters probe;
@@ -159,7 +178,8 @@ ethercat::BusParameters read_bus(const std::optional<Value>& section, double max
     for (const Value& element : v->list()) {
       const std::uint64_t cycle = element.unsigned_integer(kMaxU64);
       if (static_cast<double>(cycle) * cycle_time_s > max_sim_time_s) {
-        element.fail("cycle " + element.text() + " is at " + number_text(static_cast<double>(cycle) * cycle_time_s) +
+        element.fail("cycle " + element.text() + " is at " +
+                     number_text(static_cast<double>(cycle) * cycle_time_s) +
                      " s, after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
       }
       bus.lost_cycles.push_back(cycle);
@@ -172,17 +192,20 @@ ethercat::BusParameters read_bus(const std::optional<Value>& section, double max
 
 Thresholds read_thresholds(const std::optional<Value>& section) {
   Thresholds thresholds;
-  const auto map = section_map(section, {"max_joint_error_rad", "max_cartesian_error_mm", "max_vel_ratio",
-                                         "max_acc_ratio", "max_duration_s", "expected_fault"});
+  const auto map =
+      section_map(section, {"max_joint_error_rad", "max_cartesian_error_mm", "max_vel_ratio",
+                            "max_acc_ratio", "max_duration_s", "expected_fault"});
   if (!map) return thresholds;
   if (auto v = map->get("max_joint_error_rad")) thresholds.max_joint_error_rad = v->positive();
-  if (auto v = map->get("max_cartesian_error_mm")) thresholds.max_cartesian_error_mm = v->positive();
+  if (auto v = map->get("max_cartesian_error_mm"))
+    thresholds.max_cartesian_error_mm = v->positive();
   if (auto v = map->get("max_vel_ratio")) thresholds.max_vel_ratio = v->positive();
   if (auto v = map->get("max_acc_ratio")) thresholds.max_acc_ratio = v->positive();
   if (auto v = map->get("max_duration_s")) thresholds.max_duration_s = v->positive();
   if (auto v = map->get("expected_fault")) {
     // The faults a scenario can provoke (faults: block_joint, lose_frames_s, stall_planner_s).
-    const FaultKind expectable[] = {FaultKind::FollowingError, FaultKind::Watchdog, FaultKind::Underrun};
+    const FaultKind expectable[] = {FaultKind::FollowingError, FaultKind::Watchdog,
+                                    FaultKind::Underrun};
     std::vector<std::string> names{"none"};
     for (const FaultKind kind : expectable) names.push_back(fault_kind_name(kind));
     const std::string fault = v->choice(names);
@@ -202,7 +225,8 @@ RenderConfig read_render(const std::optional<Value>& section, double max_sim_tim
     for (const Value& element : v->list()) {
       const double t = element.non_negative();
       if (t > max_sim_time_s) {
-        element.fail("frame at " + element.text() + " s is after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
+        element.fail("frame at " + element.text() + " s is after max_sim_time_s (" +
+                     number_text(max_sim_time_s) + " s)");
       }
       render.frame_times_s.push_back(t);
     }

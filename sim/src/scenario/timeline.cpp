@@ -11,14 +11,16 @@ namespace mrtsltp::sim::scenario_detail {
 namespace {
 
 // The entry's action: the one present of `actions`.
-std::pair<std::string, Value> action_of(const Value& entry, const Map& map, const std::vector<std::string>& actions) {
+std::pair<std::string, Value> action_of(const Value& entry, const Map& map,
+                                        const std::vector<std::string>& actions) {
   const auto found = map.present(actions);
   if (found.empty()) {
     std::string names;
     for (const std::string& key : actions) names += (names.empty() ? "" : ", ") + key;
     entry.fail("needs one of " + names);
   }
-  if (found.size() > 1) found[1].second.fail("an entry has one action; " + found[0].first + " is given too");
+  if (found.size() > 1)
+    found[1].second.fail("an entry has one action; " + found[0].first + " is given too");
   return found[0];
 }
 
@@ -28,7 +30,8 @@ double read_time(const Map& map, double max_sim_time_s) {
   // The command schedule's own rule for times, on a schedule of one stop at t.
   check_with_library(at, [&] { io::CommandSchedule({{io::TimedCommand::Kind::Stop, t, 1}}); });
   if (t > max_sim_time_s) {
-    at.fail("at " + at.text() + " s is after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
+    at.fail("at " + at.text() + " s is after max_sim_time_s (" + number_text(max_sim_time_s) +
+            " s)");
   }
   return t;
 }
@@ -41,13 +44,15 @@ void require_true(const Value& value) {
 std::vector<std::size_t> order_by_time(const std::vector<double>& times) {
   std::vector<std::size_t> order(times.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
   return order;
 }
 
 }  // namespace
 
-std::vector<io::TimedCommand> read_events(const std::optional<Value>& section, double max_sim_time_s) {
+std::vector<io::TimedCommand> read_events(const std::optional<Value>& section,
+                                          double max_sim_time_s) {
   if (!section) return {};
   std::vector<io::TimedCommand> events;
   std::vector<Value> actions;
@@ -75,7 +80,8 @@ std::vector<io::TimedCommand> read_events(const std::optional<Value>& section, d
     const io::TimedCommand& c = events[i];
     if (c.kind == io::TimedCommand::Kind::Stop) stopped = true;
     if (c.kind == io::TimedCommand::Kind::Resume) {
-      if (!stopped) actions[i].fail("resume at " + number_text(c.time) + " s without an earlier stop");
+      if (!stopped)
+        actions[i].fail("resume at " + number_text(c.time) + " s without an earlier stop");
       stopped = false;
     }
     sorted.push_back(c);
@@ -91,20 +97,24 @@ std::vector<FaultInjection> read_faults(const std::optional<Value>& section, dou
     const Map map = entry.map({"at_s", "block_joint", "lose_frames_s", "stall_planner_s"});
     FaultInjection fault;
     fault.time_s = read_time(map, max_sim_time_s);
-    const auto [name, value] = action_of(entry, map, {"block_joint", "lose_frames_s", "stall_planner_s"});
+    const auto [name, value] =
+        action_of(entry, map, {"block_joint", "lose_frames_s", "stall_planner_s"});
     if (name == "block_joint") {
       fault.kind = FaultInjection::Kind::BlockJoint;
       fault.axis = static_cast<int>(value.integer(1, kAxes)) - 1;  // the file counts joints from 1
     } else {
-      fault.kind = name == "lose_frames_s" ? FaultInjection::Kind::LoseFrames : FaultInjection::Kind::StallPlanner;
+      fault.kind = name == "lose_frames_s" ? FaultInjection::Kind::LoseFrames
+                                           : FaultInjection::Kind::StallPlanner;
       fault.duration_s = value.positive();
       if (fault.duration_s < cycle_time_s) {
-        value.fail("must be at least one bus cycle (" + number_text(cycle_time_s) + " s), got " + value.text());
+        value.fail("must be at least one bus cycle (" + number_text(cycle_time_s) + " s), got " +
+                   value.text());
       }
       if (fault.time_s + fault.duration_s > max_sim_time_s) {
-        value.fail(std::string(name == "lose_frames_s" ? "the frames are lost" : "the planner stalls") + " until " +
-                   number_text(fault.time_s + fault.duration_s) +
-                   " s, after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
+        value.fail(
+            std::string(name == "lose_frames_s" ? "the frames are lost" : "the planner stalls") +
+            " until " + number_text(fault.time_s + fault.duration_s) +
+            " s, after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
       }
     }
     faults.push_back(fault);

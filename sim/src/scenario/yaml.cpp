@@ -40,8 +40,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
   return d[a.size()][b.size()];
@@ -51,7 +53,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 // (`speed` for `speed_mm_s`), else the nearest within a third of its length in edits.
 std::optional<std::string> nearest(const std::string& key, const std::vector<std::string>& known) {
   for (const std::string& candidate : known) {
-    if (candidate.size() > key.size() && candidate.compare(0, key.size(), key) == 0 && candidate[key.size()] == '_') {
+    if (candidate.size() > key.size() && candidate.compare(0, key.size(), key) == 0 &&
+        candidate[key.size()] == '_') {
       return candidate;
     }
   }
@@ -60,7 +63,8 @@ std::optional<std::string> nearest(const std::string& key, const std::vector<std
   for (const std::string& k : known) {
     // The distance is at least the difference in length: skip without building the table, which
     // also keeps a huge key from the file from costing time or memory.
-    const std::size_t length_difference = key.size() > k.size() ? key.size() - k.size() : k.size() - key.size();
+    const std::size_t length_difference =
+        key.size() > k.size() ? key.size() - k.size() : k.size() - key.size();
     if (length_difference >= best_distance) continue;
     const std::size_t d = edit_distance(key, k);
     if (d < best_distance) {
@@ -80,14 +84,17 @@ std::string choice_hint(const std::string& word, const std::vector<std::string>&
   return hint;
 }
 
-void fail(const std::string& file, int line, int column, const std::string& field, const std::string& what) {
+void fail(const std::string& file, int line, int column, const std::string& field,
+          const std::string& what) {
   std::string message = file;
   if (line > 0) message += ":" + std::to_string(line);
   if (line > 0 && column > 0) message += ":" + std::to_string(column);
   message += ": ";
   // A field path is built of the file's keys, which may be anything; keep the message readable.
   constexpr std::size_t kMaxField = 120;
-  if (!field.empty()) message += printable(field.size() > kMaxField ? field.substr(0, kMaxField) + "..." : field) + ": ";
+  if (!field.empty())
+    message +=
+        printable(field.size() > kMaxField ? field.substr(0, kMaxField) + "..." : field) + ": ";
   message += printable(what);
   throw ScenarioError(message);
 }
@@ -106,7 +113,9 @@ std::string number_text(double value) {
 Value::Value(const std::string* file, YAML::Node node, std::string field, int line, int column)
     : file_(file), node_(std::move(node)), field_(std::move(field)), line_(line), column_(column) {}
 
-void Value::fail(const std::string& what) const { scenario_detail::fail(*file_, line_, column_, field_, what); }
+void Value::fail(const std::string& what) const {
+  scenario_detail::fail(*file_, line_, column_, field_, what);
+}
 
 std::string Value::describe() const {
   if (node_.IsMap()) return "a map";
@@ -119,15 +128,18 @@ std::string Value::describe() const {
 // reads "1.5" and !!str 1.5 as text.
 std::string Value::scalar_for_number(const char* expected) const {
   if (!node_.IsScalar()) fail(std::string("expected ") + expected + ", got " + describe());
-  if (node_.Tag() == "!") fail(std::string("expected ") + expected + ", got the quoted text " + quoted(node_.Scalar()));
-  if (node_.Tag() != "?") fail(std::string("expected ") + expected + ", got a value tagged " + quoted(node_.Tag()));
+  if (node_.Tag() == "!")
+    fail(std::string("expected ") + expected + ", got the quoted text " + quoted(node_.Scalar()));
+  if (node_.Tag() != "?")
+    fail(std::string("expected ") + expected + ", got a value tagged " + quoted(node_.Tag()));
   return node_.Scalar();
 }
 
 double Value::number() const {
   const std::string text = scalar_for_number("a number");
   std::string lower = text;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan") {
     fail("must be a finite number, got " + quoted(text));
   }
@@ -136,8 +148,10 @@ double Value::number() const {
   if (first != last && *first == '+') ++first;
   double value = 0;
   const auto [end, error] = std::from_chars(first, last, value);
-  if (error == std::errc::result_out_of_range) fail(quoted(text) + " is out of the range of a double");
-  if (text.empty() || error != std::errc() || end != last) fail("expected a number, got " + quoted(text));
+  if (error == std::errc::result_out_of_range)
+    fail(quoted(text) + " is out of the range of a double");
+  if (text.empty() || error != std::errc() || end != last)
+    fail("expected a number, got " + quoted(text));
   if (!std::isfinite(value)) fail("must be a finite number, got " + quoted(text));
   return value;
 }
@@ -161,10 +175,14 @@ long long Value::integer(long long min, long long max) const {
   if (first != last && *first == '+') ++first;
   long long value = 0;
   const auto [end, error] = std::from_chars(first, last, value);
-  if (error == std::errc::result_out_of_range) fail("must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " + quoted(text));
-  if (text.empty() || error != std::errc() || end != last) fail("expected a whole number, got " + quoted(text));
+  if (error == std::errc::result_out_of_range)
+    fail("must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
+         quoted(text));
+  if (text.empty() || error != std::errc() || end != last)
+    fail("expected a whole number, got " + quoted(text));
   if (value < min || value > max) {
-    fail("must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " + text);
+    fail("must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
+         text);
   }
   return value;
 }
@@ -183,8 +201,10 @@ std::uint64_t Value::unsigned_integer(std::uint64_t max) const {
   }
   std::uint64_t value = 0;
   const auto [end, error] = std::from_chars(first, last, value);
-  if (error == std::errc::result_out_of_range) fail("must be at most " + std::to_string(max) + ", got " + quoted(text));
-  if (text.empty() || error != std::errc() || end != last) fail("expected a whole number, got " + quoted(text));
+  if (error == std::errc::result_out_of_range)
+    fail("must be at most " + std::to_string(max) + ", got " + quoted(text));
+  if (text.empty() || error != std::errc() || end != last)
+    fail("expected a whole number, got " + quoted(text));
   if (value > max) fail("must be at most " + std::to_string(max) + ", got " + text);
   return value;
 }
@@ -215,16 +235,18 @@ std::vector<Value> Value::list() const {
   elements.reserve(node_.size());
   for (const YAML::Node& element : node_) {
     const YAML::Mark mark = element.Mark();
-    elements.emplace_back(file_, element, field_ + "[" + std::to_string(elements.size()) + "]", mark.line + 1,
-                          mark.column + 1);
+    elements.emplace_back(file_, element, field_ + "[" + std::to_string(elements.size()) + "]",
+                          mark.line + 1, mark.column + 1);
   }
   return elements;
 }
 
 std::vector<Value> Value::list(std::size_t n) const {
-  if (!node_.IsSequence()) fail("expected a list of " + std::to_string(n) + " values, got " + describe());
+  if (!node_.IsSequence())
+    fail("expected a list of " + std::to_string(n) + " values, got " + describe());
   if (node_.size() != n) {
-    fail("expected a list of " + std::to_string(n) + " values, got " + std::to_string(node_.size()));
+    fail("expected a list of " + std::to_string(n) + " values, got " +
+         std::to_string(node_.size()));
   }
   return list();
 }
@@ -241,27 +263,35 @@ Map Value::map(std::initializer_list<const char*> known) const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const YAML::Mark key_mark = it->first.Mark();
     const int line = key_mark.line + 1, column = key_mark.column + 1;
-    if (!it->first.IsScalar()) scenario_detail::fail(*file_, line, column, field_, "a key must be plain text, got " + Value(file_, it->first, "", 0, 0).describe());
+    if (!it->first.IsScalar())
+      scenario_detail::fail(
+          *file_, line, column, field_,
+          "a key must be plain text, got " + Value(file_, it->first, "", 0, 0).describe());
     const std::string key = it->first.Scalar();
     const std::string field = join_field(field_, key);
     for (const Map::Entry& earlier : result.entries_) {
       if (earlier.key == key) {
-        scenario_detail::fail(*file_, line, column, field, "duplicate key (first at line " + std::to_string(earlier.value.line()) + ")");
+        scenario_detail::fail(
+            *file_, line, column, field,
+            "duplicate key (first at line " + std::to_string(earlier.value.line()) + ")");
       }
     }
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
-      scenario_detail::fail(*file_, line, column, field,
-                            "unknown key" + choice_hint(key, std::vector<std::string>(known.begin(), known.end())));
+      scenario_detail::fail(
+          *file_, line, column, field,
+          "unknown key" + choice_hint(key, std::vector<std::string>(known.begin(), known.end())));
     }
     // A key with no value ("key:") is a null node whose mark is the next token's; point at the key.
     const YAML::Mark value_mark = it->second.IsNull() ? key_mark : it->second.Mark();
-    result.entries_.push_back({key, Value(file_, it->second, field, value_mark.line + 1, value_mark.column + 1)});
+    result.entries_.push_back(
+        {key, Value(file_, it->second, field, value_mark.line + 1, value_mark.column + 1)});
   }
   return result;
 }
 
 bool Map::has(const std::string& key) const {
-  return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
+  return std::any_of(entries_.begin(), entries_.end(),
+                     [&](const Entry& e) { return e.key == key; });
 }
 
 std::optional<Value> Map::get(const std::string& key) const {
@@ -271,17 +301,20 @@ std::optional<Value> Map::get(const std::string& key) const {
   return std::nullopt;
 }
 
-std::vector<std::pair<std::string, Value>> Map::present(const std::vector<std::string>& keys) const {
+std::vector<std::pair<std::string, Value>> Map::present(
+    const std::vector<std::string>& keys) const {
   std::vector<std::pair<std::string, Value>> found;
   for (const Entry& e : entries_) {
-    if (std::find(keys.begin(), keys.end(), e.key) != keys.end()) found.emplace_back(e.key, e.value);
+    if (std::find(keys.begin(), keys.end(), e.key) != keys.end())
+      found.emplace_back(e.key, e.value);
   }
   return found;
 }
 
 Value Map::require(const std::string& key) const {
   if (auto value = get(key)) return *value;
-  scenario_detail::fail(self_.file(), self_.line(), self_.column(), field_of(key), "required key is missing");
+  scenario_detail::fail(self_.file(), self_.line(), self_.column(), field_of(key),
+                        "required key is missing");
 }
 
 std::string Map::field_of(const std::string& key) const { return join_field(self_.field(), key); }
@@ -300,10 +333,13 @@ class DocumentStarts : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
   void OnMapEnd() override {}
 };
 
@@ -329,24 +365,31 @@ YAML::Node parse_document(const std::string& file, const std::string& text) {
     DocumentStarts documents;
     for (int parsed = 0; parsed < 2 && parser.HandleNextDocument(documents); ++parsed) {
     }
-    if (documents.starts.empty()) fail(file, 0, 0, "", "the file is empty: expected a scenario (a map of keys)");
+    if (documents.starts.empty())
+      fail(file, 0, 0, "", "the file is empty: expected a scenario (a map of keys)");
     if (documents.starts.size() > 1) {
       const YAML::Mark second = documents.starts[1];
       if (second.pos == documents.starts[0].pos) {
-        const std::string token = second.pos >= 0 && static_cast<std::size_t>(second.pos) < text.size()
-                                      ? text.substr(static_cast<std::size_t>(second.pos), 1)
-                                      : "";
-        fail(file, second.line + 1, second.column + 1, "", "YAML syntax error: unexpected " + quoted(token));
+        const std::string token =
+            second.pos >= 0 && static_cast<std::size_t>(second.pos) < text.size()
+                ? text.substr(static_cast<std::size_t>(second.pos), 1)
+                : "";
+        fail(file, second.line + 1, second.column + 1, "",
+             "YAML syntax error: unexpected " + quoted(token));
       }
-      fail(file, second.line + 1, second.column + 1, "", "the file holds more than one YAML document; a scenario is one");
+      fail(file, second.line + 1, second.column + 1, "",
+           "the file holds more than one YAML document; a scenario is one");
     }
     const YAML::Node document = YAML::Load(text);
-    if (document.IsNull()) fail(file, 0, 0, "", "the file is empty: expected a scenario (a map of keys)");
+    if (document.IsNull())
+      fail(file, 0, 0, "", "the file is empty: expected a scenario (a map of keys)");
     return document;
   } catch (const YAML::DeepRecursion& e) {
-    fail(file, e.mark.line + 1, e.mark.column + 1, "", "YAML nesting deeper than " + std::to_string(e.depth() - 1) + " levels");
+    fail(file, e.mark.line + 1, e.mark.column + 1, "",
+         "YAML nesting deeper than " + std::to_string(e.depth() - 1) + " levels");
   } catch (const YAML::ParserException& e) {
-    fail(file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg + tab_hint(text, e.mark.line));
+    fail(file, e.mark.line + 1, e.mark.column + 1, "",
+         "YAML syntax error: " + e.msg + tab_hint(text, e.mark.line));
   } catch (const YAML::Exception& e) {
     fail(file, e.mark.line + 1, e.mark.column + 1, "", std::string("YAML error: ") + e.what());
   }

@@ -60,13 +60,13 @@ class Value {
 
   // Scalars. Each rejects other node kinds, quoted or tagged text where a number or a flag is
   // expected, and values that do not fit.
-  double number() const;                                 // finite
-  double positive() const;                               // finite and > 0
-  double non_negative() const;                           // finite and >= 0
+  double number() const;                                  // finite
+  double positive() const;                                // finite and > 0
+  double non_negative() const;                            // finite and >= 0
   long long integer(long long min, long long max) const;  // a whole number in [min, max]
   std::uint64_t unsigned_integer(std::uint64_t max) const;
-  bool flag() const;                                     // true or false
-  std::string text() const;                              // any scalar, as written
+  bool flag() const;         // true or false
+  std::string text() const;  // any scalar, as written
   // A scalar that must be one of `known`; an unknown one gets a "did you mean" hint.
   std::string choice(const std::vector<std::string>& known) const;
 

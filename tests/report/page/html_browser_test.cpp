@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "mrtsltp/report/page/html_report.hpp"
 #include "mrtsltp/report/render/contact_sheet.hpp"
 #include "mrtsltp/report/render/figure_plot.hpp"
-#include "mrtsltp/report/page/html_report.hpp"
 #include "mrtsltp/report/render/png_writer.hpp"
 #include "rendered_run.hpp"
 #include "report_test_support.hpp"
@@ -38,11 +38,11 @@ bool in_ci() {
 }
 
 // Declares `chromium`, its path; without it the test is skipped, or fails in CI.
-#define REQUIRE_CHROMIUM(chromium)                                                             \
-  const std::string chromium = find_chromium();                                                \
-  if (chromium.empty()) {                                                                      \
+#define REQUIRE_CHROMIUM(chromium)                                                               \
+  const std::string chromium = find_chromium();                                                  \
+  if (chromium.empty()) {                                                                        \
     if (in_ci()) FAIL() << "chromium is not installed, and in CI (CI=true) this check must run"; \
-    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";                    \
+    GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";                      \
   }
 
 std::string run(const std::string& command) {
@@ -76,7 +76,8 @@ std::string open_in_browser(const std::string& chromium, const std::string& inde
   const std::string dom =
       run("timeout 120 " + chromium +
           " --headless --no-sandbox --disable-gpu --allow-file-access-from-files"
-          " --virtual-time-budget=10000 --dump-dom 'file://" + copy + "' 2>/dev/null");
+          " --virtual-time-budget=10000 --dump-dom 'file://" +
+          copy + "' 2>/dev/null");
   fs::remove(copy);
   return dom;
 }
@@ -94,7 +95,7 @@ TEST(HtmlInBrowser, ReportRendersWithEveryImageLoaded) {
   spec.series = {{"preset", colors::blue, {0.0, 1.0, 2.0}, {0.0, 1.0, 0.5}}};
   write_plot(test::plot_context(), spec, dir.file("plots/joint 1 position.png"));
   write_contact_sheet({Image(64, 36, colors::grey), Image(64, 36, colors::green)}, 2,
-                    dir.file("frames/contact_sheet.png"));
+                      dir.file("frames/contact_sheet.png"));
 
   HtmlReport report;
   report.title = "browser check";

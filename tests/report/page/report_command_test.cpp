@@ -30,8 +30,8 @@ struct Result {
 Result report_command(const std::string& dir, const test::ScratchDir& scratch) {
   const std::string out = scratch.file("stdout.txt");
   const std::string err = scratch.file("stderr.txt");
-  const std::string command = std::string("'") + MRTSLTP_CLI_PATH + "' report '" + dir + "' >'" +
-                              out + "' 2>'" + err + "'";
+  const std::string command =
+      std::string("'") + MRTSLTP_CLI_PATH + "' report '" + dir + "' >'" + out + "' 2>'" + err + "'";
   const int raw = std::system(command.c_str());
   auto slurp = [](const std::string& path) {
     std::ifstream in(path);

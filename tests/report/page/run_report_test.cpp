@@ -27,9 +27,10 @@ using test::whole;
 using ::testing::HasSubstr;
 
 const std::vector<std::string> kPlots = {
-    "input_positions",   "input_velocities",     "input_accelerations", "preset_positions",
-    "preset_velocities", "preset_accelerations", "tracking_positions",  "tracking_velocities",
-    "joint_errors",      "tool_path",            "cartesian_error"};
+    "input_positions",    "input_velocities",    "input_accelerations",
+    "preset_positions",   "preset_velocities",   "preset_accelerations",
+    "tracking_positions", "tracking_velocities", "joint_errors",
+    "tool_path",          "cartesian_error"};
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -118,7 +119,8 @@ TEST(RunReport, PlotsShowTheirSeriesLimitsAndEvents) {
       {"joint_errors", {colors::red, colors::limit}, 2000},
       {"tool_path", {colors::green}, 1000},
       {"tool_path", {colors::purple, colors::blue}, 100},
-      {"cartesian_error", {palette_color(0), palette_color(1), palette_color(2), colors::limit},
+      {"cartesian_error",
+       {palette_color(0), palette_color(1), palette_color(2), colors::limit},
        500},
   };
   for (const Case& c : cases) {
@@ -304,7 +306,8 @@ TEST_F(BadRunFiles, NegativeFrameTime) {
 
 TEST_F(BadRunFiles, CsvCellThatIsNotANumber) {
   const int column = replace_cell("trajectory.csv", 17, 2, "abc");
-  expect_refused({"trajectory.csv:17:" + std::to_string(column) + ": field 'cmd_q2': 'abc' is not "
+  expect_refused({"trajectory.csv:17:" + std::to_string(column) +
+                  ": field 'cmd_q2': 'abc' is not "
                   "a number"});
 }
 

@@ -97,8 +97,8 @@ TEST(Trimmed, CutsToTheDrawnPixelsPlusMargin) {
   const Image t = trimmed(img, colors::white, 3);
   EXPECT_EQ(t.width, 16);
   EXPECT_EQ(t.height, 11);
-  EXPECT_EQ(t.pixel(3, 3)[2], 180);  // blue's first pixel
-  EXPECT_EQ(trimmed(img, colors::white, 50).width, 90);  // 0 .. 39 + 50: clipped on the left
+  EXPECT_EQ(t.pixel(3, 3)[2], 180);                         // blue's first pixel
+  EXPECT_EQ(trimmed(img, colors::white, 50).width, 90);     // 0 .. 39 + 50: clipped on the left
   EXPECT_EQ(trimmed(Image(7, 7, colors::white)).width, 7);  // nothing drawn: unchanged
 }
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "mrtsltp/robot/path.hpp"
-#include "mrtsltp/sim/metrics/run_metrics.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
+#include "mrtsltp/sim/metrics/run_metrics.hpp"
 
 namespace mrtsltp::sim {
 namespace {
@@ -21,9 +21,7 @@ Scenario paper_scenario() {
   return s;
 }
 
-planner::Waypoints paper_input(const std::string& name) {
-  return robot::paper_joint_path(name);
-}
+planner::Waypoints paper_input(const std::string& name) { return robot::paper_joint_path(name); }
 
 TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
   const Scenario s = paper_scenario();
@@ -33,7 +31,8 @@ TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
   const RunMetrics m = evaluate(s, r);
   EXPECT_LT(m.max_joint_error_overall_rad, 1e-3) << "the paper: joint error below 0.001 rad";
   EXPECT_LT(m.max_cartesian_error_mm, 1.0) << "the paper: about 1 mm on the fast line";
-  EXPECT_GT(m.max_joint_error_overall_rad, 1e-5) << "the actual comes from the physics, not the command";
+  EXPECT_GT(m.max_joint_error_overall_rad, 1e-5)
+      << "the actual comes from the physics, not the command";
   EXPECT_LE(m.max_velocity_ratio.maxCoeff(), 1 + 1e-6);
   EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1 + 1e-3);  // quantisation-free preset
   // What the drives executed has the preset's limits too: no jump at the hand-over after enable
@@ -109,7 +108,8 @@ TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
   Scenario s = paper_scenario();
   const double with = evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;
   s.drive.use_velocity_offset = false;
-  const double without = evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;
+  const double without =
+      evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;
   EXPECT_GT(without, 5 * with);
 }
 

@@ -14,13 +14,12 @@ namespace {
 using C = Command;
 using S = State;
 
-constexpr S kStates[kStateCount] = {S::kNotReadyToSwitchOn, S::kSwitchOnDisabled,
-                                    S::kReadyToSwitchOn,    S::kSwitchedOn,
-                                    S::kOperationEnabled,   S::kQuickStopActive,
-                                    S::kFaultReactionActive, S::kFault};
-constexpr C kCommands[kCommandCount] = {C::kNone,           C::kShutdown,  C::kSwitchOn,
-                                        C::kEnableOperation, C::kDisableVoltage, C::kQuickStop,
-                                        C::kFaultReset};
+constexpr S kStates[kStateCount] = {
+    S::kNotReadyToSwitchOn, S::kSwitchOnDisabled, S::kReadyToSwitchOn,     S::kSwitchedOn,
+    S::kOperationEnabled,   S::kQuickStopActive,  S::kFaultReactionActive, S::kFault};
+constexpr C kCommands[kCommandCount] = {
+    C::kNone,           C::kShutdown,  C::kSwitchOn,  C::kEnableOperation,
+    C::kDisableVoltage, C::kQuickStop, C::kFaultReset};
 
 // Statusword patterns (mask, value) of IEC 61800-7-201 / CiA 402-2 table "State coding".
 struct Pattern {
@@ -28,14 +27,14 @@ struct Pattern {
 };
 Pattern pattern(S s) {
   switch (s) {
-    case S::kNotReadyToSwitchOn: return {0x4F, 0x00};  // xxxx xxxx x0xx 0000
-    case S::kSwitchOnDisabled: return {0x4F, 0x40};    // xxxx xxxx x1xx 0000
-    case S::kReadyToSwitchOn: return {0x6F, 0x21};     // xxxx xxxx x01x 0001
-    case S::kSwitchedOn: return {0x6F, 0x23};          // xxxx xxxx x01x 0011
-    case S::kOperationEnabled: return {0x6F, 0x27};    // xxxx xxxx x01x 0111
-    case S::kQuickStopActive: return {0x6F, 0x07};     // xxxx xxxx x00x 0111
-    case S::kFaultReactionActive: return {0x4F, 0x0F}; // xxxx xxxx x0xx 1111
-    case S::kFault: return {0x4F, 0x08};               // xxxx xxxx x0xx 1000
+    case S::kNotReadyToSwitchOn: return {0x4F, 0x00};   // xxxx xxxx x0xx 0000
+    case S::kSwitchOnDisabled: return {0x4F, 0x40};     // xxxx xxxx x1xx 0000
+    case S::kReadyToSwitchOn: return {0x6F, 0x21};      // xxxx xxxx x01x 0001
+    case S::kSwitchedOn: return {0x6F, 0x23};           // xxxx xxxx x01x 0011
+    case S::kOperationEnabled: return {0x6F, 0x27};     // xxxx xxxx x01x 0111
+    case S::kQuickStopActive: return {0x6F, 0x07};      // xxxx xxxx x00x 0111
+    case S::kFaultReactionActive: return {0x4F, 0x0F};  // xxxx xxxx x0xx 1111
+    case S::kFault: return {0x4F, 0x08};                // xxxx xxxx x0xx 1000
   }
   return {0, 0xFFFF};
 }
@@ -46,13 +45,20 @@ TEST(EthercatCia402, ControlwordCommandCoding) {
     C expected;
   };
   const Row rows[] = {
-      {0x0006, 0, C::kShutdown},       {0x000E, 0, C::kShutdown},  // bit 3 is "x"
-      {0x0007, 0, C::kSwitchOn},       {0x000F, 0, C::kEnableOperation},
-      {0x0000, 0, C::kDisableVoltage}, {0x0001, 0, C::kDisableVoltage},
-      {0x0004, 0, C::kDisableVoltage}, {0x0005, 0, C::kDisableVoltage},
-      {0x000D, 0, C::kDisableVoltage}, {0x0009, 0, C::kDisableVoltage},
-      {0x0002, 0, C::kQuickStop},      {0x0003, 0, C::kQuickStop},
-      {0x000A, 0, C::kQuickStop},      {0x000B, 0, C::kQuickStop},
+      {0x0006, 0, C::kShutdown},
+      {0x000E, 0, C::kShutdown},  // bit 3 is "x"
+      {0x0007, 0, C::kSwitchOn},
+      {0x000F, 0, C::kEnableOperation},
+      {0x0000, 0, C::kDisableVoltage},
+      {0x0001, 0, C::kDisableVoltage},
+      {0x0004, 0, C::kDisableVoltage},
+      {0x0005, 0, C::kDisableVoltage},
+      {0x000D, 0, C::kDisableVoltage},
+      {0x0009, 0, C::kDisableVoltage},
+      {0x0002, 0, C::kQuickStop},
+      {0x0003, 0, C::kQuickStop},
+      {0x000A, 0, C::kQuickStop},
+      {0x000B, 0, C::kQuickStop},
       {0x0080, 0x0000, C::kFaultReset},  // rising edge of bit 7
       {0x008F, 0x000F, C::kFaultReset},  // the edge wins whatever bits 0-3 say
       {0x0080, 0x0080, C::kNone},        // bit 7 held high: no command at all

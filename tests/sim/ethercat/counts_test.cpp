@@ -45,8 +45,7 @@ TEST(EthercatCounts, QuantisationIsHalfACountAndDependsOnResolution) {
 
 TEST(EthercatCounts, ExactCountsReadBackExactly) {
   const double cpr = counts_per_rad(20, 100.0);
-  const std::int64_t values[] = {0, 1, -1, 123456789, -987654321, k2p31 - 1, -k2p31,
-                                 5 * k2p32 + 7};
+  const std::int64_t values[] = {0, 1, -1, 123456789, -987654321, k2p31 - 1, -k2p31, 5 * k2p32 + 7};
   for (std::int64_t c : values) {
     EXPECT_EQ(to_counts(counts_to_rad(c, cpr), cpr), c);
   }
@@ -65,7 +64,7 @@ TEST(EthercatCounts, WrapIsModulo2To32IntoTheI32Range) {
 TEST(EthercatCounts, DeltaAcrossTheWrapIsTheShortStep) {
   const std::int32_t max = std::numeric_limits<std::int32_t>::max();
   const std::int32_t min = std::numeric_limits<std::int32_t>::min();
-  EXPECT_EQ(counts_delta(max - 9, min + 10), 20);  // forwards across +2^31
+  EXPECT_EQ(counts_delta(max - 9, min + 10), 20);   // forwards across +2^31
   EXPECT_EQ(counts_delta(min + 10, max - 9), -20);  // backwards
   EXPECT_EQ(counts_delta(-5, 7), 12);
   EXPECT_EQ(counts_delta(1000, -1000), -2000);

@@ -94,7 +94,7 @@ TEST(EthercatDrive, StateTableThroughControlwordAndStatusword) {
   const State kSod = State::kSwitchOnDisabled, kRdy = State::kReadyToSwitchOn,
               kOn = State::kSwitchedOn, kOp = State::kOperationEnabled,
               kQs = State::kQuickStopActive, kFlt = State::kFault;
-  const std::uint16_t commands[] = {cw::kShutdown, cw::kSwitchOn, cw::kEnableOperation,
+  const std::uint16_t commands[] = {cw::kShutdown,       cw::kSwitchOn,  cw::kEnableOperation,
                                     cw::kDisableVoltage, cw::kQuickStop, cw::kFaultReset};
   struct Row {
     State start;
@@ -103,11 +103,11 @@ TEST(EthercatDrive, StateTableThroughControlwordAndStatusword) {
   const Row table[] = {
       //         0x06  0x07  0x0F  0x00  0x02  0x80
       {kSod, {kRdy, kSod, kSod, kSod, kSod, kSod}},
-      {kRdy, {kRdy, kOn, kOp, kSod, kSod, kRdy}},   // 3, 3+4, 7, 7
-      {kOn, {kRdy, kOn, kOp, kSod, kSod, kOn}},     // 6, 4, 10, 10
-      {kOp, {kRdy, kOn, kOp, kSod, kQs, kOp}},      // 8, 5, 9, 11
-      {kQs, {kQs, kQs, kOp, kSod, kQs, kQs}},       // 16 (option 6), 12
-      {kFlt, {kFlt, kFlt, kFlt, kFlt, kFlt, kSod}}, // 15
+      {kRdy, {kRdy, kOn, kOp, kSod, kSod, kRdy}},    // 3, 3+4, 7, 7
+      {kOn, {kRdy, kOn, kOp, kSod, kSod, kOn}},      // 6, 4, 10, 10
+      {kOp, {kRdy, kOn, kOp, kSod, kQs, kOp}},       // 8, 5, 9, 11
+      {kQs, {kQs, kQs, kOp, kSod, kQs, kQs}},        // 16 (option 6), 12
+      {kFlt, {kFlt, kFlt, kFlt, kFlt, kFlt, kSod}},  // 15
   };
   DriveParameters p;
   p.quick_stop_option = QuickStopOption::kRampAndStay;

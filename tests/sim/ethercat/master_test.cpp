@@ -238,14 +238,14 @@ TEST(EthercatMaster, QuickStopAndDisable) {
   Rig rig(BusParameters{});
   rig.bring_up_and_enable();
   rig.master.quick_stop();
-  ASSERT_TRUE(rig.run_until(
-      [&] { return rig.master.drive(0).state() == State::kSwitchOnDisabled; }, 50));
+  ASSERT_TRUE(
+      rig.run_until([&] { return rig.master.drive(0).state() == State::kSwitchOnDisabled; }, 50));
   EXPECT_FALSE(rig.axes[0].powered);
   rig.master.enable();
   ASSERT_TRUE(rig.run_until([&] { return rig.master.enabled(); }, 50));
   rig.master.disable();
-  ASSERT_TRUE(rig.run_until(
-      [&] { return rig.master.drive(1).state() == State::kSwitchOnDisabled; }, 50));
+  ASSERT_TRUE(
+      rig.run_until([&] { return rig.master.drive(1).state() == State::kSwitchOnDisabled; }, 50));
   EXPECT_FALSE(rig.axes[1].powered);
 }
 

@@ -21,11 +21,11 @@ TEST(EthercatPdo, RxPdoByteLayout) {
   p.velocity_offset = -2;  // 0xFFFFFFFE
   p.torque_offset = -300;  // 0xFED4
   p.modes_of_operation = 8;
-  const RxPdoBytes expected = {0x0F, 0x12,                    // controlword
-                               0x0D, 0x0C, 0x0B, 0x0A,        // target position
-                               0xFE, 0xFF, 0xFF, 0xFF,        // velocity offset
-                               0xD4, 0xFE,                    // torque offset
-                               0x08};                         // modes of operation
+  const RxPdoBytes expected = {0x0F, 0x12,              // controlword
+                               0x0D, 0x0C, 0x0B, 0x0A,  // target position
+                               0xFE, 0xFF, 0xFF, 0xFF,  // velocity offset
+                               0xD4, 0xFE,              // torque offset
+                               0x08};                   // modes of operation
   EXPECT_EQ(encode(p), expected);
   EXPECT_EQ(decode(expected), p);
 }
@@ -35,17 +35,17 @@ TEST(EthercatPdo, TxPdoByteLayout) {
   p.statusword = 0x1637;
   p.position_actual = -0x12345678;  // 0xEDCBA988
   p.velocity_actual = 0x7FFFFFFF;
-  p.torque_actual = 1000;           // 0x03E8
-  p.following_error = -70000;       // 0xFFFEEE90
+  p.torque_actual = 1000;      // 0x03E8
+  p.following_error = -70000;  // 0xFFFEEE90
   p.modes_of_operation_display = -1;
   p.error_code = 0x8611;
-  const TxPdoBytes expected = {0x37, 0x16,                    // statusword
-                               0x88, 0xA9, 0xCB, 0xED,        // position actual
-                               0xFF, 0xFF, 0xFF, 0x7F,        // velocity actual
-                               0xE8, 0x03,                    // torque actual
-                               0x90, 0xEE, 0xFE, 0xFF,        // following error
-                               0xFF,                          // mode display
-                               0x11, 0x86};                   // error code
+  const TxPdoBytes expected = {0x37, 0x16,              // statusword
+                               0x88, 0xA9, 0xCB, 0xED,  // position actual
+                               0xFF, 0xFF, 0xFF, 0x7F,  // velocity actual
+                               0xE8, 0x03,              // torque actual
+                               0x90, 0xEE, 0xFE, 0xFF,  // following error
+                               0xFF,                    // mode display
+                               0x11, 0x86};             // error code
   EXPECT_EQ(encode(p), expected);
   EXPECT_EQ(decode(expected), p);
 }
@@ -68,8 +68,8 @@ TEST(EthercatPdo, RoundTripsAtTheLimitsAndOnASweep) {
                static_cast<std::int32_t>(next() >> 32), static_cast<std::int16_t>(next() >> 48),
                static_cast<std::int8_t>(next() >> 56)};
     tx = TxPdo{static_cast<std::uint16_t>(next() >> 48), static_cast<std::int32_t>(next() >> 32),
-               static_cast<std::int32_t>(next() >> 32), static_cast<std::int16_t>(next() >> 48),
-               static_cast<std::int32_t>(next() >> 32), static_cast<std::int8_t>(next() >> 56),
+               static_cast<std::int32_t>(next() >> 32),  static_cast<std::int16_t>(next() >> 48),
+               static_cast<std::int32_t>(next() >> 32),  static_cast<std::int8_t>(next() >> 56),
                static_cast<std::uint16_t>(next() >> 48)};
     ASSERT_EQ(decode(encode(rx)), rx);
     ASSERT_EQ(decode(encode(tx)), tx);

@@ -1,5 +1,6 @@
 // The MuJoCo model (models/robot6.xml) against the planner's kinematics (table 1), and the
-// simulated robot (sim/plant/robot): loading and its errors, name mapping, stepping, servos under gravity.
+// simulated robot (sim/plant/robot): loading and its errors, name mapping, stepping, servos under
+// gravity.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,7 +37,8 @@ std::string read_file(const std::string& path) {
 }
 
 // A copy of the model with one regex replaced, written next to the test's temporary files.
-std::string edited_model(const std::string& name, const std::string& pattern, const std::string& replacement) {
+std::string edited_model(const std::string& name, const std::string& pattern,
+                         const std::string& replacement) {
   const std::string text = std::regex_replace(read_file(kModel), std::regex(pattern), replacement);
   const std::string path = testing::TempDir() + "/" + name + ".xml";
   std::ofstream(path) << text;
@@ -71,8 +73,10 @@ TEST(KinematicsMujoco, EveryBodyFrameIsItsDhFrame) {
     for (int i = 0; i < 6; ++i) {
       const int body = mj_name2id(m, mjOBJ_BODY, ("link" + std::to_string(i + 1)).c_str());
       ASSERT_GE(body, 0);
-      const Eigen::Vector3d p = 1000.0 * Eigen::Map<const Eigen::Vector3d>(plant.data()->xpos + 3 * body);
-      const Eigen::Matrix3d r = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(plant.data()->xmat + 9 * body);
+      const Eigen::Vector3d p =
+          1000.0 * Eigen::Map<const Eigen::Vector3d>(plant.data()->xpos + 3 * body);
+      const Eigen::Matrix3d r = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+          plant.data()->xmat + 9 * body);
       ASSERT_LT((p - frames[i].translation()).norm(), 1e-6) << "link" << i + 1;
       ASSERT_LT((r - frames[i].linear()).norm(), 1e-9) << "link" << i + 1;
     }
@@ -87,7 +91,8 @@ TEST(KinematicsMujoco, ModelHasTable1RangesAndTheAgreedOptions) {
     ASSERT_GE(j, 0);
     EXPECT_TRUE(m->jnt_limited[j]) << "j" << i + 1;
     EXPECT_NEAR(m->jnt_range[2 * j], robot::paper_robot().ranges[i].min_deg * kPi / 180.0, 1e-15);
-    EXPECT_NEAR(m->jnt_range[2 * j + 1], robot::paper_robot().ranges[i].max_deg * kPi / 180.0, 1e-15);
+    EXPECT_NEAR(m->jnt_range[2 * j + 1], robot::paper_robot().ranges[i].max_deg * kPi / 180.0,
+                1e-15);
     EXPECT_GT(m->dof_armature[m->jnt_dofadr[j]], 0.0);
     const int a = mj_name2id(m, mjOBJ_ACTUATOR, ("act" + std::to_string(i + 1)).c_str());
     ASSERT_GE(a, 0);
@@ -124,7 +129,7 @@ TEST(Robot, ServoHoldsPosesUnderGravity) {
   }
   // Arm stretched horizontally: the shoulder servo carries the most.
   robot::Vector6d horizontal = robot::Vector6d::Zero();
-  horizontal(1) = kPi / 2;  // theta_2 = 0: upper arm along x_0
+  horizontal(1) = kPi / 2;                   // theta_2 = 0: upper arm along x_0
   horizontal(2) = -std::atan2(425.0, 85.0);  // forearm along x_0 too
   plant.set_joint_positions(horizontal);
   plant.set_joint_velocities(robot::Vector6d::Zero());
@@ -198,17 +203,22 @@ TEST(Robot, LoadErrorsNameTheFileAndTheCause) {
     }
     return std::string("loaded");
   };
-  const std::string broken = error_of(edited_model("broken", "<worldbody>", "<worldbody><nonsense/>"));
+  const std::string broken =
+      error_of(edited_model("broken", "<worldbody>", "<worldbody><nonsense/>"));
   EXPECT_NE(broken.find("broken.xml"), std::string::npos) << broken;
   EXPECT_NE(broken.find("nonsense"), std::string::npos) << broken;  // MuJoCo's own message
-  EXPECT_NE(error_of(edited_model("no-j6", "name=\"j6\"", "name=\"wrist_roll\"")).find("'j6'"), std::string::npos);
-  EXPECT_NE(error_of(edited_model("no-act3", "name=\"act3\"", "name=\"servo3\"")).find("'act3'"), std::string::npos);
-  EXPECT_NE(error_of(edited_model("no-tcp", "name=\"tcp\"", "name=\"flange_site\"")).find("'tcp'"), std::string::npos);
+  EXPECT_NE(error_of(edited_model("no-j6", "name=\"j6\"", "name=\"wrist_roll\"")).find("'j6'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited_model("no-act3", "name=\"act3\"", "name=\"servo3\"")).find("'act3'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited_model("no-tcp", "name=\"tcp\"", "name=\"flange_site\"")).find("'tcp'"),
+            std::string::npos);
 }
 
 TEST(Robot, RejectsNonFiniteInput) {
   Robot plant(kModel);
-  EXPECT_THROW(plant.set_joint_positions(robot::Vector6d::Constant(std::nan(""))), std::invalid_argument);
+  EXPECT_THROW(plant.set_joint_positions(robot::Vector6d::Constant(std::nan(""))),
+               std::invalid_argument);
   EXPECT_THROW(plant.set_ctrl(robot::Vector6d::Constant(INFINITY)), std::invalid_argument);
 }
 

@@ -35,7 +35,8 @@ class ScenarioCheckCommand : public ScenarioDirectory {
 
   Result check(const std::string& arguments) const {
     const std::string out = root() + "/out.txt", err = root() + "/err.txt";
-    const std::string command = std::string(MRTSLTP_CLI_PATH) + " check " + arguments + " > " + out + " 2> " + err;
+    const std::string command =
+        std::string(MRTSLTP_CLI_PATH) + " check " + arguments + " > " + out + " 2> " + err;
     const int raw = std::system(command.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
   }
@@ -58,14 +59,16 @@ TEST_F(ScenarioCheckCommand, ABadFileExitsTwoWithItsOneLine) {
 
 TEST_F(ScenarioCheckCommand, AFolderChecksEveryScenarioInNameOrder) {
   write("c.yaml", "path:\n  joints: {positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0]]}\n");
-  const std::string bad = write("b.yaml", "path: {paper_case: 5.2-line}\nevents: [{at_s: 1, resume: true}]\n");
+  const std::string bad =
+      write("b.yaml", "path: {paper_case: 5.2-line}\nevents: [{at_s: 1, resume: true}]\n");
   write("a.yaml", "path: {paper_case: 5.2-line-slow}\n");
   write("notes.txt", "not a scenario\n");
   const Result r = check(root() + "/scenarios");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out.substr(0, 7), "ok: a (");
   EXPECT_NE(r.out.find("\nok: c (2 positions, unlimited feed)\n"), std::string::npos) << r.out;
-  EXPECT_EQ(r.err, "mrtsltp: error: " + bad + ":2:28: events[0].resume: resume at 1 s without an earlier stop\n");
+  EXPECT_EQ(r.err, "mrtsltp: error: " + bad +
+                       ":2:28: events[0].resume: resume at 1 s without an earlier stop\n");
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ thresholds: {max_joint_error_rad: 0.001, max_vel_ratio: 1.0, expected_fault: fol
 render: {enabled: true, frame_times_s: [0, 0.5], width: 640, height: 360}
 )";
 
-const char* const kGoodCsv = "t,q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0,0\n0.5,0.1,0,0,0,0,-0.1\n1,0.2,0.1,0,0,0,-0.2\n";
+const char* const kGoodCsv =
+    "t,q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0,0\n0.5,0.1,0,0,0,0,-0.1\n1,0.2,0.1,0,0,0,-0.2\n";
 
 // Bytes that matter to YAML and CSV, most of the time; any byte otherwise.
 char random_byte(std::mt19937_64& rng) {
@@ -69,7 +70,8 @@ std::string mutate(std::string text, std::mt19937_64& rng) {
   const int edits = std::uniform_int_distribution<int>(1, 4)(rng);
   for (int e = 0; e < edits && !text.empty(); ++e) {
     const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
-    const std::size_t line_begin = text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+    const std::size_t line_begin =
+        text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
     const std::size_t line_end = std::min(text.size(), text.find('\n', at) + 1);
     switch (std::uniform_int_distribution<int>(0, 5)(rng)) {
       case 0: text[at] = random_byte(rng); break;
@@ -86,7 +88,8 @@ std::string mutate(std::string text, std::mt19937_64& rng) {
 // Loads and converts; true when the file was accepted. Any exception but ScenarioError fails, and
 // so does a message that is not one line starting with the folder of the files (the scenario's
 // or the CSV's name).
-bool loads(const std::string& file, const std::string& folder, const std::string& text, int& failures) {
+bool loads(const std::string& file, const std::string& folder, const std::string& text,
+           int& failures) {
   try {
     joint_input(load_scenario(file));
     return true;
@@ -96,7 +99,8 @@ bool loads(const std::string& file, const std::string& folder, const std::string
       if (++failures <= 5) ADD_FAILURE() << "message is not one line naming the file: " << message;
     }
   } catch (const std::exception& e) {
-    if (++failures <= 5) ADD_FAILURE() << "threw " << typeid(e).name() << ": " << e.what() << "\nfor:\n" << text;
+    if (++failures <= 5)
+      ADD_FAILURE() << "threw " << typeid(e).name() << ": " << e.what() << "\nfor:\n" << text;
   }
   return false;
 }

@@ -29,7 +29,9 @@ const char* const kLineThenArc = R"(path:
       speed_mm_s: 800
 )";
 
-Eigen::Vector3d tool_position(const Eigen::VectorXd& q) { return robot::forward_kinematics(robot::paper_robot(), q).translation(); }
+Eigen::Vector3d tool_position(const Eigen::VectorXd& q) {
+  return robot::forward_kinematics(robot::paper_robot(), q).translation();
+}
 
 TEST_F(ScenarioJointInput, ALineIsOnTheLine) {
   const Scenario s = load_scenario(write("line.yaml", R"(path:
@@ -56,7 +58,9 @@ TEST_F(ScenarioJointInput, ALineIsOnTheLine) {
     EXPECT_LT((p - piece.start - along * direction).norm(), 1e-6) << "sample " << k;
     EXPECT_GE(along, previous_s - 1e-9) << "sample " << k;
     EXPECT_LE(along, length + 1e-6);
-    EXPECT_TRUE(robot::forward_kinematics(robot::paper_robot(), input.positions[k]).linear().isApprox(piece.start_orientation, 1e-9));
+    EXPECT_TRUE(robot::forward_kinematics(robot::paper_robot(), input.positions[k])
+                    .linear()
+                    .isApprox(piece.start_orientation, 1e-9));
     previous_s = along;
   }
   EXPECT_LT((tool_position(input.positions.front()) - piece.start).norm(), 1e-6);
@@ -70,22 +74,26 @@ TEST_F(ScenarioJointInput, JoinedPiecesShareTheirJoinOnce) {
   const planner::Waypoints input = joint_input(s);
   const TaskPiece& line = s.path.pieces[0];
   const TaskPiece& arc = s.path.pieces[1];
-  const robot::TaskPath line_path = robot::TaskPath::line(Eigen::Translation3d(line.start) * Eigen::Isometry3d(line.start_orientation),
-                                            Eigen::Translation3d(line.end) * Eigen::Isometry3d(line.end_orientation));
+  const robot::TaskPath line_path = robot::TaskPath::line(
+      Eigen::Translation3d(line.start) * Eigen::Isometry3d(line.start_orientation),
+      Eigen::Translation3d(line.end) * Eigen::Isometry3d(line.end_orientation));
   // Constant feed, 2 ms: the line's samples, then the arc's without its first (the line's end).
-  const std::size_t line_samples = static_cast<std::size_t>(std::ceil(line_path.length_mm() / 1250 / 0.002 - 1e-6)) + 1;
+  const std::size_t line_samples =
+      static_cast<std::size_t>(std::ceil(line_path.length_mm() / 1250 / 0.002 - 1e-6)) + 1;
   ASSERT_GT(input.positions.size(), line_samples);
   EXPECT_LT((tool_position(input.positions[line_samples - 1]) - line.end).norm(), 1e-6);
   for (std::size_t k = 1; k < input.times.size(); ++k) {
     ASSERT_GT(input.times[k], input.times[k - 1]) << "sample " << k;
-    EXPECT_LT((input.positions[k] - input.positions[k - 1]).cwiseAbs().maxCoeff(), 0.1) << "sample " << k;
+    EXPECT_LT((input.positions[k] - input.positions[k - 1]).cwiseAbs().maxCoeff(), 0.1)
+        << "sample " << k;
   }
   // The arc's samples lie on the circle through its three points.
   const Eigen::Vector3d a = arc.start, b = arc.middle, c = arc.end;
   const Eigen::Vector3d normal = (b - a).cross(c - a).normalized();
   const Eigen::Vector3d ab = b - a, ac = c - a;
   const Eigen::Vector3d w = ab.cross(ac);
-  const Eigen::Vector3d centre = a + (ac.squaredNorm() * w.cross(ab) + ab.squaredNorm() * ac.cross(w)) / (2 * w.squaredNorm());
+  const Eigen::Vector3d centre =
+      a + (ac.squaredNorm() * w.cross(ab) + ab.squaredNorm() * ac.cross(w)) / (2 * w.squaredNorm());
   const double radius = (a - centre).norm();
   for (std::size_t k = line_samples; k < input.positions.size(); ++k) {
     const Eigen::Vector3d p = tool_position(input.positions[k]);
@@ -112,16 +120,19 @@ TEST_F(ScenarioJointInput, AnUnreachablePoseNamesTheFileAndThePiecesLine) {
 }
 
 TEST_F(ScenarioJointInput, APaperCaseIsThePapersJointPath) {
-  const planner::Waypoints input = joint_input(load_scenario(write("arc.yaml", "path: {paper_case: 4.3-arc}\n")));
+  const planner::Waypoints input =
+      joint_input(load_scenario(write("arc.yaml", "path: {paper_case: 4.3-arc}\n")));
   const planner::Waypoints expected = robot::paper_joint_path("4.3-arc");
   ASSERT_EQ(input.positions.size(), 202u);
   EXPECT_EQ(input.times, expected.times);
-  for (std::size_t k = 0; k < input.positions.size(); ++k) EXPECT_EQ(input.positions[k], expected.positions[k]);
+  for (std::size_t k = 0; k < input.positions.size(); ++k)
+    EXPECT_EQ(input.positions[k], expected.positions[k]);
 }
 
 TEST_F(ScenarioJointInput, JointPositionsPassThrough) {
-  const planner::Waypoints input = joint_input(load_scenario(write(
-      "joints.yaml", "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0.2]]\n")));
+  const planner::Waypoints input = joint_input(load_scenario(
+      write("joints.yaml",
+            "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0.2]]\n")));
   ASSERT_EQ(input.positions.size(), 2u);
   EXPECT_EQ(input.positions[1], (Eigen::VectorXd(6) << 0.1, 0, 0, 0, 0, 0.2).finished());
   EXPECT_TRUE(input.times.empty());  // unlimited feed

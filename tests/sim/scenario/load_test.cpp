@@ -29,86 +29,120 @@ std::string replace_root(std::string text, const std::string& root) {
 std::vector<Malformed> malformed_files() {
   return {
       // The YAML itself.
-      {"syntax", "path: {paper_case: 5.2-line\nname: x\n", ":2:5: YAML syntax error: end of map flow not found"},
+      {"syntax", "path: {paper_case: 5.2-line\nname: x\n",
+       ":2:5: YAML syntax error: end of map flow not found"},
       {"tab", "planner:\n\tlookahead: 3\n" + kPath,
-       ":2:11: YAML syntax error: illegal map value (a tab indents line 2; YAML indents with spaces only)"},
+       ":2:11: YAML syntax error: illegal map value (a tab indents line 2; YAML indents with "
+       "spaces only)"},
       {"empty", "", ": the file is empty: expected a scenario (a map of keys)"},
-      {"only_comments", "# nothing here\n\n", ": the file is empty: expected a scenario (a map of keys)"},
+      {"only_comments", "# nothing here\n\n",
+       ": the file is empty: expected a scenario (a map of keys)"},
       {"scalar_top", "hello\n", ":1:1: expected a map of keys, got 'hello'"},
       {"list_top", "- name: x\n- path: y\n", ":1:1: expected a map of keys, got a list"},
-      {"two_documents", kPath + "---\n" + kPath, ":2:1: the file holds more than one YAML document; a scenario is one"},
-      {"stray_comma", "# yaml-cpp 0.7 would loop\n  ,\n", ":2:3: YAML syntax error: unexpected ','"},
-      {"binary", "path: \"\x01\xff\\q\"\n", ":1:12: YAML syntax error: unknown escape character: q"},
+      {"two_documents", kPath + "---\n" + kPath,
+       ":2:1: the file holds more than one YAML document; a scenario is one"},
+      {"stray_comma", "# yaml-cpp 0.7 would loop\n  ,\n",
+       ":2:3: YAML syntax error: unexpected ','"},
+      {"binary", "path: \"\x01\xff\\q\"\n",
+       ":1:12: YAML syntax error: unknown escape character: q"},
       {"too_large", kPath + "# " + std::string(1 << 20, 'x') + "\n",
        ": the file is larger than 1 MiB (long joint paths belong in a CSV file, path.joints.csv)"},
-      {"deep_nesting", "path: " + std::string(3000, '['), ":1:1: YAML nesting deeper than 499 levels"},
+      {"deep_nesting", "path: " + std::string(3000, '['),
+       ":1:1: YAML nesting deeper than 499 levels"},
       // Keys.
-      {"unknown_top_hint", "pth: {paper_case: 5.2-line}\n", ":1:1: pth: unknown key; did you mean 'path'?"},
-      {"unknown_unit_hint", kPath + "max_sim_time: 5\n", ":2:1: max_sim_time: unknown key; did you mean 'max_sim_time_s'?"},
+      {"unknown_top_hint", "pth: {paper_case: 5.2-line}\n",
+       ":1:1: pth: unknown key; did you mean 'path'?"},
+      {"unknown_unit_hint", kPath + "max_sim_time: 5\n",
+       ":2:1: max_sim_time: unknown key; did you mean 'max_sim_time_s'?"},
       {"unknown_no_hint", kPath + "colour: red\n",
-       ":2:1: colour: unknown key; expected one of: name description model max_sim_time_s limits planner path "
+       ":2:1: colour: unknown key; expected one of: name description model max_sim_time_s limits "
+       "planner path "
        "events drive bus faults thresholds render"},
-      {"unknown_nested", kPath + "planner: {lookahed: 3}\n", ":2:11: planner.lookahed: unknown key; did you mean 'lookahead'?"},
-      {"duplicate", kPath + "planner:\n  lookahead: 3\n  lookahead: 4\n", ":4:3: planner.lookahead: duplicate key (first at line 3)"},
-      {"non_text_key", kPath + "planner: {[1, 2]: 3}\n", ":2:11: planner: a key must be plain text, got a list"},
+      {"unknown_nested", kPath + "planner: {lookahed: 3}\n",
+       ":2:11: planner.lookahed: unknown key; did you mean 'lookahead'?"},
+      {"duplicate", kPath + "planner:\n  lookahead: 3\n  lookahead: 4\n",
+       ":4:3: planner.lookahead: duplicate key (first at line 3)"},
+      {"non_text_key", kPath + "planner: {[1, 2]: 3}\n",
+       ":2:11: planner: a key must be plain text, got a list"},
       {"missing_path", "name: x\n", ":1:1: path: required key is missing"},
       // Types.
-      {"string_for_number", kPath + "planner: {lookahead: many}\n", ":2:22: planner.lookahead: expected a whole number, got 'many'"},
+      {"string_for_number", kPath + "planner: {lookahead: many}\n",
+       ":2:22: planner.lookahead: expected a whole number, got 'many'"},
       {"quoted_number", kPath + "planner: {interpolation_period_s: \"0.001\"}\n",
        ":2:35: planner.interpolation_period_s: expected a number, got the quoted text '0.001'"},
-      {"fraction_for_integer", kPath + "planner: {lookahead: 2.5}\n", ":2:22: planner.lookahead: expected a whole number, got '2.5'"},
-      {"nothing_for_text", kPath + "description:\n", ":2:1: description: expected text, got nothing"},
-      {"list_for_map", kPath + "planner: [1, 2]\n", ":2:10: planner: expected a map of keys, got a list"},
+      {"fraction_for_integer", kPath + "planner: {lookahead: 2.5}\n",
+       ":2:22: planner.lookahead: expected a whole number, got '2.5'"},
+      {"nothing_for_text", kPath + "description:\n",
+       ":2:1: description: expected text, got nothing"},
+      {"list_for_map", kPath + "planner: [1, 2]\n",
+       ":2:10: planner: expected a map of keys, got a list"},
       {"map_for_list", kPath + "events: {at_s: 1}\n", ":2:9: events: expected a list, got a map"},
-      {"flag", kPath + "render: {enabled: yes}\n", ":2:19: render.enabled: expected true or false, got 'yes'"},
+      {"flag", kPath + "render: {enabled: yes}\n",
+       ":2:19: render.enabled: expected true or false, got 'yes'"},
       // Numbers.
-      {"nan", kPath + "limits: {max_velocity_rad_s: .nan}\n", ":2:30: limits.max_velocity_rad_s: must be a finite number, got '.nan'"},
+      {"nan", kPath + "limits: {max_velocity_rad_s: .nan}\n",
+       ":2:30: limits.max_velocity_rad_s: must be a finite number, got '.nan'"},
       {"inf", kPath + "limits:\n  max_acceleration_rad_s2: [30, 30, .inf, 30, 30, 30]\n",
        ":3:37: limits.max_acceleration_rad_s2[2]: must be a finite number, got '.inf'"},
-      {"huge", kPath + "max_sim_time_s: 1e400\n", ":2:17: max_sim_time_s: '1e400' is out of the range of a double"},
+      {"huge", kPath + "max_sim_time_s: 1e400\n",
+       ":2:17: max_sim_time_s: '1e400' is out of the range of a double"},
       {"negative_limit", kPath + "limits:\n  max_velocity_rad_s: [4, 4, -4, 4, 4, 4]\n",
-       ":3:30: limits.max_velocity_rad_s[2]: max velocity of axis 3 must be a finite number > 0, got -4.000000"},
+       ":3:30: limits.max_velocity_rad_s[2]: max velocity of axis 3 must be a finite number > 0, "
+       "got -4.000000"},
       {"wrong_length", kPath + "limits: {max_velocity_rad_s: [4, 4, 4]}\n",
        ":2:30: limits.max_velocity_rad_s: expected a list of 6 values, got 3"},
-      {"too_long_run", kPath + "max_sim_time_s: 1000\n", ":2:17: max_sim_time_s: must be at most 600 s, got 1000"},
+      {"too_long_run", kPath + "max_sim_time_s: 1000\n",
+       ":2:17: max_sim_time_s: must be at most 600 s, got 1000"},
       {"huge_integer", kPath + "bus: {seed: 123456789012345678901234567890}\n",
-       ":2:13: bus.seed: must be at most 18446744073709551615, got '123456789012345678901234567890'"},
+       ":2:13: bus.seed: must be at most 18446744073709551615, got "
+       "'123456789012345678901234567890'"},
       // Planner.
       {"lookahead_zero", kPath + "planner: {lookahead: 0}\n",
        ":2:22: planner.lookahead: lookahead must be between 1 and 1048576 segments, got 0"},
       {"planning_period", kPath + "planner: {planning_period_s: 0.0205}\n",
-       ":2:30: planner.planning_period_s: must be a whole multiple of interpolation_period_s (0.001 s), got 0.0205 s"},
+       ":2:30: planner.planning_period_s: must be a whole multiple of interpolation_period_s "
+       "(0.001 s), got 0.0205 s"},
       {"planning_periods", kPath + "planner: {planning_period_s: 2000}\n",
-       ":2:30: planner.planning_period_s: is 2e+06 interpolation periods, more than buffer 3 can hold (1000000)"},
+       ":2:30: planner.planning_period_s: is 2e+06 interpolation periods, more than buffer 3 can "
+       "hold (1000000)"},
       {"interpolation_not_bus_cycle", kPath + "planner: {interpolation_period_s: 0.002}\n",
-       ":2:35: planner.interpolation_period_s: must equal the drives' cycle of 0.001 s (one sample per EtherCAT cycle), got 0.002"},
+       ":2:35: planner.interpolation_period_s: must equal the drives' cycle of 0.001 s (one sample "
+       "per EtherCAT cycle), got 0.002"},
       {"buffer_small", kPath + "planner: {buffer_samples: 10}\n",
        ":2:27: planner.buffer_samples: must be between 20 and 1000000, got 10"},
-      {"filter_negative", kPath + "planner: {filter_taps: -1}\n", ":2:24: planner.filter_taps: must be between 0 and 10000, got -1"},
+      {"filter_negative", kPath + "planner: {filter_taps: -1}\n",
+       ":2:24: planner.filter_taps: must be between 0 and 10000, got -1"},
       // Events and faults.
-      {"resume_without_stop", kPath + "events:\n  - {at_s: 2.0, stop: true}\n  - {at_s: 1.0, resume: true}\n",
+      {"resume_without_stop",
+       kPath + "events:\n  - {at_s: 2.0, stop: true}\n  - {at_s: 1.0, resume: true}\n",
        ":4:25: events[1].resume: resume at 1 s without an earlier stop"},
       {"event_after_run", kPath + "max_sim_time_s: 5\nevents:\n  - {at_s: 7, stop: true}\n",
        ":4:12: events[0].at_s: at 7 s is after max_sim_time_s (5 s)"},
       {"override_zero", kPath + "events:\n  - {at_s: 0.4, override: 0}\n",
-       ":3:27: events[0].override: feed override at 0.400000 s must be between 0.001000 and 100.000000, got 0.000000"},
+       ":3:27: events[0].override: feed override at 0.400000 s must be between 0.001000 and "
+       "100.000000, got 0.000000"},
       {"two_actions", kPath + "events:\n  - {at_s: 0.4, override: 0.5, stop: true}\n",
        ":3:38: events[0].stop: an entry has one action; override is given too"},
-      {"no_action", kPath + "events:\n  - {at_s: 0.4}\n", ":3:5: events[0]: needs one of override, stop, resume"},
+      {"no_action", kPath + "events:\n  - {at_s: 0.4}\n",
+       ":3:5: events[0]: needs one of override, stop, resume"},
       {"stop_false", kPath + "events:\n  - {at_s: 0.4, stop: false}\n",
        ":3:23: events[0].stop: must be true (remove the entry for no event)"},
       {"negative_time", kPath + "events:\n  - {at_s: -1, stop: true}\n",
-       ":3:12: events[0].at_s: command time must be a finite number of seconds >= 0, got -1.000000"},
+       ":3:12: events[0].at_s: command time must be a finite number of seconds >= 0, got "
+       "-1.000000"},
       {"joint_number", kPath + "faults:\n  - {at_s: 0.5, block_joint: 7}\n",
        ":3:30: faults[0].block_joint: must be between 1 and 6, got 7"},
-      {"lost_frames_after_run", kPath + "max_sim_time_s: 1\nfaults:\n  - {at_s: 0.9, lose_frames_s: 0.2}\n",
-       ":4:32: faults[0].lose_frames_s: the frames are lost until 1.1 s, after max_sim_time_s (1 s)"},
+      {"lost_frames_after_run",
+       kPath + "max_sim_time_s: 1\nfaults:\n  - {at_s: 0.9, lose_frames_s: 0.2}\n",
+       ":4:32: faults[0].lose_frames_s: the frames are lost until 1.1 s, after max_sim_time_s (1 "
+       "s)"},
       // Drive, bus, thresholds, render.
       {"probability", kPath + "bus: {loss_probability: 1.5}\n",
        ":2:25: bus.loss_probability: ethercat: parameter out of range: loss_probability"},
       {"delay", kPath + "bus: {output_delay_cycles: 2000}\n",
        ":2:28: bus.output_delay_cycles: ethercat: parameter out of range: output_delay_cycles"},
-      {"unsigned_negative", kPath + "drive: {max_missed_frames: -3}\n", ":2:28: drive.max_missed_frames: must be >= 0, got -3"},
+      {"unsigned_negative", kPath + "drive: {max_missed_frames: -3}\n",
+       ":2:28: drive.max_missed_frames: must be >= 0, got -3"},
       {"lost_cycle_after_run", kPath + "max_sim_time_s: 2\nbus: {lost_cycles: [10, 5000]}\n",
        ":3:25: bus.lost_cycles[1]: cycle 5000 is at 5 s, after max_sim_time_s (2 s)"},
       {"expected_fault", kPath + "thresholds: {expected_fault: watchdgo}\n",
@@ -118,10 +152,13 @@ std::vector<Malformed> malformed_files() {
       {"frame_after_run", kPath + "max_sim_time_s: 3\nrender: {frame_times_s: [0, 4]}\n",
        ":3:29: render.frame_times_s[1]: frame at 4 s is after max_sim_time_s (3 s)"},
       {"name", kPath + "name: my/scenario\n",
-       ":2:7: name: must be 1 to 100 letters, digits, '.', '_' or '-', not starting with '.', got 'my/scenario'"},
+       ":2:7: name: must be 1 to 100 letters, digits, '.', '_' or '-', not starting with '.', got "
+       "'my/scenario'"},
       // Files.
-      {"missing_model", kPath + "model: nowhere.xml\n", ":2:8: model: file not found: {root}/scenarios/nowhere.xml"},
-      {"missing_csv", "path:\n  joints: {csv: ../data/q.csv}\n", ":2:17: path.joints.csv: file not found: {root}/data/q.csv"},
+      {"missing_model", kPath + "model: nowhere.xml\n",
+       ":2:8: model: file not found: {root}/scenarios/nowhere.xml"},
+      {"missing_csv", "path:\n  joints: {csv: ../data/q.csv}\n",
+       ":2:17: path.joints.csv: file not found: {root}/data/q.csv"},
       {"csv_content", "path:\n  joints: {csv: in.csv}\n", "in.csv:3:5: q2: 'abc' is not a number",
        "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0.1,abc,0,0,0,0\n"},
       // Paths.
@@ -130,50 +167,70 @@ std::vector<Malformed> malformed_files() {
       {"no_source", "path: {}\n", ":1:7: path: needs one of joints, paper_case or pieces"},
       {"rough_period_unused", "path: {paper_case: 5.2-line, rough_period_s: 0.002}\n",
        ":1:46: path.rough_period_s: only used with pieces"},
-      {"paper_case", "path: {paper_case: 4.3-ar}\n", ":1:20: path.paper_case: unknown value '4.3-ar'; did you mean '4.3-arc'?"},
+      {"paper_case", "path: {paper_case: 4.3-ar}\n",
+       ":1:20: path.paper_case: unknown value '4.3-ar'; did you mean '4.3-arc'?"},
       {"row_length", "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0]]\n",
        ":3:37: path.joints.positions[1]: expected a list of 6 values, got 5"},
       {"joint_range", "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 4, 0]]\n",
-       ":3:50: path.joints.positions[1][4]: q5 = 4 rad is outside the joint's range [-2.0944, 2.0944] rad (table 1)"},
+       ":3:50: path.joints.positions[1][4]: q5 = 4 rad is outside the joint's range [-2.0944, "
+       "2.0944] rad (table 1)"},
       {"one_position", "path:\n  joints: {positions: [[0, 0, 0, 0, 0, 0]]}\n",
        ":2:23: path.joints.positions: needs at least 2 distinct positions, got 1 position"},
-      {"times_order", "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0]]\n    times_s: [0.1, 0.1]\n",
+      {"times_order",
+       "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0]]\n    times_s: "
+       "[0.1, 0.1]\n",
        ":4:20: path.joints.times_s[1]: times must increase strictly, got 0.1 after 0.1"},
-      {"times_length", "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0]]\n    times_s: [0]\n",
+      {"times_length",
+       "path:\n  joints:\n    positions: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0]]\n    times_s: "
+       "[0]\n",
        ":4:14: path.joints.times_s: expected a list of 2 values, got 1"},
       // Task-space pieces.
       {"no_pieces", "path: {pieces: []}\n", ":1:16: path.pieces: needs at least one piece"},
       {"piece_kind", "path:\n  pieces:\n    - {kind: lien}\n",
        ":3:14: path.pieces[0].kind: unknown value 'lien'; did you mean 'line'?"},
       {"first_orientation",
-       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], speed_mm_s: 100}\n",
-       ":3:7: path.pieces[0]: the first piece needs its orientation (orientation, or start_orientation)"},
+       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], "
+       "speed_mm_s: 100}\n",
+       ":3:7: path.pieces[0]: the first piece needs its orientation (orientation, or "
+       "start_orientation)"},
       {"not_rotation",
-       "path:\n  pieces:\n    - kind: line\n      start_mm: [0, 300, -400]\n      end_mm: [0, 350, -400]\n"
+       "path:\n  pieces:\n    - kind: line\n      start_mm: [0, 300, -400]\n      end_mm: [0, 350, "
+       "-400]\n"
        "      orientation: [[1, 0, 0], [0, 1, 0], [0, 0, 2]]\n      speed_mm_s: 100\n",
-       ":6:20: path.pieces[0].orientation: is not a rotation matrix (max |R^T R - I| = 3, det = 2)"},
+       ":6:20: path.pieces[0].orientation: is not a rotation matrix (max |R^T R - I| = 3, det = "
+       "2)"},
       {"piece_join",
-       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], orientation: {rpy_rad: [3.14, 0, 0]}, "
-       "speed_mm_s: 100}\n    - {kind: line, start_mm: [0, 351, -400], end_mm: [0, 400, -400], speed_mm_s: 100}\n",
-       ":4:30: path.pieces[1].start_mm: the piece starts 1 mm from where path.pieces[0] ends; leave start_mm out to join them"},
+       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], "
+       "orientation: {rpy_rad: [3.14, 0, 0]}, "
+       "speed_mm_s: 100}\n    - {kind: line, start_mm: [0, 351, -400], end_mm: [0, 400, -400], "
+       "speed_mm_s: 100}\n",
+       ":4:30: path.pieces[1].start_mm: the piece starts 1 mm from where path.pieces[0] ends; "
+       "leave start_mm out to join them"},
       {"collinear_arc",
-       "path:\n  pieces:\n    - {kind: arc, start_mm: [0, 300, -400], middle_mm: [0, 325, -400], end_mm: [0, 350, -400], "
+       "path:\n  pieces:\n    - {kind: arc, start_mm: [0, 300, -400], middle_mm: [0, 325, -400], "
+       "end_mm: [0, 350, -400], "
        "orientation: {rpy_rad: [3.14, 0, 0]}, speed_mm_s: 100}\n",
-       ":3:7: path.pieces[0]: arc path: the points [0, 300, -400] mm, [0, 325, -400] mm, [0, 350, -400] mm are collinear, so no circle passes them"},
+       ":3:7: path.pieces[0]: arc path: the points [0, 300, -400] mm, [0, 325, -400] mm, [0, 350, "
+       "-400] mm are collinear, so no circle passes them"},
       {"accel_unused",
-       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], orientation: {rpy_rad: [3.14, 0, 0]}, "
+       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], "
+       "orientation: {rpy_rad: [3.14, 0, 0]}, "
        "speed_mm_s: 100, accel_mm_s2: 1000}\n",
        ":3:138: path.pieces[0].accel_mm_s2: only used with profile trapezoidal or s_type"},
       {"too_many_positions",
-       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], orientation: {rpy_rad: [3.14, 0, 0]}, "
+       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], "
+       "orientation: {rpy_rad: [3.14, 0, 0]}, "
        "speed_mm_s: 0.01}\n",
-       ":3:7: path.pieces[0]: the pieces up to this one make more than 1000000 positions at rough_period_s 0.002 s; "
+       ":3:7: path.pieces[0]: the pieces up to this one make more than 1000000 positions at "
+       "rough_period_s 0.002 s; "
        "raise the speed or the period"},
       {"speed_missing",
-       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], orientation: {rpy_rad: [3.14, 0, 0]}}\n",
+       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], "
+       "orientation: {rpy_rad: [3.14, 0, 0]}}\n",
        ":3:7: path.pieces[0].speed_mm_s: required key is missing"},
       {"speed_typo",
-       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], orientation: {rpy_rad: [3.14, 0, 0]}, "
+       "path:\n  pieces:\n    - {kind: line, start_mm: [0, 300, -400], end_mm: [0, 350, -400], "
+       "orientation: {rpy_rad: [3.14, 0, 0]}, "
        "speed: 100}\n",
        ":3:108: path.pieces[0].speed: unknown key; did you mean 'speed_mm_s'?"},
   };

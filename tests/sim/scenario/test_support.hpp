@@ -16,11 +16,13 @@ class ScenarioDirectory : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    root_ = std::filesystem::temp_directory_path() / ("mrtsltp-scenario-" + test + "-" + std::to_string(::getpid()));
+    root_ = std::filesystem::temp_directory_path() /
+            ("mrtsltp-scenario-" + test + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(root_);
     std::filesystem::create_directories(root_ / "scenarios");
     std::filesystem::create_directories(root_ / "models");
-    std::filesystem::copy_file(std::string(MRTSLTP_SOURCE_DIR) + "/models/robot6.xml", root_ / "models/robot6.xml");
+    std::filesystem::copy_file(std::string(MRTSLTP_SOURCE_DIR) + "/models/robot6.xml",
+                               root_ / "models/robot6.xml");
   }
   void TearDown() override { std::filesystem::remove_all(root_); }
 

@@ -50,7 +50,8 @@ TEST_F(ScenarioValues, AMinimalFileGetsTheDocumentedDefaults) {
   EXPECT_EQ(s.bus.seed, bus.seed);
   EXPECT_TRUE(s.faults.empty());
   EXPECT_FALSE(s.thresholds.max_joint_error_rad || s.thresholds.max_cartesian_error_mm ||
-               s.thresholds.max_vel_ratio || s.thresholds.max_acc_ratio || s.thresholds.max_duration_s);
+               s.thresholds.max_vel_ratio || s.thresholds.max_acc_ratio ||
+               s.thresholds.max_duration_s);
   EXPECT_FALSE(s.thresholds.expected_fault.has_value());
   EXPECT_TRUE(s.render.enabled);
   EXPECT_TRUE(s.render.frame_times_s.empty());
@@ -166,13 +167,17 @@ render:
 }
 
 TEST_F(ScenarioValues, BufferDefaultGrowsWithThePlanningPeriod) {
-  const Scenario s = load_scenario(write("slow.yaml", "path: {paper_case: 4.3-arc}\nplanner: {planning_period_s: 0.1}\n"));
+  const Scenario s = load_scenario(
+      write("slow.yaml", "path: {paper_case: 4.3-arc}\nplanner: {planning_period_s: 0.1}\n"));
   EXPECT_EQ(s.planner.buffer_samples, 100);
 }
 
 TEST_F(ScenarioValues, RelativeFilesAreResolvedFromTheScenariosFolder) {
-  write("x.csv", "# the planner's input\nt,q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0,0\n0.5,0.1,0,0,0,0,-0.1\n1,0.2,0,0,0,0,-0.2\n");
-  const std::string file = write("sub/s.yaml", "model: ../../models/robot6.xml\npath:\n  joints: {csv: ../x.csv}\n");
+  write("x.csv",
+        "# the planner's "
+        "input\nt,q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0,0\n0.5,0.1,0,0,0,0,-0.1\n1,0.2,0,0,0,0,-0.2\n");
+  const std::string file =
+      write("sub/s.yaml", "model: ../../models/robot6.xml\npath:\n  joints: {csv: ../x.csv}\n");
   const Scenario s = load_scenario(file);
   EXPECT_EQ(s.path.source, PathConfig::Source::Joints);
   EXPECT_EQ(s.path.joint_csv, root() + "/scenarios/x.csv");

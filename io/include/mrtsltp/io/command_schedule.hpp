@@ -43,7 +43,8 @@ class CommandSchedule {
   // ahead of the robot by a buffer, `now` is the robot's time, not the planner's.
   void deliver(planner::RealtimePlanner& planner, double now);
   // Call after planner.next_sample() with its status and the sample's time.
-  void observe(const planner::RealtimePlanner& planner, planner::PlannerStatus status, double sample_time);
+  void observe(const planner::RealtimePlanner& planner, planner::PlannerStatus status,
+               double sample_time);
   // True while a resume is still to come (a Stopped planner will move again).
   bool resume_pending() const;
   const std::vector<CommandResponse>& responses() const { return responses_; }

@@ -1,6 +1,6 @@
-// The text form of the planner's input (docs/cli.md, "Input: the position CSV"): a CSV with a header,
-// then one row per position. Columns q1..qN (N from 1 to 32, any order) are the positions; an
-// optional `t` column gives times (the feed of segment i is L_i / (t_{i+1} - t_i)), an optional
+// The text form of the planner's input (docs/cli.md, "Input: the position CSV"): a CSV with a
+// header, then one row per position. Columns q1..qN (N from 1 to 32, any order) are the positions;
+// an optional `t` column gives times (the feed of segment i is L_i / (t_{i+1} - t_i)), an optional
 // `vf` column the feed of the segment that starts on that row. Blank lines and lines starting with
 // '#' are skipped. The caller opens the file and passes the stream; this only parses.
 #pragma once
@@ -26,7 +26,7 @@ struct PositionTable {
 };
 
 struct PositionTableRules {
-  int axes = 0;              // 0: as many as the header names (1..32); else exactly this many
+  int axes = 0;               // 0: as many as the header names (1..32); else exactly this many
   bool feeds_allowed = true;  // accept a `vf` column
   std::size_t max_rows = std::numeric_limits<std::size_t>::max();
 };
@@ -41,6 +41,7 @@ class PositionTableError : public std::invalid_argument {
 // Throws PositionTableError for a missing or malformed header, ragged rows, values that are not
 // finite numbers, times that do not increase, feeds that are not > 0, too many rows, or fewer than
 // 2 distinct positions.
-PositionTable read_position_table(std::istream& in, const std::string& name, const PositionTableRules& rules = {});
+PositionTable read_position_table(std::istream& in, const std::string& name,
+                                  const PositionTableRules& rules = {});
 
 }  // namespace mrtsltp::io

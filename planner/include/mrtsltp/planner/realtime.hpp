@@ -63,7 +63,8 @@ void validate(const PlannerOptions& options);
 
 // Points closer than RealtimePlanner::kRepeatTolerance (relative to 1 + max |q_j|) are repeats:
 // the planner merges them, since a zero-length segment has no direction cosines (eq. 1).
-bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b);
+bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a,
+                       const Eigen::Ref<const Eigen::VectorXd>& b);
 
 enum class PlannerStatus {
   Working,   // moving, or at rest at the end before the final sample

@@ -1,6 +1,7 @@
 // The S-type digital filter of section 4.1: two moving-average ("linear-type") filters of m taps in
 // series, H_s(z) = H_L(z)^2 with H_L(z) = (1/m) (1 - z^-m) / (1 - z^-1) (eq. 31-33), applied to the
-// sampled positions of every axis. It turns the planner's trapezoidal velocity into an S-shaped one.
+// sampled positions of every axis. It turns the planner's trapezoidal velocity into an S-shaped
+// one.
 //
 // Properties (derived, and tested in tests/planner/s_filter_test.cpp):
 //   - unity DC gain; the output is a convex combination of the last 2m - 1 inputs, so finite-
@@ -45,7 +46,8 @@ class SFilter {
 };
 
 // Per-axis jerk bound of the filtered trajectory: 2 A_max^j / (m T).
-Eigen::VectorXd s_filter_jerk_bound(const Eigen::VectorXd& max_acceleration, int taps, double period);
+Eigen::VectorXd s_filter_jerk_bound(const Eigen::VectorXd& max_acceleration, int taps,
+                                    double period);
 // The smallest m whose jerk bound is within `max_jerk` on every axis.
 int s_filter_taps_for_jerk(const Eigen::VectorXd& max_acceleration, const Eigen::VectorXd& max_jerk,
                            double period);

@@ -11,7 +11,8 @@ namespace mrtsltp::planner {
 class SampleFifo {
  public:
   SampleFifo(int axes, int capacity) : storage_(axes, capacity) {
-    if (axes < 1 || capacity < 1) throw std::invalid_argument("SampleFifo needs axes >= 1 and capacity >= 1");
+    if (axes < 1 || capacity < 1)
+      throw std::invalid_argument("SampleFifo needs axes >= 1 and capacity >= 1");
   }
   int capacity() const { return static_cast<int>(storage_.cols()); }
   int size() const { return size_; }

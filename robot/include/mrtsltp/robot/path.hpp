@@ -70,8 +70,8 @@ class SpeedProfile {
   static SpeedProfile s_type(double length_mm, double v_max, double a_max, double j_max);
   // S-type of a prescribed duration: acceleration and deceleration each take accel_fraction of it
   // (< 0.5), and the jerk phases jerk_fraction of each of those (<= 0.5).
-  static SpeedProfile s_type_with_duration(double length_mm, double duration_s, double accel_fraction,
-                                           double jerk_fraction);
+  static SpeedProfile s_type_with_duration(double length_mm, double duration_s,
+                                           double accel_fraction, double jerk_fraction);
 
   double length_mm() const { return length_; }
   double duration_s() const { return duration_; }
@@ -89,7 +89,8 @@ class SpeedProfile {
   struct Phase {  // a phase as evaluated, with the state at its start
     double t0, duration, s0, v0, a0, jerk;
   };
-  SpeedProfile(double length, double v0, double peak_v, double peak_a, const std::vector<Spec>& specs);
+  SpeedProfile(double length, double v0, double peak_v, double peak_a,
+               const std::vector<Spec>& specs);
   const Phase& phase_at(double t) const;
 
   double length_ = 0.0;
@@ -118,8 +119,8 @@ constexpr double kDefaultMaxJointStep = 0.35;
 // whole path stays in range without a step above max_step_rad is returned. Throws KinematicsError
 // naming the sample (index, time, pose) where the last candidate failed.
 planner::Waypoints to_joint_path(const RobotDescription& robot, const TaskSamples& samples,
-                        const Vector6d& seed = Vector6d::Zero(),
-                        double max_step_rad = kDefaultMaxJointStep);
+                                 const Vector6d& seed = Vector6d::Zero(),
+                                 double max_step_rad = kDefaultMaxJointStep);
 
 // The paper's cases, ready to plan (robot: paper_robot(), seed: the zero configuration).
 struct PaperCase {

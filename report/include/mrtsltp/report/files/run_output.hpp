@@ -4,9 +4,9 @@
 
 #include <string>
 
+#include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/metrics/run_metrics.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
-#include "mrtsltp/sim/control/simulation.hpp"
 
 namespace mrtsltp::report {
 

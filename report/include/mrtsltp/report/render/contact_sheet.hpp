@@ -16,10 +16,10 @@ namespace mrtsltp::report {
 // Throws std::invalid_argument for no tiles, tiles of different sizes, columns < 1 or downscale
 // < 1.
 Image contact_sheet(const std::vector<Image>& tiles, int columns, int downscale = 1, int gap = 8,
-                   Color background = colors::white);
+                    Color background = colors::white);
 
 // contact_sheet, then write_png (atomic, fast zlib level).
 void write_contact_sheet(const std::vector<Image>& tiles, int columns, const std::string& path,
-                       int downscale = 1, int gap = 8, Color background = colors::white);
+                         int downscale = 1, int gap = 8, Color background = colors::white);
 
 }  // namespace mrtsltp::report

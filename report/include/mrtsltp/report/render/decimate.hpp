@@ -52,7 +52,7 @@ std::vector<std::size_t> decimate_min_max(const std::vector<double>& y, std::siz
 // included, stays. The first and last index always stay.
 std::vector<std::size_t> simplify_in_pixels(const std::vector<double>& x,
                                             const std::vector<double>& y,
-                                            const std::vector<std::size_t>& indices,
-                                            double x_scale, double y_scale, double tolerance_px);
+                                            const std::vector<std::size_t>& indices, double x_scale,
+                                            double y_scale, double tolerance_px);
 
 }  // namespace mrtsltp::report

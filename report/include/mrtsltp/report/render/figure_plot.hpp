@@ -63,18 +63,18 @@ inline constexpr int kDefaultPlotHeight = 720;
 // series, or a size that does not fit the context's offscreen buffer. Text is rendered in ASCII
 // (see the .cpp for the symbols that are transliterated).
 Image render_plot(OffscreenContext& ctx, const PlotSpec& spec, int width = kDefaultPlotWidth,
-                 int height = kDefaultPlotHeight);
+                  int height = kDefaultPlotHeight);
 
 // Several plots in one image, row-major in a grid of `columns` columns (e.g. six joints as 3x2 or
 // 6x1); each cell is width/columns x height/rows and must fit the offscreen buffer, the whole
 // image need not.
 Image render_plot_grid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
-                     int width, int height);
+                       int width, int height);
 
 // render_plot / render_plot_grid, then write_png (atomic, fast zlib level).
 void write_plot(OffscreenContext& ctx, const PlotSpec& spec, const std::string& path,
-               int width = kDefaultPlotWidth, int height = kDefaultPlotHeight);
+                int width = kDefaultPlotWidth, int height = kDefaultPlotHeight);
 void write_plot_grid(OffscreenContext& ctx, const std::vector<PlotSpec>& panels, int columns,
-                   const std::string& path, int width, int height);
+                     const std::string& path, int width, int height);
 
 }  // namespace mrtsltp::report

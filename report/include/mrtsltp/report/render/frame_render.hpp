@@ -48,10 +48,10 @@ struct FrameSpec {
 // a different model, a path with fewer than 2 points or a non-finite point, or a size the buffer
 // cannot hold; std::runtime_error if MuJoCo fails.
 Image render_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
-                  int width, int height);
+                   int width, int height);
 
 // render_frame, then write_png (atomic, fast zlib level).
 void write_frame(OffscreenContext& ctx, const mjModel* model, mjData* data, const FrameSpec& spec,
-                const std::string& path, int width, int height);
+                 const std::string& path, int width, int height);
 
 }  // namespace mrtsltp::report

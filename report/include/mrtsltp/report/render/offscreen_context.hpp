@@ -22,7 +22,7 @@ class OffscreenContext {
   // A context on a built-in empty model with a max_width x max_height offscreen buffer: all that
   // plots need when no robot model is at hand.
   static OffscreenContext for_plots(int max_width = 1920, int max_height = 1080,
-                                   int fontscale = mjFONTSCALE_200);
+                                    int fontscale = mjFONTSCALE_200);
 
   OffscreenContext(OffscreenContext&&) noexcept;
   OffscreenContext& operator=(OffscreenContext&&) noexcept;

@@ -25,8 +25,8 @@ namespace mrtsltp::sim {
 class Controller {
  public:
   // Throws std::invalid_argument for settings the planner rejects.
-  Controller(const planner::AxisLimits& limits, const PlannerConfig& config, planner::Waypoints input,
-             std::vector<io::TimedCommand> commands);
+  Controller(const planner::AxisLimits& limits, const PlannerConfig& config,
+             planner::Waypoints input, std::vector<io::TimedCommand> commands);
   Controller(const Controller&) = delete;  // source_ refers to input_
   Controller& operator=(const Controller&) = delete;
 

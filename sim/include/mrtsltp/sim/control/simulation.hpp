@@ -34,10 +34,10 @@ enum class RunEnd {
 const char* run_end_name(RunEnd end);
 
 struct RunRecord {
-  std::vector<double> t;             // s, one per control cycle from 0
-  std::vector<robot::Vector6d> preset;      // the controller's preset (planned, S-filtered), rad
-  std::vector<robot::Vector6d> command;     // the position demand the drive executed, rad (counts)
-  std::vector<robot::Vector6d> actual;      // the drive's position actual value, rad (counts)
+  std::vector<double> t;                 // s, one per control cycle from 0
+  std::vector<robot::Vector6d> preset;   // the controller's preset (planned, S-filtered), rad
+  std::vector<robot::Vector6d> command;  // the position demand the drive executed, rad (counts)
+  std::vector<robot::Vector6d> actual;   // the drive's position actual value, rad (counts)
   // What each drive reports in its TxPDO in that cycle: statusword, following error (0x60F4,
   // rad) and error code.
   std::vector<std::array<std::uint16_t, 6>> statusword, error_code;
@@ -45,10 +45,10 @@ struct RunRecord {
   std::vector<FaultRecord> faults;
   std::vector<io::CommandResponse> events;
   RunEnd end = RunEnd::Timeout;
-  double duration_s = 0;             // time at which the end was reached (at rest)
-  double wall_s = 0;                 // wall time of the cycle loop (no rendering)
+  double duration_s = 0;  // time at which the end was reached (at rest)
+  double wall_s = 0;      // wall time of the cycle loop (no rendering)
   planner::DurationStats replans;
-  int round_trip_cycles = 0;         // the bus's output + input delay
+  int round_trip_cycles = 0;  // the bus's output + input delay
   std::uint64_t lost_frames = 0;
 };
 

@@ -78,23 +78,23 @@ class Drive {
   Esm esm_;
   State state_ = State::kNotReadyToSwitchOn;
 
-  RxPdo outputs_;                     // the last RxPDO taken in Op
-  bool outputs_valid_ = false;        // one has been taken since the ESM entered Op
+  RxPdo outputs_;               // the last RxPDO taken in Op
+  bool outputs_valid_ = false;  // one has been taken since the ESM entered Op
   std::uint16_t last_controlword_ = 0;
-  std::uint32_t missed_frames_ = 0;   // consecutive cycles in Op without a frame
+  std::uint32_t missed_frames_ = 0;  // consecutive cycles in Op without a frame
   std::int8_t mode_display_ = kModeNone;
-  bool mode_rejected_ = false;        // the master asked for a mode other than CSP
+  bool mode_rejected_ = false;  // the master asked for a mode other than CSP
 
-  bool controlling_ = false;          // the axis was commanded (not disabled) last cycle
-  double demand_rad_ = 0.0;           // the position commanded last cycle
+  bool controlling_ = false;            // the axis was commanded (not disabled) last cycle
+  double demand_rad_ = 0.0;             // the position commanded last cycle
   double demand_velocity_rad_s_ = 0.0;  // its rate of change
-  double ramp_velocity_rad_s_ = 0.0;  // quick stop / fault reaction ramp
-  std::int64_t latched_counts_ = 0;   // safe enable: position actual at the enable transition
-  bool follows_target_ = false;       // safe enable: a coherent target has been seen
+  double ramp_velocity_rad_s_ = 0.0;    // quick stop / fault reaction ramp
+  std::int64_t latched_counts_ = 0;     // safe enable: position actual at the enable transition
+  bool follows_target_ = false;         // safe enable: a coherent target has been seen
 
   std::int64_t following_error_counts_ = 0;
   std::uint32_t over_window_cycles_ = 0;
-  bool following_error_ = false;      // statusword bit 13, latched until fault reset
+  bool following_error_ = false;  // statusword bit 13, latched until fault reset
   std::uint32_t in_window_cycles_ = 0;
   std::uint16_t pending_fault_ = error_code::kNone;
   std::uint16_t error_code_ = error_code::kNone;

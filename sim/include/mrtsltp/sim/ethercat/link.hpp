@@ -26,10 +26,10 @@ struct Frame {
   std::uint64_t arrival_cycle = 0;  // the cycle it reaches the drives
   bool in_use = false;
   bool lost = false;
-  bool processed = false;           // taken by the drives (not lost, not superseded)
+  bool processed = false;  // taken by the drives (not lost, not superseded)
   std::uint16_t working_counter = 0;
-  std::vector<RxPdoBytes> outputs;  // one per drive, written by the master
-  std::vector<TxPdoBytes> inputs;   // one per drive, written by the drives
+  std::vector<RxPdoBytes> outputs;                  // one per drive, written by the master
+  std::vector<TxPdoBytes> inputs;                   // one per drive, written by the drives
   std::vector<std::uint8_t> slave_working_counter;  // each drive's increment (0, 1 or 3)
 };
 

@@ -33,10 +33,10 @@ namespace mrtsltp::sim::ethercat {
 
 // What the master received in one cycle.
 struct CycleReport {
-  std::uint64_t cycle = 0;              // master cycle number, from 0
-  bool frame_received = false;          // false: lost, late, or none sent early enough
-  std::uint64_t frame_sent_cycle = 0;   // the cycle the received frame was sent in
-  std::uint16_t working_counter = 0;    // of the received frame, 0 if none
+  std::uint64_t cycle = 0;                     // master cycle number, from 0
+  bool frame_received = false;                 // false: lost, late, or none sent early enough
+  std::uint64_t frame_sent_cycle = 0;          // the cycle the received frame was sent in
+  std::uint16_t working_counter = 0;           // of the received frame, 0 if none
   std::uint16_t expected_working_counter = 0;  // 3 per drive: all in Op
 };
 
@@ -77,13 +77,13 @@ class Master {
 
   struct Slave {
     AlStatus al;
-    bool acknowledge = false;     // acknowledge the ESM error at the next step
-    bool safe_op_seen = false;    // a frame came back with the Safe-Op working counter
-    bool input_valid = false;     // `input` came from the drive, not the default
+    bool acknowledge = false;   // acknowledge the ESM error at the next step
+    bool safe_op_seen = false;  // a frame came back with the Safe-Op working counter
+    bool input_valid = false;   // `input` came from the drive, not the default
     bool reset_fault = false;
     TxPdo input;
     RxPdo output;
-    RxPdo set_point;              // the controller's
+    RxPdo set_point;  // the controller's
   };
 
   void step_esm(std::size_t i);

@@ -35,20 +35,20 @@ inline constexpr std::int8_t kModeCyclicSynchronousPosition = 8;
 
 struct RxPdo {
   std::uint16_t controlword = 0;
-  std::int32_t target_position = 0;   // counts, wraps modulo 2^32
-  std::int32_t velocity_offset = 0;   // counts/s
-  std::int16_t torque_offset = 0;     // per mille of rated torque
+  std::int32_t target_position = 0;  // counts, wraps modulo 2^32
+  std::int32_t velocity_offset = 0;  // counts/s
+  std::int16_t torque_offset = 0;    // per mille of rated torque
   std::int8_t modes_of_operation = 0;
 };
 
 struct TxPdo {
   std::uint16_t statusword = 0;
-  std::int32_t position_actual = 0;   // counts, wraps modulo 2^32
-  std::int32_t velocity_actual = 0;   // counts/s
-  std::int16_t torque_actual = 0;     // per mille of rated torque
-  std::int32_t following_error = 0;   // counts, position demand - position actual
+  std::int32_t position_actual = 0;  // counts, wraps modulo 2^32
+  std::int32_t velocity_actual = 0;  // counts/s
+  std::int16_t torque_actual = 0;    // per mille of rated torque
+  std::int32_t following_error = 0;  // counts, position demand - position actual
   std::int8_t modes_of_operation_display = 0;
-  std::uint16_t error_code = 0;       // CiA 402 / CiA 301 error code of the active fault, 0 if none
+  std::uint16_t error_code = 0;  // CiA 402 / CiA 301 error code of the active fault, 0 if none
 };
 
 bool operator==(const RxPdo& a, const RxPdo& b);

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "mrtsltp/io/command_schedule.hpp"
-#include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/planner/limits.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/waypoints.hpp"
+#include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/sim/ethercat/parameters.hpp"
 
 namespace mrtsltp::sim {
@@ -37,11 +37,11 @@ struct TaskPiece {
   Eigen::Matrix3d start_orientation = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d middle_orientation = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d end_orientation = Eigen::Matrix3d::Identity();
-  double speed_mm_s = 0;       // cruise speed along the path, > 0
+  double speed_mm_s = 0;  // cruise speed along the path, > 0
   Profile profile = Profile::Constant;
-  double accel_mm_s2 = 0;      // Trapezoidal and SType, > 0
-  double jerk_mm_s3 = 0;       // SType, > 0
-  int line = 0;                // where the piece starts in the file, for reachability errors
+  double accel_mm_s2 = 0;  // Trapezoidal and SType, > 0
+  double jerk_mm_s3 = 0;   // SType, > 0
+  int line = 0;            // where the piece starts in the file, for reachability errors
 };
 
 struct PathConfig {
@@ -85,14 +85,15 @@ const char* fault_kind_name(FaultKind kind);
 // A fault injected into the simulation at a given time.
 struct FaultInjection {
   enum class Kind {
-    BlockJoint,  // the joint is held mechanically (a collision): its drive must trip on following error
+    BlockJoint,  // the joint is held mechanically (a collision): its drive must trip on following
+                 // error
     LoseFrames,  // the bus loses every frame from time_s for duration_s: the drives' watchdog trips
     StallPlanner,  // the planning task does not run from time_s for duration_s: buffer 3 underruns
   };
   Kind kind = Kind::BlockJoint;
   double time_s = 0;
-  int axis = 0;            // 0-based, BlockJoint
-  double duration_s = 0;   // LoseFrames, StallPlanner
+  int axis = 0;           // 0-based, BlockJoint
+  double duration_s = 0;  // LoseFrames, StallPlanner
 };
 
 // Pass/fail limits; an absent one is not checked.
@@ -115,11 +116,11 @@ struct RenderConfig {
 };
 
 struct Scenario {
-  std::string name;         // defaults to the file's stem
+  std::string name;  // defaults to the file's stem
   std::string description;
-  std::string file;         // absolute path of the YAML file
-  std::string model_file;   // absolute path of the MJCF
-  planner::AxisLimits limits;        // 6 axes
+  std::string file;            // absolute path of the YAML file
+  std::string model_file;      // absolute path of the MJCF
+  planner::AxisLimits limits;  // 6 axes
   PlannerConfig planner;
   PathConfig path;
   std::vector<io::TimedCommand> events;  // velocity tuning, stop, resume at given times
