@@ -19,6 +19,9 @@ bool positive(double x) { return std::isfinite(x) && x > 0.0; }
 constexpr std::uint32_t kMaxI32 =
     static_cast<std::uint32_t>(std::numeric_limits<std::int32_t>::max());
 constexpr std::uint32_t kMaxDelayCycles = 1000;
+// 100 kHz: beyond any servo drive's loop rate, and 100 physics steps per bus cycle.
+constexpr double kMaxLoopRate = 100'000.0;
+constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
@@ -38,6 +41,26 @@ void validate(const DriveParameters& p) {
               p.fault_reaction == FaultReaction::kQuickStopRamp,
           "fault_reaction");
   require(p.enable_window_counts <= kMaxI32, "enable_window_counts");
+  validate(p.servo, p.cycle_time_s);
+}
+
+void validate(const ServoGains& g, double cycle_time_s) {
+  require(positive(g.loop_rate_hz) && g.loop_rate_hz <= kMaxLoopRate, "loop_rate_hz");
+  // The inner steps tile the bus cycle exactly: the reference is interpolated per step.
+  const double steps = g.loop_rate_hz * cycle_time_s;
+  require(steps >= 1.0 && std::abs(steps - std::round(steps)) <= 1e-9 * steps, "loop_rate_hz");
+  require(positive(g.position_gain_1_s), "position_gain_1_s");
+  // A sampled loop with about one and a half steps of delay (velocity estimate, torque hold)
+  // loses its phase margin well before the Nyquist frequency: at most rate / 10.
+  require(positive(g.velocity_bandwidth_hz) && g.velocity_bandwidth_hz <= g.loop_rate_hz / 10,
+          "velocity_bandwidth_hz");
+  // The position loop must be slower than the velocity loop it commands.
+  require(g.position_gain_1_s <= 2 * kPi * g.velocity_bandwidth_hz, "position_gain_1_s");
+  require(positive(g.velocity_integral_time_s), "velocity_integral_time_s");
+  require(positive(g.current_bandwidth_hz), "current_bandwidth_hz");
+  require(std::isfinite(g.velocity_feedforward_gain) && g.velocity_feedforward_gain >= 0.0 &&
+              g.velocity_feedforward_gain <= 1.0,
+          "velocity_feedforward_gain");
 }
 
 void validate(const BusParameters& p) {

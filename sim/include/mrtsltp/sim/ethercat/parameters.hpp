@@ -22,6 +22,21 @@ enum class FaultReaction : std::int16_t {
   kQuickStopRamp = 2,  // decelerate on the quick stop ramp (0x6085), then power stage off
 };
 
+// The drive's servo loops (servo_loop.hpp), the same for every axis: bandwidths, which the drive
+// turns into gains with each axis's load inertia. Defaults and their sources: docs/ethercat.md,
+// "Servo loops".
+struct ServoGains {
+  // Inner rate of the position and velocity loops and of the encoder sampling, Hz: a whole
+  // multiple of the bus cycle. 2 kHz: the errors are within 5 % of 8 kHz (docs/simulation.md).
+  double loop_rate_hz = 2000.0;
+  double position_gain_1_s = 125.0;         // Kp, (rad/s) per rad: about 2 pi f_v / 5
+  double velocity_bandwidth_hz = 100.0;     // f_v: Kv = J 2 pi f_v
+  double velocity_integral_time_s = 0.016;  // T_i: the integral corner at f_v / 10
+  double current_bandwidth_hz = 1000.0;     // f_c of the current (torque) loop's first-order lag
+  double velocity_feedforward_gain = 0.9;   // k_vff, on the velocity offset 0x60B1 (0..1)
+  bool torque_feedforward = true;           // J times the demand's acceleration, added to torque
+};
+
 struct DriveParameters {
   double cycle_time_s = 0.001;  // SYNC0 period the drive runs on: the bus cycle, s
 
@@ -62,6 +77,8 @@ struct DriveParameters {
   // offsets are ignored and the servo gets zero feedforward.
   bool use_velocity_offset = true;
   bool use_torque_offset = true;
+
+  ServoGains servo;
 };
 
 struct BusParameters {
@@ -81,7 +98,8 @@ struct BusParameters {
 };
 
 // Throws std::invalid_argument naming the first field out of range. Called by the constructors.
-void validate(const DriveParameters& parameters);
+void validate(const DriveParameters& parameters);  // servo included
+void validate(const ServoGains& gains, double cycle_time_s);
 void validate(const BusParameters& parameters);
 
 }  // namespace mrtsltp::sim::ethercat
