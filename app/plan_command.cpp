@@ -28,7 +28,7 @@ namespace {
 struct PlanArguments {
   std::string input, output;
   std::string vmax, amax;
-  int lookahead = 100;
+  std::string lookahead = "auto";
   double period = 0.001;
   int filter_taps = 0;
   std::string max_jerk;  // chooses filter_taps from a jerk limit
@@ -95,6 +95,19 @@ double worst_response_ms(const io::CommandSchedule& schedule) {
   return worst_ms;
 }
 
+// "auto" -> the adaptive window; "K" -> the paper's fixed k.
+int parse_lookahead(const std::string& text) {
+  if (text == "auto") return planner::kAdaptiveLookahead;
+  int k = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), k);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || k < 1 ||
+      k > planner::kMaxLookahead) {
+    throw UsageError("--lookahead: expected auto or a whole number of segments from 1 to " +
+                     std::to_string(planner::kMaxLookahead) + ", got '" + text + "'");
+  }
+  return k;
+}
+
 // "V" or "V1,V2,...,VN" -> one value per axis.
 Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& text, int axes) {
   std::vector<double> values;
@@ -129,7 +142,7 @@ void run_plan(const PlanArguments& args) {
   planner::AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
                              parse_per_axis("--amax", args.amax, table.axes)};
   planner::PlannerOptions options;
-  options.lookahead = args.lookahead;
+  options.lookahead = parse_lookahead(args.lookahead);
   options.period = args.period;
   options.corner_tolerance = args.corner_tolerance;
   options.measure_replan_time = true;
@@ -216,7 +229,12 @@ void run_plan(const PlanArguments& args) {
     summary["points"] = table.waypoints.positions.size();
     summary["samples"] = samples;
     summary["axes"] = table.axes;
-    summary["lookahead"] = options.lookahead;
+    if (options.lookahead == planner::kAdaptiveLookahead) {
+      summary["lookahead"] = "auto";
+    } else {
+      summary["lookahead"] = options.lookahead;
+    }
+    summary["window_peak"] = planner->window_peak();
     summary["period_s"] = options.period;
     summary["filter_taps"] = filter_taps;
     summary["replans"] = stats.count();
@@ -251,7 +269,9 @@ void add_plan_command(CLI::App& root) {
   cmd->add_option("--amax", args->amax,
                   "max acceleration per axis, rad/s^2: one value or A1,...,AN")
       ->required();
-  cmd->add_option("--lookahead", args->lookahead, "look-ahead window k, segments (>= 1)")
+  cmd->add_option("--lookahead", args->lookahead,
+                  "look-ahead window k, segments (1..1048576), or auto: as far as the plan\n"
+                  "depends on it (the braking distance), at most 8192 segments")
       ->capture_default_str();
   cmd->add_option("--period", args->period, "interpolation period T, s (> 0)")
       ->capture_default_str();

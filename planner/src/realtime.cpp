@@ -16,14 +16,17 @@
 
 namespace mrtsltp::planner {
 
-namespace {
-constexpr int kMaxLookahead = 1 << 20;
-}
-
 void validate(const PlannerOptions& options) {
-  if (options.lookahead < 1 || options.lookahead > kMaxLookahead) {
+  if (options.lookahead != kAdaptiveLookahead &&
+      (options.lookahead < 1 || options.lookahead > kMaxLookahead)) {
     throw std::invalid_argument("lookahead must be between 1 and " + std::to_string(kMaxLookahead) +
-                                " segments, got " + std::to_string(options.lookahead));
+                                " segments (or adaptive), got " +
+                                std::to_string(options.lookahead));
+  }
+  if (options.max_lookahead < 2 || options.max_lookahead > kMaxLookahead) {
+    throw std::invalid_argument("the adaptive look-ahead's cap must be between 2 and " +
+                                std::to_string(kMaxLookahead) + " segments, got " +
+                                std::to_string(options.max_lookahead));
   }
   if (!std::isfinite(options.period) || !(options.period > 0)) {
     throw std::invalid_argument("period must be a finite number of seconds > 0, got " +
@@ -139,7 +142,9 @@ void RealtimePlanner::Impl::append(const Eigen::Ref<const Eigen::VectorXd>& posi
   if (!std::isfinite((position - window_.last_point()).norm())) {
     throw std::invalid_argument("segment length overflows");
   }
-  window_.append(position, feed);
+  // An adaptive window learns at once whether it needs more: the reverse pass runs as each
+  // segment arrives (incrementally, a few steps each once the window covers what it needs).
+  if (window_.append(position, feed) && window_.adaptive()) window_.update_bounds(caps_);
 }
 
 void RealtimePlanner::Impl::finish() { window_.finish(); }
@@ -192,7 +197,7 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
   }
   const auto clock_start = options_.measure_replan_time ? std::chrono::steady_clock::now()
                                                         : std::chrono::steady_clock::time_point{};
-  const int k = std::min(window_.count(), options_.lookahead);
+  const int k = window_.window_size();
   const double front_bound = window_.reverse_pass(k, caps_);
   const WindowSegment front_segment = window_.window_segment(0, k, caps_);
   const double end_speed_sq =
@@ -389,6 +394,7 @@ std::int64_t RealtimePlanner::segments_appended() const {
 std::int64_t RealtimePlanner::segments_completed() const {
   return impl_->window_.segments_completed();
 }
+int RealtimePlanner::window_peak() const { return impl_->window_.peak_count(); }
 const DurationStats& RealtimePlanner::replan_stats() const { return impl_->replan_stats_; }
 
 }  // namespace mrtsltp::planner

@@ -1,11 +1,16 @@
 // Buffer 2 of the paper's Fig. 28: the segments known ahead of the robot, each with its geometry
 // (eq. 1-3) and the corner at its end (2.2-2.3) computed once, when its position arrives.
 //
-// The look-ahead window is k segments (PlannerOptions::lookahead): the front segment, being
-// executed, and the k - 1 after it; MSLTP plans over them, ending at rest at the window's end. The
-// ring holds k + 1: the window and the segment that enters it when the front segment is done, so
-// that the next window is complete as soon as a block ends, inside next_sample(), before the
-// caller can append again. Memory is bounded by k, not by the stream.
+// With a fixed k (PlannerOptions::lookahead) the look-ahead window is k segments: the front
+// segment, being executed, and the k - 1 after it; MSLTP plans over them, ending at rest at the
+// window's end. The ring holds k + 1: the window and the segment that enters it when the front
+// segment is done, so that the next window is complete as soon as a block ends, inside
+// next_sample(), before the caller can append again.
+//
+// Adaptive (kAdaptiveLookahead), the window is the whole ring, allocated to max_lookahead, and it
+// is full as soon as the bounds of the front segment's end corner and of the one after it are
+// final: the same whatever segments follow (see update_bounds). Memory is bounded by the ring, not
+// by the stream.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,7 +41,14 @@ class SegmentWindow {
                 const Eigen::Ref<const Eigen::VectorXd>& start);
 
   int count() const { return count_; }  // segments in the ring
-  bool full() const { return count_ == capacity(); }
+  bool adaptive() const { return adaptive_; }
+  // No more segments needed now: the ring is full, or (adaptive) the next two blocks' bounds are
+  // final.
+  bool full() const {
+    return count_ == capacity() || (adaptive_ && final_corner_ >= segments_completed_ + 1);
+  }
+  // k, the segments MSLTP plans over: the fixed k (or fewer while the ring holds fewer), or all.
+  int window_size() const { return adaptive_ ? count_ : std::min(count_, lookahead_); }
   bool finished() const { return finished_; }
   // Segment i from the front (0: the one being executed), i < count().
   const Slot& slot(int i) const {
@@ -52,10 +64,11 @@ class SegmentWindow {
   const Eigen::VectorXd& final_position() const { return final_position_; }
   std::int64_t segments_appended() const { return segments_appended_; }
   std::int64_t segments_completed() const { return segments_completed_; }
+  int peak_count() const { return peak_count_; }  // the most segments held at once
 
-  // Appends the segment to `position` (checked by the planner; not full, not finished), or merges
-  // a repeated point.
-  void append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed);
+  // Appends the segment to `position` (checked by the planner; not full, not finished) and returns
+  // true, or merges a repeated point and returns false.
+  bool append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed);
   void finish() { finished_ = true; }
   // The front segment is done.
   void drop_front();
@@ -65,8 +78,20 @@ class SegmentWindow {
   // Reverse pass (2.4) over the window of the first k segments; returns U at the front segment's
   // end corner. Remembers the window, for the next pass and for grew_since_short_plan().
   double reverse_pass(int k, const SpeedCaps& caps);
-  // Every cap may have changed (a command): the next reverse pass runs in full.
-  void forget_previous_window() { previous_window_end_ = -1; }
+  // The adaptive window after an append: the reverse pass over the whole ring, which also finds
+  // the last corner whose bound is final. More segments only raise bounds (lookahead.hpp: U is
+  // monotone in the bound at the window's end), so a bound U_a is final when it equals its cap W_a,
+  // or when it is the same for every bound the corner after it can still take: U_a = f(U_{a+1})
+  // with f monotone and U_{a+1} <= W_{a+1}, so f(U_{a+1}) == f(W_{a+1}) proves it (the window's
+  // last segment has no end corner yet: only the first test applies before it). Every bound
+  // before a final one is final too; a finished stream is final throughout.
+  void update_bounds(const SpeedCaps& caps);
+  // Every cap may have changed (a command): the next reverse pass runs in full, and no bound is
+  // known to be final.
+  void forget_previous_window() {
+    previous_window_end_ = -1;
+    final_corner_ = -1;
+  }
   // True when the last pass had fewer than k segments before the end of an unfinished stream and
   // more have arrived since: the block being executed could now be planned better.
   bool grew_since_short_plan() const { return since_pass_ == SincePass::ShortThenGrown; }
@@ -75,9 +100,12 @@ class SegmentWindow {
   enum class SincePass { Full, Short, ShortThenGrown };
 
   int capacity() const { return static_cast<int>(slots_.size()); }
+  // The reverse pass over the first k segments, without changing since_pass_ (see reverse_pass).
+  double propagate(int k, const SpeedCaps& caps);
   Slot& mutable_slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
 
   AxisLimits limits_;
+  bool adaptive_;
   int lookahead_;
   double corner_tolerance_;
   bool incremental_reverse_pass_;
@@ -89,9 +117,13 @@ class SegmentWindow {
   bool finished_ = false;
   std::int64_t segments_appended_ = 0;
   std::int64_t segments_completed_ = 0;
+  int peak_count_ = 0;
   // Absolute index of the last segment of the previous window (-1: none). The reverse pass of the
   // next window stops where it reproduces a bound of the previous one (see reverse_pass).
   std::int64_t previous_window_end_ = -1;
+  // Absolute index of the last corner (the end corner of that segment) whose bound is final under
+  // the current caps (-1: none known); adaptive windows only.
+  std::int64_t final_corner_ = -1;
   SincePass since_pass_ = SincePass::Full;
 };
 

@@ -49,7 +49,7 @@ RandomCase random_case(std::mt19937_64& rng) {
     c.limits.max_velocity[j] = 0.5 + 4 * u(rng);
     c.limits.max_acceleration[j] = 2 + 40 * u(rng);
   }
-  c.options.lookahead = pick({1, 2, 3, 5, 10, 100});
+  c.options.lookahead = pick({kAdaptiveLookahead, 1, 2, 3, 5, 10, 100});
   c.options.period = pick({1, 1, 2}) * 1e-3;
   const int m = 2 + static_cast<int>(u(rng) * 30);
   Eigen::VectorXd q = random_vector(rng, n);
@@ -260,7 +260,10 @@ TEST(RealtimePlannerStreaming, BadInputIsRejectedWithAClearError) {
   EXPECT_THROW(planner.append(Eigen::Vector2d(1, 1), 0.0), std::invalid_argument);
   EXPECT_THROW(planner.append(Eigen::Vector2d(1, 1), NAN), std::invalid_argument);
   PlannerOptions bad;
-  bad.lookahead = 0;
+  bad.lookahead = -1;
+  EXPECT_THROW(RealtimePlanner(limits, bad, Eigen::Vector2d(0, 0)), std::invalid_argument);
+  bad = PlannerOptions{};
+  bad.max_lookahead = 1;
   EXPECT_THROW(RealtimePlanner(limits, bad, Eigen::Vector2d(0, 0)), std::invalid_argument);
   bad = PlannerOptions{};
   bad.period = 0;

@@ -66,9 +66,12 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
   // are valid by then, so the message is about this one).
   planner::PlannerOptions& options = config.options;
   if (auto v = map->get("lookahead")) {
-    options.lookahead = static_cast<int>(
-        v->integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-    check_with_library(*v, [&] { planner::validate(options); });
+    // auto (the default): the adaptive window; else the paper's fixed k.
+    if (v->is_scalar() && v->text() == "auto") {
+      options.lookahead = planner::kAdaptiveLookahead;
+    } else {
+      options.lookahead = static_cast<int>(v->integer(1, planner::kMaxLookahead));
+    }
   }
   if (auto v = map->get("interpolation_period_s")) {
     options.period = v->number();

@@ -98,7 +98,7 @@ std::vector<Malformed> malformed_files() {
        "'123456789012345678901234567890'"},
       // Planner.
       {"lookahead_zero", kPath + "planner: {lookahead: 0}\n",
-       ":2:22: planner.lookahead: lookahead must be between 1 and 1048576 segments, got 0"},
+       ":2:22: planner.lookahead: must be between 1 and 1048576, got 0"},
       {"planning_period", kPath + "planner: {planning_period_s: 0.0205}\n",
        ":2:30: planner.planning_period_s: must be a whole multiple of interpolation_period_s "
        "(0.001 s), got 0.0205 s"},

@@ -27,6 +27,7 @@ TEST_F(ScenarioValues, AMinimalFileGetsTheDocumentedDefaults) {
   EXPECT_EQ(s.limits.max_acceleration, Eigen::VectorXd::Constant(6, 30.0));
   const PlannerConfig planner;
   EXPECT_EQ(s.planner.options.lookahead, planner.options.lookahead);
+  EXPECT_EQ(s.planner.options.lookahead, planner::kAdaptiveLookahead);  // docs/scenarios.md: auto
   EXPECT_EQ(s.planner.options.period, planner.options.period);
   EXPECT_EQ(s.planner.planning_period_s, planner.planning_period_s);
   EXPECT_EQ(s.planner.buffer_samples, planner.buffer_samples);
@@ -57,6 +58,15 @@ TEST_F(ScenarioValues, AMinimalFileGetsTheDocumentedDefaults) {
   EXPECT_TRUE(s.render.frame_times_s.empty());
   EXPECT_EQ(s.render.width, 1280);
   EXPECT_EQ(s.render.height, 720);
+}
+
+TEST_F(ScenarioValues, LookaheadAutoIsTheAdaptiveWindow) {
+  const std::string file =
+      write("auto.yaml", "planner: {lookahead: 50}\npath: {paper_case: 4.3-arc}\n");
+  EXPECT_EQ(load_scenario(file).planner.options.lookahead, 50);
+  const std::string automatic =
+      write("auto2.yaml", "planner: {lookahead: auto}\npath: {paper_case: 4.3-arc}\n");
+  EXPECT_EQ(load_scenario(automatic).planner.options.lookahead, planner::kAdaptiveLookahead);
 }
 
 TEST_F(ScenarioValues, EverySectionOverridden) {

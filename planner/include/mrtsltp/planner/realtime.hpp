@@ -1,13 +1,17 @@
 // MRTSLTP, the paper's Algorithm 2 (section 4.2): the streaming planner.
 //
-// Positions arrive one by one (buffer 1 -> buffer 2 of the paper's Fig. 28). The look-ahead
-// window is k segments (PlannerOptions::lookahead): the front segment, being executed, and the
-// k - 1 after it. The planner keeps k + 1 segments, the window and the one that enters it when
-// the front segment is done, so memory is bounded by k, not by the stream, and no more than the
-// next k segments ever need to be known. Each time the robot finishes a block (the straight part
-// of the front segment and the transition at its end), the front segment is dropped and MSLTP
-// (planner/src/lookahead.hpp) re-plans the window from the committed transition speed; only its
-// first block is executed. The window ends at
+// Positions arrive one by one (buffer 1 -> buffer 2 of the paper's Fig. 28). By default the
+// look-ahead window adapts (PlannerOptions::lookahead = kAdaptiveLookahead): it takes positions
+// until the front of the plan no longer depends on what lies beyond the window, that is until the
+// reverse pass (2.4) reaches a corner whose bound is the same whatever follows (the window covers
+// the braking distance from the highest speed the path allows, blends included), under a memory
+// cap (PlannerOptions::max_lookahead). With a fixed k, as in the paper, the window is k segments:
+// the front segment, being executed, and the k - 1 after it; the planner keeps k + 1 segments,
+// the window and the one that enters it when the front segment is done. Either way memory is
+// bounded by the window, not by the stream, and no more than the window ever needs to be known.
+// Each time the robot finishes a block (the straight part of the front segment and the transition
+// at its end), the front segment is dropped and MSLTP (planner/src/lookahead.hpp) re-plans the
+// window from the committed transition speed; only its first block is executed. The window ends at
 // rest at the last known position, so the plan is always safe to execute with what is known; when
 // the window had room and more positions arrive, the straight part being executed is re-planned
 // from the current position and speed (the transition being executed is never changed).
@@ -45,9 +49,18 @@
 
 namespace mrtsltp::planner {
 
+// PlannerOptions::lookahead for a window that adapts to the path (the default).
+inline constexpr int kAdaptiveLookahead = 0;
+// The largest fixed k and the largest cap of an adaptive window.
+inline constexpr int kMaxLookahead = 1 << 20;
+
 struct PlannerOptions {
-  // k: the look-ahead window in segments, the one being executed included (>= 1).
-  int lookahead = 100;
+  // k: the look-ahead window in segments, the one being executed included (>= 1), or
+  // kAdaptiveLookahead: as many as the plan's front depends on, at most max_lookahead.
+  int lookahead = kAdaptiveLookahead;
+  // The adaptive window's memory cap in segments (>= 2); its ring is allocated to it once, about
+  // 24 n + 170 bytes per segment for n axes (2.6 MB for 6 axes). Ignored with a fixed k.
+  int max_lookahead = 8192;
   double period = 0.001;  // interpolation period T, seconds (> 0)
   // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
   // paper's bound L_s <= min(L_i, L_{i+1}) / 2 applies.
@@ -121,6 +134,8 @@ class RealtimePlanner {
   double next_sample_time() const;
   std::int64_t segments_appended() const;
   std::int64_t segments_completed() const;
+  // The most segments the window held at once (with an adaptive window: the look-ahead it used).
+  int window_peak() const;
   const DurationStats& replan_stats() const;
 
  private:
