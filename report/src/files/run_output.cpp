@@ -127,6 +127,7 @@ std::string summary_json(const RunOutput& run) {
   s["model"] = run.scenario.model_file;
   s["passed"] = m.passed;
   s["end"] = sim::run_end_name(r.end);
+  if (r.end == sim::RunEnd::Error) s["error"] = r.error;
   s["duration_s"] = r.duration_s;
   s["max_joint_error_rad"] = {{"overall", m.max_joint_error_overall_rad},
                               {"per_axis", vector_json(m.max_joint_error_rad)}};
@@ -165,6 +166,7 @@ std::string summary_json(const RunOutput& run) {
                       {"what", sim::fault_kind_name(f.kind)}});
   }
   s["faults"] = faults;
+  s["wall_s"] = r.wall_s;
   s["realtime_factor"] =
       r.wall_s > 0 ? r.t.size() * run.scenario.planner.options.period / r.wall_s : 0.0;
   s["planner"] = {{"replans", r.replans.count()},

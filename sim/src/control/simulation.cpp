@@ -1,5 +1,6 @@
 #include "mrtsltp/sim/control/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -18,11 +19,15 @@ const char* run_end_name(RunEnd end) {
     case RunEnd::Stopped: return "stopped";
     case RunEnd::Fault: return "fault";
     case RunEnd::Timeout: return "timeout";
+    case RunEnd::Error: return "error";
   }
   return "";
 }
 
-RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
+namespace {
+
+// The run itself, filling `record` cycle by cycle; throws where the run cannot go on.
+void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRecord& record) {
   const double period = scenario.planner.options.period;
   // Task scheduling (section 5.1): the communication task every cycle, the planning task every
   // planning_cycles of them unless a stall holds it.
@@ -31,7 +36,6 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
   Bench bench(scenario, input.positions.front());
   Controller controller(scenario.limits, scenario.planner, input, scenario.events);
   FaultInjector faults(scenario.faults, period);
-  RunRecord record;
   record.round_trip_cycles =
       static_cast<int>(scenario.bus.output_delay_cycles + scenario.bus.input_delay_cycles);
   const std::size_t max_cycles = static_cast<std::size_t>(scenario.max_sim_time_s / period);
@@ -73,6 +77,35 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   record.events = controller.commands().responses();
   record.replans = controller.planner().replan_stats();
+}
+
+}  // namespace
+
+RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
+  RunRecord record;
+  const auto wall_start = std::chrono::steady_clock::now();
+  try {
+    run_cycles(scenario, input, record);
+  } catch (const std::exception& e) {
+    // The Recorder appends a cycle's row in one place after the cycle; should that have been cut
+    // short, only the cycles every column has are kept.
+    const std::size_t whole = std::min(
+        {record.t.size(), record.preset.size(), record.command.size(), record.actual.size(),
+         record.statusword.size(), record.error_code.size(), record.following_error.size()});
+    record.t.resize(whole);
+    record.preset.resize(whole);
+    record.command.resize(whole);
+    record.actual.resize(whole);
+    record.statusword.resize(whole);
+    record.error_code.resize(whole);
+    record.following_error.resize(whole);
+    record.end = RunEnd::Error;
+    record.error = e.what();
+    record.error_is_defect = dynamic_cast<const std::runtime_error*>(&e) == nullptr;
+    record.duration_s = record.t.empty() ? 0.0 : record.t.back();
+    record.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  }
   return record;
 }
 

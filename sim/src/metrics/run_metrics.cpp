@@ -83,6 +83,10 @@ RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
   if (th.max_duration_s)
     m.thresholds.push_back(at_most("max_duration_s", *th.max_duration_s, record.duration_s, "s"));
   m.thresholds.push_back(fault_check(scenario, record));
+  if (record.end == RunEnd::Error) {
+    m.thresholds.push_back({"completes", kNotApplicable, kNotApplicable, false,
+                            "the run stopped with an error: " + record.error});
+  }
   if (record.end == RunEnd::Timeout) {
     m.thresholds.push_back({"ends_at_rest", kNotApplicable, kNotApplicable, false,
                             "the run had not ended after max_sim_time_s"});

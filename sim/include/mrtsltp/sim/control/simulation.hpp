@@ -29,8 +29,10 @@ enum class RunEnd {
   Stopped,   // at rest after a stop command that no resume followed
   Fault,     // a fault, then a controlled stop
   Timeout,   // not ended by the scenario's max_sim_time_s
+  Error,     // the run could not go on (the bus or drives did not come up, the physics diverged)
 };
-// "finished", "stopped", "fault", "timeout": the one spelling in summary.json and the report.
+// "finished", "stopped", "fault", "timeout", "error": the one spelling in summary.json and the
+// report.
 const char* run_end_name(RunEnd end);
 
 struct RunRecord {
@@ -50,10 +52,15 @@ struct RunRecord {
   planner::DurationStats replans;
   int round_trip_cycles = 0;  // the bus's output + input delay
   std::uint64_t lost_frames = 0;
+  // RunEnd::Error: what stopped the run; the rows above are the whole cycles before it.
+  std::string error;
+  bool error_is_defect = false;  // the error was not a std::runtime_error: a bug of ours
 };
 
-// Runs the scenario with the given planner input. Throws std::runtime_error if the bus or the
-// drives cannot be brought up, or the physics diverges.
+// Runs the scenario with the given planner input. Never throws for a failure once the run has
+// started: the bus or the drives not coming up, the physics diverging (std::runtime_error) or a
+// defect (any other exception) end the record with RunEnd::Error and the message, keeping every
+// whole cycle recorded before it.
 RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input);
 
 }  // namespace mrtsltp::sim
