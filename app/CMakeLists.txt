@@ -2,7 +2,8 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)  # ordered_json: the --json keys in a stable order
 # The subcommands that need the simulation and the report; the others need the planner only.
-set(MRTSLTP_APP_SIM_SOURCES run_command.cpp check_command.cpp report_command.cpp scenario_files.cpp)
+set(MRTSLTP_APP_SIM_SOURCES run_command.cpp check_command.cpp report_command.cpp scenario_files.cpp
+    run_scenario.cpp output_folder.cpp workers.cpp shard.cpp)
 file(GLOB MRTSLTP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${MRTSLTP_APP_SIM_SOURCES})
   list(REMOVE_ITEM MRTSLTP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})

@@ -1,25 +1,27 @@
-// `mrtsltp run SCENARIO.yaml|DIR... -o OUTDIR [--no-render]` (docs/cli.md): runs scenarios end
-// to end (controller, EtherCAT drives, MuJoCo physics), writes summary.json, trajectory.csv,
-// input.csv, drives.csv, junit.xml and the report, and exits 1 when a threshold fails.
-#include <unistd.h>
+// `mrtsltp run SCENARIO.yaml|DIR... -o OUTDIR [-j N] [--shard I/N] [--no-render]` (docs/cli.md,
+// docs/scale.md): runs scenarios end to end (controller, EtherCAT drives, MuJoCo physics), each
+// writing summary.json, trajectory.csv, input.csv, drives.csv, junit.xml and its report. A suite
+// (a folder, several files) runs each scenario in a worker process of this executable and writes
+// runs.json and one junit.xml for the whole suite. Exit 1 when a threshold fails.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <set>
 
 #include "commands.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
-#include "mrtsltp/report/files/run_output.hpp"
-#include "mrtsltp/report/page/run_report.hpp"
-#include "mrtsltp/sim/control/simulation.hpp"
-#include "mrtsltp/sim/metrics/run_metrics.hpp"
+#include "mrtsltp/report/files/suite.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
+#include "output_folder.hpp"
+#include "run_scenario.hpp"
 #include "scenario_files.hpp"
+#include "shard.hpp"
+#include "workers.hpp"
 
 namespace mrtsltp::app {
 
@@ -29,89 +31,146 @@ struct RunArguments {
   std::vector<std::string> inputs;
   std::string output;
   bool no_render = false;
+  int jobs = 0;  // 0: the number of processors
+  std::string shard;
+  bool worker = false;  // internal: one scenario of a suite, nothing on stdout
 };
 
-// Six instants evenly over the run, or the scenario's own.
-std::vector<double> frame_times(const sim::Scenario& scenario, double duration) {
-  if (!scenario.render.frame_times_s.empty()) return scenario.render.frame_times_s;
-  std::vector<double> t;
-  for (int i = 0; i < 6; ++i) t.push_back(duration * i / 5);
-  return t;
-}
-
-struct Outcome {
-  std::string name, directory;
-  bool passed = false;
+struct SuiteEntry {
+  std::string file;
+  sim::Scenario scenario;
 };
 
-Outcome run_one(const sim::Scenario& scenario, const std::string& directory, bool render,
-                bool progress) {
-  if (progress) std::cerr << "running " << scenario.name << " ..." << std::flush;
-  const planner::Waypoints input = sim::joint_input(scenario);
-  const sim::RunRecord record = sim::simulate(scenario, input);
-  const sim::RunMetrics metrics = sim::evaluate(scenario, record);
-  report::write_run_output(
-      directory, {scenario, input, record, metrics, frame_times(scenario, record.duration_s)});
-  double render_s = 0;
-  if (render && scenario.render.enabled) {
-    const auto start = std::chrono::steady_clock::now();
-    report::RunReportOptions options;
-    options.frame_width = scenario.render.width;
-    options.frame_height = scenario.render.height;
-    report::render_run_report(directory, options);
-    render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  if (progress) std::cerr << "\r";
-  char line[256];
-  std::snprintf(
-      line, sizeof line, "%s %-28s joint %.3g mrad  tcp %.3g mm  %.3f s  %s  x%.0f real time%s",
-      metrics.passed ? "PASS" : "FAIL", scenario.name.c_str(),
-      metrics.max_joint_error_overall_rad * 1e3, metrics.max_cartesian_error_mm, record.duration_s,
-      sim::run_end_name(record.end),
-      record.wall_s > 0 ? record.t.size() * scenario.planner.options.period / record.wall_s : 0.0,
-      render_s > 0 ? (", report " + std::to_string(render_s).substr(0, 4) + " s").c_str() : "");
-  std::cout << line << "\n";
-  for (const auto& t : metrics.thresholds) {
-    if (!t.passed) std::cout << "     " << t.name << ": " << t.detail << "\n";
-  }
-  return {scenario.name, directory, metrics.passed};
-}
-
-void run(const RunArguments& args) {
-  // Every file is validated before anything runs: bad input exits 2 without partial results.
-  std::vector<sim::Scenario> scenarios;
-  for (const std::string& path : scenario_files(args.inputs)) {
+// Loads and checks every file before anything runs: bad input exits 2 without partial results.
+// Two scenarios of one name would write into one folder: refused, naming both files.
+std::vector<SuiteEntry> load_suite(const std::vector<std::string>& inputs) {
+  std::vector<SuiteEntry> suite;
+  for (const std::string& path : scenario_files(inputs)) {
     try {
-      scenarios.push_back(sim::load_scenario(path));
-      sim::joint_input(scenarios.back());
+      SuiteEntry entry{path, sim::load_scenario(path)};
+      sim::joint_input(entry.scenario);
+      for (const SuiteEntry& other : suite) {
+        if (other.scenario.name == entry.scenario.name)
+          throw UsageError(path + ": name: '" + entry.scenario.name + "' is also the name of " +
+                           other.file + " (each scenario writes OUTDIR/NAME/)");
+      }
+      suite.push_back(std::move(entry));
     } catch (const sim::ScenarioError& e) {
       throw UsageError(e.what());
     }
   }
-  const bool single = scenarios.size() == 1 && !std::filesystem::is_directory(args.inputs.front());
-  const bool progress = ::isatty(STDERR_FILENO);
-  std::vector<Outcome> outcomes;
-  for (const sim::Scenario& s : scenarios) {
-    const std::string directory = single ? args.output : args.output + "/" + s.name;
-    try {
-      outcomes.push_back(run_one(s, directory, !args.no_render, progress));
-    } catch (const report::RunReportError& e) {
-      throw std::runtime_error(std::string("report of ") + s.name + ": " + e.what());
-    }
+  return suite;
+}
+
+std::string format_number(const char* format, double v) {
+  if (!std::isfinite(v)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+// One line per scenario on stdout, each failed threshold (or the error) below it.
+void print_result(const report::ScenarioResult& r) {
+  char line[512];
+  std::snprintf(
+      line, sizeof line, "%s %-28s joint %s mrad  tcp %s mm  %s s  %s  x%s real time",
+      r.passed ? "PASS" : "FAIL", r.scenario.c_str(),
+      format_number("%.3g", report::figure(r, "max_joint_error_rad.overall") * 1e3).c_str(),
+      format_number("%.3g", report::figure(r, "max_cartesian_error_mm")).c_str(),
+      format_number("%.3f", report::figure(r, "duration_s")).c_str(), r.end.c_str(),
+      format_number("%.0f", report::figure(r, "realtime_factor")).c_str());
+  std::cout << line << "\n";
+  for (const report::ThresholdOutcome& t : r.thresholds) {
+    if (!t.passed) std::cout << "     " << t.name << ": " << t.detail << "\n";
   }
+  if (!r.error.empty() && r.thresholds.empty()) std::cout << "     error: " << r.error << "\n";
+  std::cout << std::flush;
+}
+
+// A scenario in this process: the single-file run, and each worker.
+void run_single(const RunArguments& args, const sim::Scenario& scenario) {
+  const ScenarioRunStatus status = run_scenario(scenario, args.output, !args.no_render);
+  if (!args.worker) print_result(report::read_scenario_result(args.output, "."));
+  if (!status.defect.empty()) throw std::runtime_error(status.defect);
+  if (!status.passed) throw CheckFailed("1 of 1 scenarios failed");
+}
+
+// The result of a worker's run; a worker that left no summary.json (killed, crashed) gets one
+// saying so, so that every scenario of the suite has its record.
+report::ScenarioResult collect(const std::string& output, const std::string& name,
+                               const WorkerEnd& end) {
+  const std::string directory = output + "/" + name;
+  try {
+    return report::read_scenario_result(directory, name);
+  } catch (const report::SuiteError& e) {
+    const std::string message =
+        "the run ended with " + end.describe() + " without its record (" + e.what() + ")";
+    std::filesystem::create_directories(directory);
+    report::write_error_summary(directory, name, message);
+    return report::read_scenario_result(directory, name);
+  }
+}
+
+void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite) {
+  std::vector<std::vector<std::string>> jobs;
+  for (const SuiteEntry& e : suite) {
+    std::vector<std::string> job = {"run", e.file, "-o", args.output + "/" + e.scenario.name,
+                                    "--worker"};
+    if (args.no_render) job.push_back("--no-render");
+    jobs.push_back(job);
+  }
+  std::vector<std::optional<report::ScenarioResult>> results(suite.size());
+  int defects = 0;
+  run_workers(jobs, args.jobs > 0 ? args.jobs : processor_count(),
+              [&](std::size_t i, const WorkerEnd& end) {
+                results[i] = collect(args.output, suite[i].scenario.name, end);
+                // Exit 3 or a signal: a defect of ours, reported once the suite is complete.
+                if (end.signal != 0 || end.status > 2) ++defects;
+                print_result(*results[i]);
+                return !results[i]->ok();
+              });
+  std::vector<report::ScenarioResult> list;
   int failed = 0;
-  for (const Outcome& o : outcomes) failed += !o.passed;
-  if (!single) {
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const Outcome& o : outcomes) {
-      list.push_back({{"scenario", o.name}, {"passed", o.passed}, {"directory", o.name}});
-    }
-    io::write_file_atomic(args.output + "/runs.json", list.dump(2) + "\n");
-    std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
+  for (auto& r : results) {
+    failed += !r->ok();
+    list.push_back(std::move(*r));
   }
+  io::write_file_atomic(args.output + "/runs.json", report::runs_json(list));
+  io::write_file_atomic(args.output + "/junit.xml", report::suite_junit_xml("mrtsltp", list));
+  std::cout << list.size() - failed << " passed, " << failed << " failed\n";
+  if (defects > 0)
+    throw std::runtime_error(std::to_string(defects) +
+                             " scenario runs ended with an internal error or a signal");
   if (failed > 0)
-    throw CheckFailed(std::to_string(failed) + " of " + std::to_string(outcomes.size()) +
+    throw CheckFailed(std::to_string(failed) + " of " + std::to_string(list.size()) +
                       " scenarios failed");
+}
+
+void run(const RunArguments& args) {
+  if (args.jobs < 0) throw UsageError("--jobs: " + std::to_string(args.jobs) + " is below 1");
+  std::vector<SuiteEntry> suite = load_suite(args.inputs);
+  const bool single = args.inputs.size() == 1 && suite.size() == 1 &&
+                      !std::filesystem::is_directory(args.inputs.front()) && args.shard.empty();
+  if (single || args.worker) {
+    prepare_output_folder(args.output, {});
+    run_single(args, suite.front().scenario);
+    return;
+  }
+  std::optional<Shard> shard =
+      args.shard.empty() ? shard_from_environment() : std::optional<Shard>(parse_shard(args.shard));
+  if (shard) {
+    std::vector<SuiteEntry> part;
+    for (SuiteEntry& e : suite) {
+      if (shard_of(e.scenario.name, shard->count) == shard->index) part.push_back(std::move(e));
+    }
+    std::cerr << "mrtsltp: shard " << shard->index << "/" << shard->count << " (" << shard->source
+              << "): " << part.size() << " of " << suite.size() << " scenarios\n";
+    suite = std::move(part);
+  }
+  std::vector<std::string> names;
+  for (const SuiteEntry& e : suite) names.push_back(e.scenario.name);
+  prepare_output_folder(args.output, names);
+  run_suite(args, suite);
 }
 
 }  // namespace
@@ -123,10 +182,18 @@ void add_run_command(CLI::App& root) {
       "Run scenarios end to end (planner, controller, EtherCAT drives, MuJoCo) and write\n"
       "summary.json, trajectory.csv, input.csv, drives.csv, junit.xml and the report\n"
       "(docs/run-output.md).\n"
-      "A folder runs every *.yaml in it, each into OUTDIR/NAME/. Exit 1 if a threshold fails.");
+      "A folder runs every *.yaml in it, each into OUTDIR/NAME/ in its own worker process, and\n"
+      "writes OUTDIR/runs.json and OUTDIR/junit.xml (docs/scale.md). Exit 1 if a threshold fails.");
   cmd->add_option("scenarios", args->inputs, "scenario files or folders of them")->required();
   cmd->add_option("-o,--output", args->output, "output directory")->required();
   cmd->add_flag("--no-render", args->no_render, "skip the plots, frames and HTML (fast CI)");
+  cmd->add_option("-j,--jobs", args->jobs,
+                  "worker processes for a suite (default: the number of processors)");
+  cmd->add_option(
+      "--shard", args->shard,
+      "run only part I of N (1 <= I <= N) of the suite, by a hash of each name;\n"
+      "without it, a Kubernetes Indexed Job or Slurm job array is used (docs/scale.md)");
+  cmd->add_flag("--worker", args->worker, "internal: one scenario of a suite")->group("");
   cmd->callback([args] { run(*args); });
 }
 

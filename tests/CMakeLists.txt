@@ -51,6 +51,10 @@ if(MRTSLTP_BUILD_SIM)
   mrtsltp_add_test_suite(scenario_tests DIRS sim/scenario LIBS mrtsltp::scenario)
   mrtsltp_add_test_suite(sim_tests DIRS sim/plant sim/control LIBS mrtsltp::sim)
   mrtsltp_add_test_suite(report_tests DIRS report/render report/page LIBS mrtsltp::report)
+  # `mrtsltp run` and the suite commands, run as a user runs them.
+  find_package(nlohmann_json 3.9 REQUIRED)
+  mrtsltp_add_test_suite(cli_run_tests DIRS cli/run
+                         LIBS mrtsltp_cli_test_support nlohmann_json::nlohmann_json)
   target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)  # its helpers
 endif()
 # Every bundled scenario must pass its thresholds (the fault cases: end in their expected fault).
@@ -61,7 +65,7 @@ if(MRTSLTP_BUILD_SIM)
 endif()
 
 # Suites that run the command-line tool need it built first.
-foreach(suite cli_tests scenario_tests sim_tests report_tests)
+foreach(suite cli_tests cli_run_tests scenario_tests sim_tests report_tests)
   if(TARGET ${suite} AND TARGET mrtsltp)
     add_dependencies(${suite} mrtsltp)
   endif()

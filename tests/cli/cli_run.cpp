@@ -30,12 +30,14 @@ std::string read_file(const std::string& path) {
 
 bool file_exists(const std::string& path) { return std::filesystem::exists(path); }
 
-CliResult run_cli(const std::string& arguments) {
+CliResult run_cli(const std::string& arguments) { return run_cli_with_environment("", arguments); }
+
+CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments) {
   static int counter = 0;
   const std::string dir = temporary_directory("run" + std::to_string(counter++));
   const std::string out = dir + "/stdout", err = dir + "/stderr";
-  const std::string command =
-      std::string(MRTSLTP_CLI_PATH) + " " + arguments + " >" + out + " 2>" + err + " </dev/null";
+  const std::string command = environment + " " + std::string(MRTSLTP_CLI_PATH) + " " + arguments +
+                              " >" + out + " 2>" + err + " </dev/null";
   const int raw = std::system(command.c_str());
   CliResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

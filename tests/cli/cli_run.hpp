@@ -12,6 +12,8 @@ struct CliResult {
 
 // `arguments` is appended to the executable's path as shell words (quote them as needed).
 CliResult run_cli(const std::string& arguments);
+// The same with `environment` ("NAME=VALUE ...", shell words) set for the command only.
+CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments);
 
 // A fresh empty directory for one test's files.
 std::string temporary_directory(const std::string& name);
