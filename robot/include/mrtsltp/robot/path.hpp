@@ -34,6 +34,7 @@ class TaskPath {
                       const Eigen::Isometry3d& end, bool through_middle_orientation = true);
 
   double length_mm() const { return length_; }
+  bool is_arc() const { return is_arc_; }
   // s is clamped to [0, length_mm()].
   Eigen::Vector3d position(double s_mm) const;
   Eigen::Quaterniond orientation(double s_mm) const;
