@@ -249,6 +249,17 @@ RunEvent read_event(const Fields& f) {
   return e;
 }
 
+// A per-axis figure: {"overall": x, "per_axis": [6]}, or a bare number (the overall maximum).
+void read_per_axis(const Fields& f, const std::string& key, std::optional<double>* overall,
+                   std::vector<double>* per_axis) {
+  if (const json* e = f.get(key); e != nullptr && e->is_number()) {
+    *overall = e->get<double>();
+  } else if (const std::optional<Fields> figure = f.object(key)) {
+    *overall = figure->optional_number("overall");
+    *per_axis = figure->numbers("per_axis", kAxes);
+  }
+}
+
 }  // namespace
 
 RunSummary read_run_summary(const std::string& path) {
@@ -268,13 +279,18 @@ RunSummary read_run_summary(const std::string& path) {
   s.passed = f.boolean("passed");
   s.duration_s = f.number("duration_s");
   s.end = f.optional_text("end");
-  if (const json* e = f.get("max_joint_error_rad"); e != nullptr && e->is_number()) {
-    s.max_joint_error_rad = e->get<double>();  // a bare number: the overall maximum only
-  } else if (const std::optional<Fields> joint = f.object("max_joint_error_rad")) {
-    s.max_joint_error_rad = joint->optional_number("overall");
-    s.max_joint_error_per_axis = joint->numbers("per_axis", kAxes);
-  }
+  read_per_axis(f, "max_joint_error_rad", &s.max_joint_error_rad, &s.max_joint_error_per_axis);
   s.max_cartesian_error_mm = f.optional_number("max_cartesian_error_mm");
+  read_per_axis(f, "max_controller_frame_joint_error_rad", &s.max_controller_frame_joint_error_rad,
+                &s.max_controller_frame_joint_error_per_axis);
+  s.max_controller_frame_cartesian_error_mm =
+      f.optional_number("max_controller_frame_cartesian_error_mm");
+  s.max_load_side_cartesian_error_mm = f.optional_number("max_load_side_cartesian_error_mm");
+  s.max_preset_contour_error_mm = f.optional_number("max_preset_contour_error_mm");
+  s.max_contour_error_mm = f.optional_number("max_contour_error_mm");
+  s.max_torque_ratio = f.numbers("max_torque_ratio", kAxes);
+  s.residual_vibration_mm = f.optional_number("residual_vibration_mm");
+  s.settling_time_s = f.optional_number("settling_time_s");
   s.max_vel_ratio = f.numbers("max_vel_ratio", kAxes);
   s.max_acc_ratio = f.numbers("max_acc_ratio", kAxes);
   if (const std::optional<Fields> limits = f.object("limits")) {

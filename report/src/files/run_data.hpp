@@ -60,7 +60,14 @@ struct RunSummary {
   std::optional<double> max_joint_error_rad;
   std::vector<double> max_joint_error_per_axis;  // rad
   std::optional<double> max_cartesian_error_mm;
-  std::vector<double> max_vel_ratio, max_acc_ratio;    // per axis
+  std::optional<double> max_controller_frame_joint_error_rad;
+  std::vector<double> max_controller_frame_joint_error_per_axis;  // rad
+  std::optional<double> max_controller_frame_cartesian_error_mm;
+  std::optional<double> max_load_side_cartesian_error_mm;
+  std::optional<double> max_preset_contour_error_mm, max_contour_error_mm;  // null: no path
+  std::vector<double> max_torque_ratio;                                     // per axis
+  std::vector<double> max_vel_ratio, max_acc_ratio;                         // per axis
+  std::optional<double> residual_vibration_mm, settling_time_s;  // null: no rest at the end
   std::vector<double> max_velocity, max_acceleration;  // limits per axis; empty: not given
   std::vector<ThresholdRow> thresholds;
   std::vector<RunEvent> events;

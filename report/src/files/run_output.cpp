@@ -132,8 +132,20 @@ std::string summary_json(const RunOutput& run) {
   s["max_joint_error_rad"] = {{"overall", m.max_joint_error_overall_rad},
                               {"per_axis", vector_json(m.max_joint_error_rad)}};
   s["max_cartesian_error_mm"] = m.max_cartesian_error_mm;
+  s["max_controller_frame_joint_error_rad"] = {
+      {"overall", m.max_controller_frame_joint_error_overall_rad},
+      {"per_axis", vector_json(m.max_controller_frame_joint_error_rad)}};
+  s["max_controller_frame_cartesian_error_mm"] = m.max_controller_frame_cartesian_error_mm;
+  s["max_load_side_cartesian_error_mm"] = m.max_load_side_cartesian_error_mm;
+  s["max_preset_contour_error_mm"] = maybe(m.max_preset_contour_error_mm);
+  s["max_contour_error_mm"] = maybe(m.max_contour_error_mm);
+  s["max_torque_ratio"] = vector_json(m.max_torque_ratio);
   s["max_vel_ratio"] = vector_json(m.max_velocity_ratio);
   s["max_acc_ratio"] = vector_json(m.max_acceleration_ratio);
+  s["planned_cycles"] = r.planned_cycles;
+  s["residual_vibration_mm"] = maybe(m.residual_vibration_mm);
+  s["settling_time_s"] = maybe(m.settling_time_s);
+  s["ended_at_rest"] = r.ended_at_rest;
   s["limits"] = {{"max_velocity", vector_json(run.scenario.limits.max_velocity)},
                  {"max_acceleration", vector_json(run.scenario.limits.max_acceleration)}};
   json thresholds = json::array();

@@ -82,6 +82,30 @@ std::vector<std::pair<std::string, std::string>> facts(const RunSummary& s) {
   if (s.max_cartesian_error_mm) {
     f.emplace_back("max Cartesian error", general(*s.max_cartesian_error_mm) + " mm");
   }
+  // The figures added with the controller frame, the load side, the contour, the torques and the
+  // settling; null in the summary (not measurable in this run) shows as "-".
+  const auto optional = [&f](const char* name, const std::optional<double>& v, const char* unit,
+                             bool present) {
+    if (present) f.emplace_back(name, v ? general(*v) + unit : std::string("-"));
+  };
+  const bool extended = !s.max_torque_ratio.empty();  // a summary written with these figures
+  optional("max joint error, controller frame", s.max_controller_frame_joint_error_rad, " rad",
+           s.max_controller_frame_joint_error_rad.has_value());
+  if (!s.max_controller_frame_joint_error_per_axis.empty()) {
+    f.emplace_back("max joint error per joint, controller frame [rad]",
+                   list(s.max_controller_frame_joint_error_per_axis));
+  }
+  optional("max Cartesian error, controller frame", s.max_controller_frame_cartesian_error_mm,
+           " mm", s.max_controller_frame_cartesian_error_mm.has_value());
+  optional("max Cartesian error, load side", s.max_load_side_cartesian_error_mm, " mm",
+           s.max_load_side_cartesian_error_mm.has_value());
+  optional("max contour error of the preset", s.max_preset_contour_error_mm, " mm", extended);
+  optional("max contour error of the tool", s.max_contour_error_mm, " mm", extended);
+  if (extended) {
+    f.emplace_back("max |torque| / limit", max_of(s.max_torque_ratio, ""));
+  }
+  optional("residual vibration", s.residual_vibration_mm, " mm", extended);
+  optional("settling time", s.settling_time_s, " s", extended);
   if (!s.max_vel_ratio.empty()) {
     f.emplace_back("max velocity / Vmax (preset)", max_of(s.max_vel_ratio, ""));
   }

@@ -23,13 +23,18 @@ FaultKind drive_fault_kind(std::uint16_t code) {
 
 }  // namespace
 
-Recorder::Recorder(RunRecord& record, std::size_t max_cycles) : record_(record) {
-  for (auto* v : {&record_.preset, &record_.command, &record_.actual})
+Recorder::Recorder(RunRecord& record, std::size_t max_cycles, Bench& bench) : record_(record) {
+  for (auto* v :
+       {&record_.preset, &record_.command, &record_.actual, &record_.load, &record_.torque})
     v->reserve(std::min<std::size_t>(max_cycles, 100000));
+  for (int i = 0; i < Bench::kAxes; ++i)
+    record_.torque_limit(i) = bench.master().drive(i).parameters().max_torque_nm;
 }
 
 void Recorder::sample_sync(Bench& bench) {
   const double per_rad = bench.counts_per_rad();
+  // The load side: on today's rigid plant the joint positions are the link's own.
+  load_ = bench.robot().joint_positions();
   for (int i = 0; i < Bench::kAxes; ++i) {
     const MujocoAxis& axis = bench.axis(i);
     command_(i) = ethercat::counts_to_rad(ethercat::to_counts(axis.set_point(), per_rad), per_rad);
@@ -40,7 +45,7 @@ void Recorder::sample_sync(Bench& bench) {
 bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench) {
   using ethercat::State;
   std::array<std::uint16_t, Bench::kAxes> statusword{}, error_code{};
-  robot::Vector6d following_error;
+  robot::Vector6d following_error, torque;
   bool at_rest = true;
   for (int i = 0; i < Bench::kAxes; ++i) {
     const ethercat::Drive& drive = bench.master().drive(i);
@@ -48,6 +53,7 @@ bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench)
     statusword[i] = drive.status().statusword;
     error_code[i] = drive.status().error_code;
     following_error(i) = drive.status().following_error / bench.counts_per_rad();
+    torque(i) = axis.torque();
     at_rest = at_rest && std::abs(axis.velocity()) < kRestSpeed;
     const State state = drive.state();
     if (state != State::kFault && state != State::kFaultReactionActive) continue;
@@ -60,6 +66,8 @@ bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench)
   record_.preset.push_back(robot::Vector6d(preset));
   record_.command.push_back(command_);
   record_.actual.push_back(actual_);
+  record_.load.push_back(load_);
+  record_.torque.push_back(torque);
   record_.statusword.push_back(statusword);
   record_.error_code.push_back(error_code);
   record_.following_error.push_back(following_error);

@@ -1,8 +1,8 @@
-// The run's record, one row per control cycle, in the drives' own time (CiA 402's following error
-// 0x60F4 compares the two at the same instant): the set-point each drive applied at the cycle's
-// SYNC0 and the position its encoder read then, both in counts; after the physics has run the
-// cycle, what each drive reports (statusword, following error, error code) and each drive's first
-// fault.
+// The run's record, one row per control cycle, in the drives' own time: the set-point each drive
+// applied at the cycle's SYNC0, the position its encoder read then, both in counts, and the load
+// side. After the physics has run the cycle, the
+// torques it applied, what each drive reports (statusword, following error, error code) and each
+// drive's first fault.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,9 +16,11 @@ namespace mrtsltp::sim {
 
 class Recorder {
  public:
-  Recorder(RunRecord& record, std::size_t max_cycles);
+  // The bench is up: its drives give their torque limits.
+  Recorder(RunRecord& record, std::size_t max_cycles, Bench& bench);
 
-  // Before the physics steps: the drives' set-points and encoder positions, in counts.
+  // Before the physics steps: the drives' demands for this instant and encoder positions, in
+  // counts, and the load side.
   void sample_sync(Bench& bench);
   // After it: the drives' reports, their first faults, and the whole row at time t with the
   // controller's preset. Returns whether every joint is at rest.
@@ -28,7 +30,7 @@ class Recorder {
 
  private:
   RunRecord& record_;
-  robot::Vector6d command_, actual_;
+  robot::Vector6d command_, actual_, load_;
 };
 
 }  // namespace mrtsltp::sim

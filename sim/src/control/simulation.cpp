@@ -39,7 +39,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
   record.round_trip_cycles =
       static_cast<int>(scenario.bus.output_delay_cycles + scenario.bus.input_delay_cycles);
   const std::size_t max_cycles = static_cast<std::size_t>(scenario.max_sim_time_s / period);
-  Recorder recorder(record, max_cycles);
+  Recorder recorder(record, max_cycles, bench);
   EndDetector end;
 
   Eigen::VectorXd preset(Bench::kAxes), previous_preset = input.positions.front();
@@ -60,6 +60,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
     recorder.sample_sync(bench);
     bench.robot().step();
     const bool at_rest = recorder.finish_row(t, preset, bench);
+    if (!end.faulted()) record.planned_cycles = record.t.size();
     if (!end.faulted() && !record.faults.empty()) {
       // A fault anywhere ends the motion in a controlled stop: every drive brakes on its quick
       // stop ramp.
@@ -69,6 +70,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
     if (const std::optional<RunEnd> ended =
             end.check(t, at_rest, controller.done(), controller.planner().stop_requested())) {
       record.end = *ended;
+      record.ended_at_rest = at_rest;
       record.duration_s = t - (EndDetector::kRestCycles - 1) * period;
       break;
     }
@@ -91,14 +93,18 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
     // short, only the cycles every column has are kept.
     const std::size_t whole = std::min(
         {record.t.size(), record.preset.size(), record.command.size(), record.actual.size(),
-         record.statusword.size(), record.error_code.size(), record.following_error.size()});
+         record.load.size(), record.torque.size(), record.statusword.size(),
+         record.error_code.size(), record.following_error.size()});
     record.t.resize(whole);
     record.preset.resize(whole);
     record.command.resize(whole);
     record.actual.resize(whole);
+    record.load.resize(whole);
+    record.torque.resize(whole);
     record.statusword.resize(whole);
     record.error_code.resize(whole);
     record.following_error.resize(whole);
+    record.planned_cycles = std::min(record.planned_cycles, whole);
     record.end = RunEnd::Error;
     record.error = e.what();
     record.error_is_defect = dynamic_cast<const std::runtime_error*>(&e) == nullptr;

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "mrtsltp/robot/kinematics.hpp"
+#include "mrtsltp/sim/metrics/intended_path.hpp"
+#include "mrtsltp/sim/metrics/settling.hpp"
 
 namespace mrtsltp::sim {
 
@@ -14,11 +16,16 @@ constexpr double kNotApplicable = std::numeric_limits<double>::quiet_NaN();
 
 ThresholdResult at_most(const std::string& name, double limit, double value, const char* unit) {
   std::ostringstream d;
-  d << value << " " << unit << (value <= limit ? " <= " : " > ") << limit << " " << unit;
+  if (std::isnan(value)) {
+    d << "not measured in this run (" << name << " <= " << limit << " " << unit
+      << " cannot be shown)";
+  } else {
+    d << value << " " << unit << (value <= limit ? " <= " : " > ") << limit << " " << unit;
+  }
   return {name, limit, value, value <= limit, d.str()};
 }
 
-// The fault the run must (or must not) end with, and that it ended at rest.
+// The fault the run must (or must not) end with.
 ThresholdResult fault_check(const Scenario& scenario, const RunRecord& record) {
   const std::optional<FaultKind>& expected = scenario.thresholds.expected_fault;
   const std::string seen = record.faults.empty() ? "" : fault_kind_name(record.faults.front().kind);
@@ -37,62 +44,117 @@ ThresholdResult fault_check(const Scenario& scenario, const RunRecord& record) {
   return r;
 }
 
-}  // namespace
+ThresholdResult rest_check(const RunRecord& record) {
+  ThresholdResult r{"must_end_at_rest", kNotApplicable, kNotApplicable, record.ended_at_rest, ""};
+  r.detail = record.ended_at_rest ? "every joint at rest at the end"
+             : record.end == RunEnd::Timeout
+                 ? "the run had not ended after max_sim_time_s"
+                 : std::string("the run ended (") + run_end_name(record.end) +
+                       ") with a joint still moving";
+  return r;
+}
 
-RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
-  RunMetrics m;
-  const robot::RobotDescription& arm = robot::paper_robot();
-  const std::size_t n = record.t.size();
-  m.command_tcp_mm.reserve(n);
-  m.actual_tcp_mm.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    m.max_joint_error_rad =
-        m.max_joint_error_rad.cwiseMax((record.actual[k] - record.command[k]).cwiseAbs());
-    m.command_tcp_mm.push_back(robot::forward_kinematics(arm, record.command[k]).translation());
-    m.actual_tcp_mm.push_back(robot::forward_kinematics(arm, record.actual[k]).translation());
-    m.max_cartesian_error_mm =
-        std::max(m.max_cartesian_error_mm, (m.actual_tcp_mm[k] - m.command_tcp_mm[k]).norm());
-  }
-  m.max_joint_error_overall_rad = m.max_joint_error_rad.maxCoeff();
-  // Velocity and acceleration of the preset by finite differences at the control period.
+Eigen::Vector3d tool(const robot::Vector6d& q) {
+  return robot::forward_kinematics(robot::paper_robot(), q).translation();
+}
+
+// Largest |v| / V_max and |a| / A_max per axis of the preset's first `rows` rows, by finite
+// differences at the period T.
+void preset_ratios(const Scenario& scenario, const RunRecord& record, std::size_t rows,
+                   RunMetrics& m) {
   const double T = scenario.planner.options.period;
-  for (std::size_t k = 1; k < n; ++k) {
-    const robot::Vector6d v = (record.preset[k] - record.preset[k - 1]) / T;
-    m.max_velocity_ratio = m.max_velocity_ratio.cwiseMax(
-        v.cwiseAbs().cwiseQuotient(robot::Vector6d(scenario.limits.max_velocity)));
-    if (k + 1 == n) break;
-    const robot::Vector6d a =
-        (record.preset[k + 1] - 2 * record.preset[k] + record.preset[k - 1]) / (T * T);
-    m.max_acceleration_ratio = m.max_acceleration_ratio.cwiseMax(
-        a.cwiseAbs().cwiseQuotient(robot::Vector6d(scenario.limits.max_acceleration)));
+  const robot::Vector6d v_max(scenario.limits.max_velocity),
+      a_max(scenario.limits.max_acceleration);
+  const std::vector<robot::Vector6d>& p = record.preset;
+  for (std::size_t k = 1; k < rows; ++k) {
+    const robot::Vector6d v = (p[k] - p[k - 1]) / T;
+    m.max_velocity_ratio = m.max_velocity_ratio.cwiseMax(v.cwiseAbs().cwiseQuotient(v_max));
+    if (k + 1 == rows) break;
+    const robot::Vector6d a = (p[k + 1] - 2 * p[k] + p[k - 1]) / (T * T);
+    m.max_acceleration_ratio = m.max_acceleration_ratio.cwiseMax(a.cwiseAbs().cwiseQuotient(a_max));
   }
+}
 
+void check_thresholds(const Scenario& scenario, const RunRecord& record, RunMetrics& m) {
   const Thresholds& th = scenario.thresholds;
-  if (th.max_joint_error_rad)
-    m.thresholds.push_back(at_most("max_joint_error_rad", *th.max_joint_error_rad,
-                                   m.max_joint_error_overall_rad, "rad"));
-  if (th.max_cartesian_error_mm)
-    m.thresholds.push_back(at_most("max_cartesian_error_mm", *th.max_cartesian_error_mm,
-                                   m.max_cartesian_error_mm, "mm"));
-  if (th.max_vel_ratio)
-    m.thresholds.push_back(
-        at_most("max_vel_ratio", *th.max_vel_ratio, m.max_velocity_ratio.maxCoeff(), ""));
-  if (th.max_acc_ratio)
-    m.thresholds.push_back(
-        at_most("max_acc_ratio", *th.max_acc_ratio, m.max_acceleration_ratio.maxCoeff(), ""));
-  if (th.max_duration_s)
-    m.thresholds.push_back(at_most("max_duration_s", *th.max_duration_s, record.duration_s, "s"));
+  const auto check = [&m](const std::optional<double>& limit, const char* name, double value,
+                          const char* unit) {
+    if (limit) m.thresholds.push_back(at_most(name, *limit, value, unit));
+  };
+  check(th.max_joint_error_rad, "max_joint_error_rad", m.max_joint_error_overall_rad, "rad");
+  check(th.max_cartesian_error_mm, "max_cartesian_error_mm", m.max_cartesian_error_mm, "mm");
+  check(th.max_controller_frame_joint_error_rad, "max_controller_frame_joint_error_rad",
+        m.max_controller_frame_joint_error_overall_rad, "rad");
+  check(th.max_controller_frame_cartesian_error_mm, "max_controller_frame_cartesian_error_mm",
+        m.max_controller_frame_cartesian_error_mm, "mm");
+  check(th.max_load_side_cartesian_error_mm, "max_load_side_cartesian_error_mm",
+        m.max_load_side_cartesian_error_mm, "mm");
+  check(th.max_preset_contour_error_mm, "max_preset_contour_error_mm",
+        m.max_preset_contour_error_mm, "mm");
+  check(th.max_contour_error_mm, "max_contour_error_mm", m.max_contour_error_mm, "mm");
+  check(th.max_torque_ratio, "max_torque_ratio", m.max_torque_ratio.maxCoeff(), "");
+  check(th.max_vel_ratio, "max_vel_ratio", m.max_velocity_ratio.maxCoeff(), "");
+  check(th.max_acc_ratio, "max_acc_ratio", m.max_acceleration_ratio.maxCoeff(), "");
+  check(th.max_residual_vibration_mm, "max_residual_vibration_mm", m.residual_vibration_mm, "mm");
+  check(th.max_settling_time_s, "max_settling_time_s", m.settling_time_s, "s");
+  check(th.max_duration_s, "max_duration_s", record.duration_s, "s");
   m.thresholds.push_back(fault_check(scenario, record));
   if (record.end == RunEnd::Error) {
     m.thresholds.push_back({"completes", kNotApplicable, kNotApplicable, false,
                             "the run stopped with an error: " + record.error});
   }
-  if (record.end == RunEnd::Timeout) {
-    m.thresholds.push_back({"ends_at_rest", kNotApplicable, kNotApplicable, false,
-                            "the run had not ended after max_sim_time_s"});
-  }
+  if (th.must_end_at_rest) m.thresholds.push_back(rest_check(record));
   m.passed = true;
   for (const ThresholdResult& r : m.thresholds) m.passed = m.passed && r.passed;
+}
+
+}  // namespace
+
+RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
+  RunMetrics m;
+  const std::size_t n = record.t.size();
+  const std::size_t planned = std::min(record.planned_cycles, n);
+  const ContourPath path = intended_path(scenario);
+  for (auto* v : {&m.command_tcp_mm, &m.actual_tcp_mm, &m.preset_tcp_mm, &m.load_tcp_mm})
+    v->reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    m.max_joint_error_rad =
+        m.max_joint_error_rad.cwiseMax((record.actual[k] - record.command[k]).cwiseAbs());
+    m.command_tcp_mm.push_back(tool(record.command[k]));
+    m.actual_tcp_mm.push_back(tool(record.actual[k]));
+    m.preset_tcp_mm.push_back(tool(record.preset[k]));
+    m.load_tcp_mm.push_back(tool(record.load[k]));
+    m.max_cartesian_error_mm =
+        std::max(m.max_cartesian_error_mm, (m.actual_tcp_mm[k] - m.command_tcp_mm[k]).norm());
+    m.max_load_side_cartesian_error_mm = std::max(m.max_load_side_cartesian_error_mm,
+                                                  (m.load_tcp_mm[k] - m.command_tcp_mm[k]).norm());
+    m.max_torque_ratio =
+        m.max_torque_ratio.cwiseMax(record.torque[k].cwiseAbs().cwiseQuotient(record.torque_limit));
+    if (!path.empty())
+      m.max_contour_error_mm = std::max(m.max_contour_error_mm, path.distance(m.load_tcp_mm[k]));
+    if (k >= planned) continue;  // after a fault the preset is the last one sent, frozen
+    m.max_controller_frame_joint_error_rad = m.max_controller_frame_joint_error_rad.cwiseMax(
+        (record.actual[k] - record.preset[k]).cwiseAbs());
+    m.max_controller_frame_cartesian_error_mm =
+        std::max(m.max_controller_frame_cartesian_error_mm,
+                 (m.actual_tcp_mm[k] - m.preset_tcp_mm[k]).norm());
+    if (!path.empty())
+      m.max_preset_contour_error_mm =
+          std::max(m.max_preset_contour_error_mm, path.distance(m.preset_tcp_mm[k]));
+  }
+  if (path.empty()) m.max_contour_error_mm = m.max_preset_contour_error_mm = kNotApplicable;
+  m.max_joint_error_overall_rad = m.max_joint_error_rad.maxCoeff();
+  m.max_controller_frame_joint_error_overall_rad =
+      m.max_controller_frame_joint_error_rad.maxCoeff();
+  preset_ratios(scenario, record, planned, m);
+  if (record.ended_at_rest && n > 0) {
+    const Settling s = settling(record.t, record.command, m.load_tcp_mm);
+    m.settling_time_s = s.settling_time_s;
+    m.residual_vibration_mm = s.residual_vibration_mm;
+  } else {
+    m.settling_time_s = m.residual_vibration_mm = kNotApplicable;
+  }
+  check_thresholds(scenario, record, m);
   return m;
 }
 

@@ -195,16 +195,35 @@ ethercat::BusParameters read_bus(const std::optional<Value>& section, double max
 
 Thresholds read_thresholds(const std::optional<Value>& section) {
   Thresholds thresholds;
-  const auto map =
-      section_map(section, {"max_joint_error_rad", "max_cartesian_error_mm", "max_vel_ratio",
-                            "max_acc_ratio", "max_duration_s", "expected_fault"});
+  // Every limit but the two below is an upper bound > 0 on the figure of the same name.
+  const std::pair<const char*, std::optional<double> Thresholds::*> limits[] = {
+      {"max_joint_error_rad", &Thresholds::max_joint_error_rad},
+      {"max_cartesian_error_mm", &Thresholds::max_cartesian_error_mm},
+      {"max_controller_frame_joint_error_rad", &Thresholds::max_controller_frame_joint_error_rad},
+      {"max_controller_frame_cartesian_error_mm",
+       &Thresholds::max_controller_frame_cartesian_error_mm},
+      {"max_load_side_cartesian_error_mm", &Thresholds::max_load_side_cartesian_error_mm},
+      {"max_preset_contour_error_mm", &Thresholds::max_preset_contour_error_mm},
+      {"max_contour_error_mm", &Thresholds::max_contour_error_mm},
+      {"max_torque_ratio", &Thresholds::max_torque_ratio},
+      {"max_vel_ratio", &Thresholds::max_vel_ratio},
+      {"max_acc_ratio", &Thresholds::max_acc_ratio},
+      {"max_residual_vibration_mm", &Thresholds::max_residual_vibration_mm},
+      {"max_settling_time_s", &Thresholds::max_settling_time_s},
+      {"max_duration_s", &Thresholds::max_duration_s},
+  };
+  const auto map = section_map(
+      section,
+      {"max_joint_error_rad", "max_cartesian_error_mm", "max_controller_frame_joint_error_rad",
+       "max_controller_frame_cartesian_error_mm", "max_load_side_cartesian_error_mm",
+       "max_preset_contour_error_mm", "max_contour_error_mm", "max_torque_ratio", "max_vel_ratio",
+       "max_acc_ratio", "max_residual_vibration_mm", "max_settling_time_s", "max_duration_s",
+       "expected_fault", "must_end_at_rest"});
   if (!map) return thresholds;
-  if (auto v = map->get("max_joint_error_rad")) thresholds.max_joint_error_rad = v->positive();
-  if (auto v = map->get("max_cartesian_error_mm"))
-    thresholds.max_cartesian_error_mm = v->positive();
-  if (auto v = map->get("max_vel_ratio")) thresholds.max_vel_ratio = v->positive();
-  if (auto v = map->get("max_acc_ratio")) thresholds.max_acc_ratio = v->positive();
-  if (auto v = map->get("max_duration_s")) thresholds.max_duration_s = v->positive();
+  for (const auto& [key, member] : limits) {
+    if (auto v = map->get(key)) thresholds.*member = v->positive();
+  }
+  if (auto v = map->get("must_end_at_rest")) thresholds.must_end_at_rest = v->flag();
   if (auto v = map->get("expected_fault")) {
     // The faults a scenario can provoke (faults: block_joint, lose_frames_s, stall_planner_s).
     const FaultKind expectable[] = {FaultKind::FollowingError, FaultKind::Watchdog,

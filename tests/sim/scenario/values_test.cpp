@@ -53,6 +53,13 @@ TEST_F(ScenarioValues, AMinimalFileGetsTheDocumentedDefaults) {
   EXPECT_FALSE(s.thresholds.max_joint_error_rad || s.thresholds.max_cartesian_error_mm ||
                s.thresholds.max_vel_ratio || s.thresholds.max_acc_ratio ||
                s.thresholds.max_duration_s);
+  EXPECT_FALSE(s.thresholds.max_controller_frame_joint_error_rad ||
+               s.thresholds.max_controller_frame_cartesian_error_mm ||
+               s.thresholds.max_load_side_cartesian_error_mm ||
+               s.thresholds.max_preset_contour_error_mm || s.thresholds.max_contour_error_mm ||
+               s.thresholds.max_torque_ratio || s.thresholds.max_residual_vibration_mm ||
+               s.thresholds.max_settling_time_s);
+  EXPECT_TRUE(s.thresholds.must_end_at_rest);
   EXPECT_FALSE(s.thresholds.expected_fault.has_value());
   EXPECT_TRUE(s.render.enabled);
   EXPECT_TRUE(s.render.frame_times_s.empty());
@@ -114,6 +121,15 @@ thresholds:
   max_vel_ratio: 1.0
   max_acc_ratio: 1.05
   max_duration_s: 3
+  max_controller_frame_joint_error_rad: 0.004
+  max_controller_frame_cartesian_error_mm: 5
+  max_load_side_cartesian_error_mm: 1.5
+  max_preset_contour_error_mm: 0.2
+  max_contour_error_mm: 0.7
+  max_torque_ratio: 0.9
+  max_residual_vibration_mm: 0.05
+  max_settling_time_s: 0.25
+  must_end_at_rest: false
   expected_fault: following_error
 render:
   enabled: false
@@ -169,6 +185,15 @@ render:
   EXPECT_EQ(s.thresholds.max_vel_ratio, 1.0);
   EXPECT_EQ(s.thresholds.max_acc_ratio, 1.05);
   EXPECT_EQ(s.thresholds.max_duration_s, 3.0);
+  EXPECT_EQ(s.thresholds.max_controller_frame_joint_error_rad, 0.004);
+  EXPECT_EQ(s.thresholds.max_controller_frame_cartesian_error_mm, 5.0);
+  EXPECT_EQ(s.thresholds.max_load_side_cartesian_error_mm, 1.5);
+  EXPECT_EQ(s.thresholds.max_preset_contour_error_mm, 0.2);
+  EXPECT_EQ(s.thresholds.max_contour_error_mm, 0.7);
+  EXPECT_EQ(s.thresholds.max_torque_ratio, 0.9);
+  EXPECT_EQ(s.thresholds.max_residual_vibration_mm, 0.05);
+  EXPECT_EQ(s.thresholds.max_settling_time_s, 0.25);
+  EXPECT_FALSE(s.thresholds.must_end_at_rest);
   EXPECT_EQ(s.thresholds.expected_fault, FaultKind::FollowingError);
   EXPECT_FALSE(s.render.enabled);
   EXPECT_EQ(s.render.frame_times_s, (std::vector<double>{0.5, 1}));

@@ -36,10 +36,23 @@ enum class RunEnd {
 const char* run_end_name(RunEnd end);
 
 struct RunRecord {
-  std::vector<double> t;                 // s, one per control cycle from 0
-  std::vector<robot::Vector6d> preset;   // the controller's preset (planned, S-filtered), rad
-  std::vector<robot::Vector6d> command;  // the position demand the drive executed, rad (counts)
-  std::vector<robot::Vector6d> actual;   // the drive's position actual value, rad (counts)
+  std::vector<double> t;  // s, one per control cycle from 0
+  // The controller's preset sent in the cycle (planned, S-filtered), rad. After a fault the
+  // controller sends no more: rows from planned_cycles on repeat its last preset.
+  std::vector<robot::Vector6d> preset;
+  // The set-point each drive applied at t (on the quick stop ramp after a fault), rad (counts).
+  std::vector<robot::Vector6d> command;
+  std::vector<robot::Vector6d> actual;  // the drive's position actual value at t, rad (counts)
+  // The joints' load-side (link) positions at t, rad, unquantised: what a laser tracker at the
+  // tool sees through forward kinematics. On a rigid plant the same as the encoder's side.
+  std::vector<robot::Vector6d> load;
+  // The total motor torque each axis applied over the cycle, Nm at the joint, and each drive's
+  // torque limit (0x6072).
+  std::vector<robot::Vector6d> torque;
+  robot::Vector6d torque_limit = robot::Vector6d::Zero();
+  // The rows whose preset came from the planner: all of them, or those before the first fault.
+  std::size_t planned_cycles = 0;
+  bool ended_at_rest = false;  // every joint was at rest when the run ended
   // What each drive reports in its TxPDO in that cycle: statusword, following error (0x60F4,
   // rad) and error code.
   std::vector<std::array<std::uint16_t, 6>> statusword, error_code;

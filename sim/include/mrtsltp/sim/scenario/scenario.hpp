@@ -96,13 +96,23 @@ struct FaultInjection {
   double duration_s = 0;  // LoseFrames, StallPlanner
 };
 
-// Pass/fail limits; an absent one is not checked.
+// Pass/fail limits on the run's figures (docs/run-output.md defines each); an absent one is not
+// checked.
 struct Thresholds {
-  std::optional<double> max_joint_error_rad;     // max over axes and cycles of |preset - actual|
-  std::optional<double> max_cartesian_error_mm;  // max over cycles of the tool-centre distance
-  std::optional<double> max_vel_ratio;           // max over axes of max |v| / V_max of the preset
-  std::optional<double> max_acc_ratio;           // likewise for acceleration
-  std::optional<double> max_duration_s;          // time to reach the end (or the expected stop)
+  std::optional<double> max_joint_error_rad;     // drive frame: |command - actual|, any axis
+  std::optional<double> max_cartesian_error_mm;  // drive frame: the tool-centre distance
+  std::optional<double> max_controller_frame_joint_error_rad;     // |preset - actual|, any axis
+  std::optional<double> max_controller_frame_cartesian_error_mm;  // their tool-centre distance
+  std::optional<double> max_load_side_cartesian_error_mm;  // load side's tool against command's
+  std::optional<double> max_preset_contour_error_mm;       // preset's tool from the intended path
+  std::optional<double> max_contour_error_mm;              // load side's tool from it
+  std::optional<double> max_torque_ratio;  // max over axes of |total motor torque| / limit
+  std::optional<double> max_vel_ratio;     // max over axes of max |v| / V_max of the preset
+  std::optional<double> max_acc_ratio;     // likewise for acceleration
+  std::optional<double> max_residual_vibration_mm;  // tool's peak to peak until settled
+  std::optional<double> max_settling_time_s;        // from the demand's rest to settled
+  std::optional<double> max_duration_s;             // time to reach the end (or the expected stop)
+  bool must_end_at_rest = true;                     // every joint at rest when the run ends
   // None (no fault may occur), or the fault the run must end with: FollowingError, Watchdog or
   // Underrun. When a fault is expected, the run passes only if it occurs and ends in a
   // controlled stop.
