@@ -55,7 +55,8 @@ if(MRTSLTP_BUILD_SIM)
   find_package(nlohmann_json 3.9 REQUIRED)
   mrtsltp_add_test_suite(cli_run_tests DIRS cli/run
                          LIBS mrtsltp_cli_test_support nlohmann_json::nlohmann_json)
-  target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)  # its helpers
+  target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report  # its helpers
+                             ${PROJECT_SOURCE_DIR}/report/src)  # and the renderer's internals
 endif()
 # Every bundled scenario must pass its thresholds (the fault cases: end in their expected fault).
 if(MRTSLTP_BUILD_SIM)

@@ -344,8 +344,8 @@ void draw_events(const mjrContext& con, const Pane& pane, const PlotSpec& spec,
     const int x = pane.px(e.x);
     detail::draw_vline(x, pane.bottom, pane.top(), thickness, LineStyle::dotted, e.color);
   }
-  // Labels beside their line, right or left of it, in the highest row clear of the other labels
-  // and of the data, so that events close in time stay readable.
+  // Each label at its event, right of its line (plot_labels.hpp), in the highest row clear of the
+  // other labels and of the data, so that events close in time stay readable.
   for (const EventMarker& e : spec.events) {
     const std::string label = ascii_for_gl(e.label);
     if (label.empty()) {
@@ -353,15 +353,8 @@ void draw_events(const mjrContext& con, const Pane& pane, const PlotSpec& spec,
     }
     const int x = pane.px(e.x);
     const int box_w = text_width(con, label) + 2 * pad;
-    std::vector<Box> candidates;
-    for (int y = pane.top() - pad - box_h; y >= pane.bottom; y -= box_h + pad) {
-      candidates.push_back({x + thickness, y, box_w, box_h});
-      candidates.push_back({x - thickness - box_w, y, box_w, box_h});
-    }
-    if (candidates.empty()) {
-      candidates.push_back({x + thickness, pane.bottom, box_w, box_h});
-    }
-    const Box box = detail::place_label(candidates, pane_box(pane), *placed, lines, pad);
+    const Box box =
+        detail::place_event_label(x, thickness, box_w, box_h, pane_box(pane), *placed, lines, pad);
     detail::draw_text_box(con, box.x, box.y, label, e.color, kLabelBox, pad);
     placed->push_back(box);
   }

@@ -55,4 +55,20 @@ Box place_label(const std::vector<Box>& candidates, const Box& bounds,
   return best != nullptr ? *best : candidates.front();
 }
 
+Box place_event_label(int x, int thickness, int box_w, int box_h, const Box& bounds,
+                      const std::vector<Box>& placed, const std::vector<Segment>& lines, int gap) {
+  // One side only: a label on the left of its line reads as belonging to the time before it, and
+  // between two events it is taken for the earlier one's.
+  const bool right_fits = x + thickness + box_w <= bounds.x + bounds.w;
+  const int left = right_fits ? x + thickness : x - thickness - box_w;
+  std::vector<Box> candidates;
+  for (int y = bounds.y + bounds.h - gap - box_h; y >= bounds.y; y -= box_h + gap) {
+    candidates.push_back({left, y, box_w, box_h});
+  }
+  if (candidates.empty()) {
+    candidates.push_back({left, bounds.y, box_w, box_h});
+  }
+  return place_label(candidates, bounds, placed, lines, gap);
+}
+
 }  // namespace mrtsltp::report::detail

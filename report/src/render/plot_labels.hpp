@@ -31,4 +31,13 @@ bool crosses(const Box& box, const Segment& s, int gap);
 Box place_label(const std::vector<Box>& candidates, const Box& bounds,
                 const std::vector<Box>& placed, const std::vector<Segment>& lines, int gap);
 
+// The label of an event marker (a vertical line at pixel column x, `thickness` wide): it stands
+// at its event, its left edge just right of the line, in the highest row (from the top of
+// `bounds` down, rows of box_h + gap) clear of the `placed` labels and of the `lines`. Only where
+// no box fits right of the line inside `bounds` (an event near the right edge) does it stand
+// left of the line, its right edge against it. Neither clear: the row clear of the labels that
+// crosses the fewest lines, on the same side.
+Box place_event_label(int x, int thickness, int box_w, int box_h, const Box& bounds,
+                      const std::vector<Box>& placed, const std::vector<Segment>& lines, int gap);
+
 }  // namespace mrtsltp::report::detail
