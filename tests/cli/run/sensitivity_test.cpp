@@ -1,0 +1,190 @@
+// The harness can say no (issue 12, item 6): for every threshold a scenario that passes it and a
+// variant that physically exceeds it, both run by `mrtsltp run` as a user would. The base must
+// exit 0 with the threshold passed; the variant must exit 1 with that threshold failed in
+// summary.json. Each variant changes one thing with a physical reason to move the figure (no
+// velocity feedforward, a longer bus delay, a longer S-filter, limits beyond the arm's torque, a
+// slower feed, a run cut short), and each limit lies well between the two (at least 1.3 times
+// either figure, mostly 2 or more; the torque's limit is the drives' own), so that the test
+// asserts the direction, not today's digits.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "cli_run.hpp"
+
+namespace mrtsltp::app::testing {
+namespace {
+
+struct Outcome {
+  int status = -1;
+  nlohmann::json summary;
+  std::string out;
+};
+
+Outcome run(const std::string& name, const std::string& yaml) {
+  const std::string dir = temporary_directory("sensitivity-" + name);
+  const std::string file = dir + "/" + name + ".yaml";
+  write_file(file, yaml);  // the model: the source tree's robot (docs/scenarios.md)
+  const CliResult r = run_cli("run " + file + " -o " + dir + "/out --no-render");
+  Outcome o;
+  o.status = r.status;
+  o.out = r.out + r.err;
+  o.summary = nlohmann::json::parse(read_file(dir + "/out/summary.json"));
+  return o;
+}
+
+// The threshold's entry in summary.json; fails the test if it is not there.
+nlohmann::json threshold(const Outcome& o, const std::string& name) {
+  for (const nlohmann::json& t : o.summary.at("thresholds")) {
+    if (t.at("name") == name) return t;
+  }
+  ADD_FAILURE() << name << " is not in summary.json's thresholds:\n" << o.out;
+  return nlohmann::json::object({{"passed", nullptr}});
+}
+
+// `base` passes `name` (and every other threshold it sets); `variant` fails it, exit 1.
+void expect_says_no(const std::string& name, const std::string& base, const std::string& variant) {
+  SCOPED_TRACE(name);
+  const Outcome pass = run(name + "-base", base);
+  EXPECT_EQ(pass.status, 0) << pass.out;
+  EXPECT_EQ(threshold(pass, name).at("passed"), true) << threshold(pass, name).dump();
+  const Outcome fail = run(name + "-variant", variant);
+  EXPECT_EQ(fail.status, 1) << fail.out;
+  EXPECT_EQ(fail.summary.at("passed"), false);
+  EXPECT_EQ(threshold(fail, name).at("passed"), false) << threshold(fail, name).dump();
+}
+
+std::string thresholds(const std::string& key, const std::string& value) {
+  return "thresholds:\n  " + key + ": " + value + "\n";
+}
+
+const std::string kFastLine = "path: {paper_case: 5.2-line}\nplanner: {filter_taps: 50}\n";
+const std::string kFastArc = "path: {paper_case: 5.2-arc}\nplanner: {filter_taps: 50}\n";
+const std::string kSlowArc = "path: {paper_case: 5.2-arc-slow}\nplanner: {filter_taps: 50}\n";
+// The servo without its velocity feedforward lags by v KV / KP: several times the error.
+const std::string kNoVelocityFeedforward = "drive: {use_velocity_offset: false}\n";
+
+TEST(Sensitivity, DriveFrameErrorsGrowWithoutVelocityFeedforward) {
+  for (const auto& [key, limit] :
+       {std::pair<std::string, std::string>{"max_joint_error_rad", "0.001"},
+        {"max_cartesian_error_mm", "0.3"},
+        {"max_load_side_cartesian_error_mm", "0.3"}}) {
+    expect_says_no(key, kSlowArc + thresholds(key, limit),
+                   kSlowArc + kNoVelocityFeedforward + thresholds(key, limit));
+  }
+}
+
+TEST(Sensitivity, ControllerFrameErrorsGrowWithTheBusDelay) {
+  // 20 cycles of output delay: the drives execute each preset 20 ms later, at up to 4 rad/s.
+  const std::string delayed = "bus: {output_delay_cycles: 20}\n";
+  for (const auto& [key, limit] :
+       {std::pair<std::string, std::string>{"max_controller_frame_joint_error_rad", "0.02"},
+        {"max_controller_frame_cartesian_error_mm", "6"}}) {
+    expect_says_no(key, kFastLine + thresholds(key, limit),
+                   kFastLine + delayed + thresholds(key, limit));
+  }
+}
+
+TEST(Sensitivity, ContourErrorsGrowWithALongerSFilter) {
+  // The S-filter averages the joint positions over 2 x taps cycles: a longer one cuts the arc's
+  // curve (in joint space and in task space) by more (s_filter.hpp, its corner-cutting bound).
+  const std::string long_filter = "path: {paper_case: 5.2-arc}\nplanner: {filter_taps: 300}\n";
+  for (const auto& [key, limit] :
+       {std::pair<std::string, std::string>{"max_preset_contour_error_mm", "5"},
+        {"max_contour_error_mm", "5"}}) {
+    expect_says_no(key, kFastArc + thresholds(key, limit), long_filter + thresholds(key, limit));
+  }
+}
+
+TEST(Sensitivity, LimitsBeyondTheArmsTorqueFail) {
+  // Ten times the paper's A_max, unfiltered: the planned accelerations need more torque than the
+  // drives have (0x6072, 300 Nm); the arm falls behind until its drive trips on following error.
+  const std::string beyond =
+      "path: {paper_case: 5.2-line}\nlimits: {max_velocity_rad_s: 8, max_acceleration_rad_s2: "
+      "300}\nmax_sim_time_s: 5\nthresholds: {max_torque_ratio: 1}\n";
+  expect_says_no("max_torque_ratio", kFastLine + thresholds("max_torque_ratio", "1"), beyond);
+}
+
+TEST(Sensitivity, ThePresetsRatiosReachTheLimitsAtAHigherFeed) {
+  // The slow arc's feed leaves the joints at a fifth of V_max and under half of A_max; five times
+  // that feed (the fast arc's) makes the planner run near the limits.
+  const std::string faster = "events: [{at_s: 0, override: 5}]\n";
+  for (const auto& [key, limit] :
+       {std::pair<std::string, std::string>{"max_vel_ratio", "0.5"}, {"max_acc_ratio", "0.7"}}) {
+    expect_says_no(key, kSlowArc + thresholds(key, limit),
+                   kSlowArc + faster + thresholds(key, limit));
+  }
+}
+
+TEST(Sensitivity, SettlingGrowsWithoutVelocityFeedforward) {
+  // Without feedforward the tool still lags when the demand stops, and travels that lag after.
+  for (const auto& [key, limit] :
+       {std::pair<std::string, std::string>{"max_residual_vibration_mm", "0.2"},
+        {"max_settling_time_s", "0.05"}}) {
+    expect_says_no(key, kSlowArc + thresholds(key, limit),
+                   kSlowArc + kNoVelocityFeedforward + thresholds(key, limit));
+  }
+}
+
+TEST(Sensitivity, DurationGrowsWithALowerFeed) {
+  expect_says_no(
+      "max_duration_s", kFastLine + thresholds("max_duration_s", "2"),
+      kFastLine + "events: [{at_s: 0, override: 0.2}]\n" + thresholds("max_duration_s", "2"));
+}
+
+TEST(Sensitivity, ARunCutShortDoesNotEndAtRest) {
+  // must_end_at_rest is checked by default.
+  expect_says_no("must_end_at_rest", kFastLine, kFastLine + "max_sim_time_s: 0.5\n");
+}
+
+// The fault scenario (scenarios/fault-following-error.yaml): its thresholds can fail too.
+const std::string kBlocked = kFastLine + "faults: [{at_s: 0.3, block_joint: 2}]\n";
+const std::string kFaultThresholds =
+    "thresholds: {expected_fault: following_error, max_duration_s: 3.0}\n";
+
+TEST(Sensitivity, TheFaultScenariosThresholdsCanFail) {
+  // No fault: the expected one never comes.
+  expect_says_no("expected_fault", kBlocked + kFaultThresholds, kFastLine + kFaultThresholds);
+  // The same block late on a tenth of the feed: the controlled stop comes after max_duration_s.
+  expect_says_no("max_duration_s", kBlocked + kFaultThresholds,
+                 kFastLine +
+                     "events: [{at_s: 0, override: 0.1}]\nfaults: [{at_s: 4.0, block_joint: 2}]\n" +
+                     kFaultThresholds);
+  // Cut while the drives still brake on their quick stop ramp.
+  expect_says_no("must_end_at_rest", kBlocked + kFaultThresholds,
+                 kBlocked + "max_sim_time_s: 0.36\n" + kFaultThresholds);
+}
+
+// Every threshold key of docs/scenarios.md has its case above: a key added without one fails here.
+TEST(Sensitivity, EveryThresholdOfTheScenarioFormatHasACase) {
+  const std::set<std::string> exercised = {"max_joint_error_rad",
+                                           "max_cartesian_error_mm",
+                                           "max_load_side_cartesian_error_mm",
+                                           "max_controller_frame_joint_error_rad",
+                                           "max_controller_frame_cartesian_error_mm",
+                                           "max_preset_contour_error_mm",
+                                           "max_contour_error_mm",
+                                           "max_torque_ratio",
+                                           "max_vel_ratio",
+                                           "max_acc_ratio",
+                                           "max_residual_vibration_mm",
+                                           "max_settling_time_s",
+                                           "max_duration_s",
+                                           "must_end_at_rest",
+                                           "expected_fault"};
+  const std::string doc = read_file(std::string(MRTSLTP_SOURCE_DIR) + "/docs/scenarios.md");
+  const std::size_t begin = doc.find("### `thresholds`");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = doc.find("\n### ", begin + 1);
+  std::set<std::string> documented;
+  for (std::size_t at = doc.find("\n| `", begin); at < end; at = doc.find("\n| `", at + 1)) {
+    const std::size_t open = at + 4, close = doc.find('`', open);
+    documented.insert(doc.substr(open, close - open));
+  }
+  EXPECT_EQ(documented, exercised);
+}
+
+}  // namespace
+}  // namespace mrtsltp::app::testing
