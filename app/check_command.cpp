@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "exit_status.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "scenario_files.hpp"
 
@@ -39,8 +40,7 @@ void check(const std::vector<std::string>& inputs) {
   }
   if (errors.empty()) return;
   // Every bad file gets its one line, in main()'s format for the last one, which it prints.
-  for (std::size_t i = 0; i + 1 < errors.size(); ++i)
-    std::cerr << "mrtsltp: error: " << errors[i] << "\n";
+  for (std::size_t i = 0; i + 1 < errors.size(); ++i) print_error(errors[i]);
   throw UsageError(errors.back());
 }
 

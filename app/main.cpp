@@ -1,11 +1,8 @@
 // mrtsltp: plan, simulate and check multi-axis look-ahead trajectories (see README.md).
 #include <CLI/CLI.hpp>
 
-#include <exception>
-#include <iostream>
-
 #include "commands.hpp"
-#include "mrtsltp/io/atomic_file.hpp"
+#include "exit_status.hpp"
 
 int main(int argc, char** argv) {
   CLI::App root{
@@ -21,28 +18,5 @@ int main(int argc, char** argv) {
   mrtsltp::app::add_check_command(root);
   mrtsltp::app::add_report_command(root);
 #endif
-  try {
-    root.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return root.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return root.exit(e);
-  } catch (const CLI::ParseError& e) {
-    root.exit(e);
-    return 2;
-  } catch (const mrtsltp::app::UsageError& e) {
-    std::cerr << "mrtsltp: error: " << e.what() << "\n";
-    return 2;
-  } catch (const mrtsltp::io::FileError& e) {
-    std::cerr << "mrtsltp: error: " << e.what() << "\n";  // an output that cannot be written
-    return 2;
-  } catch (const mrtsltp::app::CheckFailed& e) {
-    std::cerr << "mrtsltp: check failed: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    // Anything else is a defect of ours, not of the input; still never a crash.
-    std::cerr << "mrtsltp: internal error: " << e.what() << "\n";
-    return 3;
-  }
-  return 0;
+  return mrtsltp::app::run_command_line(root, argc, argv);
 }

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
+#include "mrtsltp/io/message_text.hpp"
 #include "mrtsltp/planner/limits.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 
@@ -20,11 +22,15 @@ struct Field {
   int column;  // 1-based character column of the field's first character
 };
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+std::string_view trim_end(std::string_view s) {
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
     s.remove_suffix(1);
   return s;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  return trim_end(s);
 }
 
 std::vector<Field> split(std::string_view line) {
@@ -42,20 +48,25 @@ std::vector<Field> split(std::string_view line) {
   return fields;
 }
 
-// A field's text for a message: quoted, non-printable bytes escaped, long text cut.
-std::string quoted(std::string_view text) {
-  constexpr std::size_t kMax = 40;
-  std::string out = "'";
-  for (char c : text.substr(0, kMax)) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += c;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
-      out += hex;
-    }
+// The next line of the input, without its '\n', into `text`; false at the end of the input. A
+// line longer than kMaxLineBytes is read only up to one byte past the limit, so that a huge line
+// (a stray binary, a file without line ends) costs neither its size in memory nor the time to
+// read it all.
+bool read_line(std::streambuf& input, std::string& text) {
+  text.clear();
+  for (int c = input.sbumpc(); c != std::char_traits<char>::eof(); c = input.sbumpc()) {
+    if (c == '\n') return true;
+    text.push_back(static_cast<char>(c));
+    if (text.size() > kMaxLineBytes) return true;
   }
-  return out + (text.size() > kMax ? "...'" : "'");
+  return !text.empty();
+}
+
+// A header name as the FIELD of a message: as it is when it is short and printable, else quoted,
+// escaped and cut (io/message_text.hpp).
+std::string shown_field(std::string_view name) {
+  const std::string plain = escaped(name);
+  return plain == name && name.size() <= kMaxShownText ? plain : quoted(name);
 }
 
 class Reader {
@@ -77,11 +88,11 @@ class Reader {
   void header(int line, const std::vector<Field>& fields) {
     int highest = 0;
     for (const Field& f : fields) {
-      const std::string name(f.text);
+      const std::string name = shown_field(f.text);
       int role = 0;
-      if (name == "t") {
+      if (f.text == "t") {
         role = kTime;
-      } else if (name == "vf") {
+      } else if (f.text == "vf") {
         if (!rules_.feeds_allowed)
           fail(line, f.column, name, "feeds are not accepted here, only times (a t column)");
         role = kFeed;
@@ -121,26 +132,42 @@ class Reader {
     if (times && feeds) fail(line, 1, "", "give either a t or a vf column, not both");
   }
 
-  void row(int line, const std::vector<Field>& fields) {
-    if (fields.size() != roles_.size()) {
-      fail(line, 0, "",
-           "row has " + std::to_string(fields.size()) + " fields, the header has " +
+  // `end_column`: the column just after the line's last character, where a missing field would be.
+  void row(int line, const std::vector<Field>& fields, int end_column) {
+    if (fields.size() < roles_.size()) {
+      fail(line, end_column, names_[fields.size()],
+           "missing: the row has " + std::to_string(fields.size()) + " fields, the header has " +
+               std::to_string(roles_.size()));
+    }
+    if (fields.size() > roles_.size()) {
+      fail(line, fields[roles_.size()].column, "",
+           "the row has " + std::to_string(fields.size()) + " fields, the header has " +
                std::to_string(roles_.size()));
     }
     if (table_.waypoints.positions.size() == rules_.max_rows)
-      fail(line, 0, "", "more than " + std::to_string(rules_.max_rows) + " rows");
+      fail(line, 1, "", "more than " + std::to_string(rules_.max_rows) + " rows");
+    // The previous row's feed is used now that a segment starts on it (the last one's is not).
+    if (pending_feed_ && !(pending_feed_->value > 0)) {
+      fail(pending_feed_->line, pending_feed_->column, "vf",
+           "feed velocity must be > 0, got " + quoted(pending_feed_->text));
+    }
+    pending_feed_.reset();
     Eigen::VectorXd q(table_.axes);
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const double value = number(line, fields[c], names_[c]);
       if (roles_[c] >= 0) {
         q[roles_[c]] = value;
+        if (rules_.check_position) {
+          const std::string problem = rules_.check_position(roles_[c], value);
+          if (!problem.empty()) fail(line, fields[c].column, names_[c], problem);
+        }
       } else if (roles_[c] == kTime) {
         if (!table_.waypoints.times.empty() && !(value > table_.waypoints.times.back()))
           fail(line, fields[c].column, "t", "times must increase strictly");
         table_.waypoints.times.push_back(value);
       } else {
-        table_.waypoints.feeds.push_back(
-            value);  // the last row's vf starts no segment: read, not used
+        table_.waypoints.feeds.push_back(value);
+        pending_feed_ = PendingFeed{value, line, fields[c].column, std::string(fields[c].text)};
       }
     }
     table_.waypoints.positions.push_back(std::move(q));
@@ -150,11 +177,6 @@ class Reader {
   PositionTable finish(int last_line) {
     if (roles_.empty())
       fail(last_line, 0, "", "the file is empty: expected a header line q1,...,qN");
-    for (std::size_t i = 0; i + 1 < table_.waypoints.feeds.size(); ++i) {
-      if (!(table_.waypoints.feeds[i] > 0))
-        fail(table_.lines[i], 0, "vf",
-             "feed velocity must be > 0, got " + std::to_string(table_.waypoints.feeds[i]));
-    }
     bool distinct = false;
     for (std::size_t i = 1; i < table_.waypoints.positions.size() && !distinct; ++i) {
       distinct =
@@ -177,16 +199,26 @@ class Reader {
     const char* last = first + f.text.size();
     if (!f.text.empty() && *first == '+') ++first;
     const auto [end, error] = std::from_chars(first, last, value);
+    if (error == std::errc::result_out_of_range && end == last)
+      fail(line, f.column, field, quoted(f.text) + " is out of the range of a double");
     if (f.text.empty() || error != std::errc() || end != last)
       fail(line, f.column, field, quoted(f.text) + " is not a number");
     if (!std::isfinite(value)) fail(line, f.column, field, "value is not finite");
     return value;
   }
 
+  // A feed, checked once the next row shows that a segment starts on its row.
+  struct PendingFeed {
+    double value;
+    int line, column;
+    std::string text;
+  };
+
   const std::string& name_;
   const PositionTableRules& rules_;
   std::vector<int> roles_;
-  std::vector<std::string> names_;
+  std::vector<std::string> names_;  // as shown in messages
+  std::optional<PendingFeed> pending_feed_;
   PositionTable table_;
 };
 
@@ -197,15 +229,20 @@ PositionTable read_position_table(std::istream& in, const std::string& name,
   Reader reader(name, rules);
   std::string text;
   int line = 0;
-  while (std::getline(in, text)) {
+  while (read_line(*in.rdbuf(), text)) {
     ++line;
+    if (text.size() > kMaxLineBytes) {
+      reader.fail(line, static_cast<int>(kMaxLineBytes) + 1, "",
+                  "the line is longer than " + std::to_string(kMaxLineBytes) +
+                      " bytes, the longest a position CSV may have");
+    }
     if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0)
       text.erase(0, 3);  // a UTF-8 byte order mark
     const std::string_view trimmed = trim(text);
     if (trimmed.empty() || trimmed.front() == '#') continue;
     const std::vector<Field> fields = split(text);
     if (reader.has_header()) {
-      reader.row(line, fields);
+      reader.row(line, fields, static_cast<int>(trim_end(text).size()) + 1);
     } else {
       reader.header(line, fields);
     }

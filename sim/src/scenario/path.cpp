@@ -33,14 +33,10 @@ bool has_distinct_positions(const std::vector<Eigen::VectorXd>& positions) {
 
 void read_csv_joints(const Value& csv, const std::filesystem::path& directory, PathConfig& path) {
   path.joint_csv = resolve_file(csv, directory);
-  io::PositionTable table = read_joint_csv(path.joint_csv, kAxes, kMaxPositions);
-  for (std::size_t i = 0; i < table.waypoints.positions.size(); ++i) {
-    for (int j = 0; j < kAxes; ++j) {
-      if (auto problem = range_violation(j, table.waypoints.positions[i][j])) {
-        fail(path.joint_csv, table.lines[i], 0, "q" + std::to_string(j + 1), *problem);
-      }
-    }
-  }
+  // The reader checks each value as it reads it, so a range error names its line and column.
+  io::PositionTable table =
+      read_joint_csv(path.joint_csv, kAxes, kMaxPositions,
+                     [](int j, double q) { return range_violation(j, q).value_or(""); });
   path.joints = std::move(table.waypoints);
 }
 

@@ -167,6 +167,12 @@ std::vector<Malformed> malformed_files() {
        ":2:17: path.joints.csv: file not found: {root}/data/q.csv"},
       {"csv_content", "path:\n  joints: {csv: in.csv}\n", "in.csv:3:5: q2: 'abc' is not a number",
        "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0.1,abc,0,0,0,0\n"},
+      {"csv_joint_range", "path:\n  joints: {csv: in.csv}\n",
+       "in.csv:3:9: q5: q5 = 4 rad is outside the joint's range [-2.0944, 2.0944] rad (table 1)",
+       "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0,0,0,0,4,0\n"},
+      {"csv_ragged", "path:\n  joints: {csv: in.csv}\n",
+       "in.csv:3:10: q6: missing: the row has 5 fields, the header has 6",
+       "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0,0,0,0,0\n"},
       // Paths.
       {"two_sources", "path:\n  paper_case: 5.2-line\n  joints: {csv: in.csv}\n",
        ":3:11: path.joints: a path has one source; paper_case is given too"},

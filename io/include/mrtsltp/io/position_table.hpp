@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <istream>
 #include <limits>
 #include <stdexcept>
@@ -16,6 +17,10 @@
 #include "mrtsltp/planner/waypoints.hpp"
 
 namespace mrtsltp::io {
+
+// The longest line the reader accepts, in bytes (without its line end): 32 axes and a time in
+// their longest exact decimal form with room to spare, far below what would cost memory.
+constexpr std::size_t kMaxLineBytes = 1 << 16;
 
 struct PositionTable {
   int axes = 0;
@@ -29,6 +34,9 @@ struct PositionTableRules {
   int axes = 0;               // 0: as many as the header names (1..32); else exactly this many
   bool feeds_allowed = true;  // accept a `vf` column
   std::size_t max_rows = std::numeric_limits<std::size_t>::max();
+  // Called for each position value with its axis (0-based): an empty string accepts it, else the
+  // reason it is refused, reported at the value's line and column (e.g. a joint's range).
+  std::function<std::string(int axis, double value)> check_position;
 };
 
 // "NAME:LINE:COLUMN: FIELD: what is wrong" (LINE, COLUMN and FIELD left out where they do not
@@ -39,8 +47,9 @@ class PositionTableError : public std::invalid_argument {
 };
 
 // Throws PositionTableError for a missing or malformed header, ragged rows, values that are not
-// finite numbers, times that do not increase, feeds that are not > 0, too many rows, or fewer than
-// 2 distinct positions.
+// finite numbers, times that do not increase, feeds that are not > 0, too many rows, a line longer
+// than kMaxLineBytes, a position check_position refuses, or fewer than 2 distinct positions. User
+// text in messages is escaped and cut (io/message_text.hpp).
 PositionTable read_position_table(std::istream& in, const std::string& name,
                                   const PositionTableRules& rules = {});
 
