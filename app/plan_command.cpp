@@ -16,10 +16,13 @@
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/io/command_schedule.hpp"
 #include "mrtsltp/io/csv_rows.hpp"
+#include "mrtsltp/io/input_file.hpp"
+#include "mrtsltp/io/message_text.hpp"
 #include "mrtsltp/io/position_table.hpp"
 #include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
+#include "options.hpp"
 
 namespace mrtsltp::app {
 
@@ -39,15 +42,17 @@ struct PlanArguments {
   std::vector<double> stop_at, resume_at;
 };
 
-double parse_double(const std::string& option, const std::string& text) {
-  double v = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
-      !std::isfinite(v)) {
-    throw UsageError(option + ": '" + text + "' is not a finite number");
-  }
-  return v;
-}
+// The documented ranges of the numeric options (docs/cli.md).
+// From 1 us (EtherCAT's shortest cycles are tens of us) to 1 s, beyond which it is no
+// interpolation period.
+constexpr NumberRange kPeriodRange{1e-6, false, 1};
+constexpr IntegerRange kFilterTapsRange{0, planner::kMaxSFilterTaps};
+constexpr NumberRange kPositive{0, true, std::numeric_limits<double>::infinity()};
+constexpr NumberRange kTimeRange{0, false, std::numeric_limits<double>::infinity()};
+constexpr NumberRange kOverrideRange{planner::RealtimePlanner::kMinFeedOverride, false,
+                                     planner::RealtimePlanner::kMaxFeedOverride};
+// Two samples at least (the last two rows are at rest); at most 1e10, some 100 GB of output.
+constexpr IntegerRange kMaxSamplesRange{2, 10'000'000'000};
 
 io::CommandSchedule parse_commands(const PlanArguments& args) {
   std::vector<io::TimedCommand> commands;
@@ -56,8 +61,8 @@ io::CommandSchedule parse_commands(const PlanArguments& args) {
     if (colon == std::string::npos)
       throw UsageError("--override: expected T:F (time in s, factor), got '" + item + "'");
     commands.push_back({io::TimedCommand::Kind::FeedOverride,
-                        parse_double("--override", item.substr(0, colon)),
-                        parse_double("--override", item.substr(colon + 1))});
+                        parse_number("--override", item.substr(0, colon), kTimeRange),
+                        parse_number("--override", item.substr(colon + 1), kOverrideRange)});
   }
   for (double t : args.stop_at) commands.push_back({io::TimedCommand::Kind::Stop, t});
   for (double t : args.resume_at) commands.push_back({io::TimedCommand::Kind::Resume, t});
@@ -103,7 +108,7 @@ int parse_lookahead(const std::string& text) {
   if (text.empty() || error != std::errc() || end != text.data() + text.size() || k < 1 ||
       k > planner::kMaxLookahead) {
     throw UsageError("--lookahead: expected auto or a whole number of segments from 1 to " +
-                     std::to_string(planner::kMaxLookahead) + ", got '" + text + "'");
+                     std::to_string(planner::kMaxLookahead) + ", got " + io::quoted(text));
   }
   return k;
 }
@@ -131,8 +136,7 @@ Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& tex
 }
 
 void run_plan(const PlanArguments& args) {
-  std::ifstream in(args.input, std::ios::binary);
-  if (!in) throw UsageError(args.input + ": cannot open the file");
+  std::ifstream in = io::open_input_file(args.input);
   io::PositionTable table;
   try {
     table = io::read_position_table(in, args.input);
@@ -146,8 +150,6 @@ void run_plan(const PlanArguments& args) {
   options.period = args.period;
   options.corner_tolerance = args.corner_tolerance;
   options.measure_replan_time = true;
-  if (args.filter_taps < 0)
-    throw UsageError("--filter-taps: must be >= 0, got " + std::to_string(args.filter_taps));
   int filter_taps = args.filter_taps;
   if (!args.max_jerk.empty()) {
     if (filter_taps > 0)
@@ -158,6 +160,11 @@ void run_plan(const PlanArguments& args) {
           args.period);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--max-jerk: ") + e.what());
+    }
+    if (filter_taps > kFilterTapsRange.max) {
+      throw UsageError("--max-jerk: needs " + std::to_string(filter_taps) +
+                       " S-filter taps (m = ceil(2 A_max / (J T))), more than " +
+                       std::to_string(kFilterTapsRange.max));
     }
   }
 
@@ -213,8 +220,9 @@ void run_plan(const PlanArguments& args) {
                         (status == planner::PlannerStatus::Stopped && !schedule.resume_pending());
     if (at_end && filter_done && rest_run >= 1) break;
     if (samples >= args.max_samples) {
-      throw UsageError("the trajectory needs more than " + std::to_string(args.max_samples) +
-                       " samples (--max-samples); are the limits or the period far too small?");
+      throw UsageError("--max-samples: the trajectory needs more than " +
+                       std::to_string(args.max_samples) +
+                       " samples; are the limits or the period far too small?");
     }
   }
   file.commit();
@@ -273,29 +281,26 @@ void add_plan_command(CLI::App& root) {
                   "look-ahead window k, segments (1..1048576), or auto: as far as the plan\n"
                   "depends on it (the braking distance), at most 8192 segments")
       ->capture_default_str();
-  cmd->add_option("--period", args->period, "interpolation period T, s (> 0)")
-      ->capture_default_str();
-  cmd->add_option("--filter-taps", args->filter_taps,
-                  "S-filter taps per stage m (0 = off); jerk <= 2 A_max / (m T)")
-      ->capture_default_str();
+  add_number_option(*cmd, "--period", args->period, kPeriodRange, "interpolation period T, s");
+  add_integer_option(*cmd, "--filter-taps", args->filter_taps, kFilterTapsRange,
+                     "S-filter taps per stage m (0 = off); jerk <= 2 A_max / (m T)");
   cmd->add_option(
       "--max-jerk", args->max_jerk,
       "jerk limit per axis, rad/s^3 (one value or J1,...,JN): chooses the S-filter taps\n"
       "m = ceil(2 A_max / (J T)) so that the filtered jerk stays within it");
-  cmd->add_option(
-      "--corner-tolerance", args->corner_tolerance,
+  add_number_option(
+      *cmd, "--corner-tolerance", args->corner_tolerance, kPositive,
       "max distance of the path from each corner point (joint-space norm, rad); default:\n"
       "only L_s <= half the shorter segment");
-  cmd->add_option("--max-samples", args->max_samples,
-                  "refuse trajectories longer than this many samples")
-      ->capture_default_str();
+  add_integer_option(*cmd, "--max-samples", args->max_samples, kMaxSamplesRange,
+                     "refuse trajectories longer than this many samples");
   cmd->add_option("--override", args->overrides,
-                  "T:F (repeatable): at time T s set the feed override factor to F (0.001..100)");
-  cmd->add_option("--stop-at", args->stop_at, "stop command at time T s: brake on the path to rest")
-      ->expected(1);
-  cmd->add_option("--resume-at", args->resume_at,
-                  "resume after the stop at time T s, to the same end")
-      ->expected(1);
+                  "T:F (repeatable): at time T s (>= 0) set the feed override factor to F "
+                  "(0.001..100)");
+  add_number_list_option(*cmd, "--stop-at", args->stop_at, kTimeRange,
+                         "stop command at time T s: brake on the path to rest");
+  add_number_list_option(*cmd, "--resume-at", args->resume_at, kTimeRange,
+                         "resume after the stop at time T s, to the same end");
   cmd->add_flag(
       "--json", args->json,
       "print a JSON summary: duration_s, segments, samples, plan_us_median, plan_us_max,\n"

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "mrtsltp/planner/realtime.hpp"
+#include "mrtsltp/planner/s_filter.hpp"
 #include "mrtsltp/sim/ethercat/counts.hpp"
 #include "sections.hpp"
 
@@ -114,10 +115,8 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
   } else {
     config.buffer_samples = std::max(config.buffer_samples, static_cast<int>(cycles));
   }
-  // Each tap delays the trajectory by one period; 10000 of them (10 s at 1 ms) is no filter any
-  // more.
   if (auto v = map->get("filter_taps"))
-    config.filter_taps = static_cast<int>(v->integer(0, 10'000));
+    config.filter_taps = static_cast<int>(v->integer(0, planner::kMaxSFilterTaps));
   return config;
 }
 

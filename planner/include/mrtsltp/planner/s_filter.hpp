@@ -20,6 +20,11 @@
 
 namespace mrtsltp::planner {
 
+// The most taps per stage the tools accept (`plan --filter-taps`, a scenario's
+// planner.filter_taps): each tap delays the trajectory by one period, and 10000 of them (10 s at
+// 1 ms) is no filter any more.
+constexpr int kMaxSFilterTaps = 10'000;
+
 class SFilter {
  public:
   // m = taps per stage (>= 1; m = 1 passes the input through). `initial` fills the history, so

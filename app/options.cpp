@@ -1,0 +1,135 @@
+#include "options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "commands.hpp"
+#include "mrtsltp/io/message_text.hpp"
+
+namespace mrtsltp::app {
+
+namespace {
+
+// Shortest text that reads back exactly.
+std::string number_text(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
+
+// The double `text` spells (an optional leading '+' allowed), or NaN when it is not exactly one
+// decimal number; +-inf for a magnitude beyond the largest double.
+double read_decimal(const std::string& text) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  double v = 0;
+  const auto [end, error] = std::from_chars(first, last, v, std::chars_format::general);
+  if (first == last || end != last) return std::numeric_limits<double>::quiet_NaN();
+  if (error == std::errc::result_out_of_range) {
+    // Too large is out of every range; too small (underflow) reads as the 0 it nearly is.
+    // from_chars does not say which: strtod (the C locale's '.', as this program never sets one)
+    // does.
+    const double rounded = std::strtod(text.c_str(), nullptr);
+    return std::isinf(rounded) ? rounded : std::copysign(0.0, rounded);
+  }
+  return error == std::errc() ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+[[noreturn]] void refuse(const std::string& option, const std::string& text,
+                         const std::string& expected) {
+  throw UsageError(option + ": " + io::quoted(text) + " is not " + expected);
+}
+
+std::string with_range(const std::string& description, const std::string& range,
+                       const std::string& default_text) {
+  std::string out = description + " (" + range;
+  if (!default_text.empty()) out += "; default " + default_text;
+  return out + ")";
+}
+
+template <typename Integer>
+CLI::Option* add_integer(CLI::App& cmd, const std::string& name, Integer& value, IntegerRange range,
+                         const std::string& description) {
+  return cmd
+      .add_option_function<std::string>(
+          name,
+          [&value, name, range](const std::string& text) {
+            value = static_cast<Integer>(parse_integer(name, text, range));
+          },
+          with_range(description, describe(range), std::to_string(value)))
+      ->type_name("INT");
+}
+
+}  // namespace
+
+std::string describe(const IntegerRange& range) {
+  return "a whole number from " + std::to_string(range.min) + " to " + std::to_string(range.max);
+}
+
+std::string describe(const NumberRange& range) {
+  std::string out =
+      "a finite number " + std::string(range.min_excluded ? "> " : ">= ") + number_text(range.min);
+  if (std::isfinite(range.max)) out += " and <= " + number_text(range.max);
+  return out;
+}
+
+long long parse_integer(const std::string& option, const std::string& text, IntegerRange range) {
+  const double v = read_decimal(text);
+  // Every bound is far below 2^53, so a double holds each whole number in range exactly.
+  if (!(v >= static_cast<double>(range.min) && v <= static_cast<double>(range.max)) ||
+      v != std::floor(v)) {
+    refuse(option, text, describe(range));
+  }
+  return static_cast<long long>(v);
+}
+
+double parse_number(const std::string& option, const std::string& text, NumberRange range) {
+  const double v = read_decimal(text);
+  const bool above_min = range.min_excluded ? v > range.min : v >= range.min;
+  if (!std::isfinite(v) || !above_min || !(v <= range.max)) refuse(option, text, describe(range));
+  return v;
+}
+
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, int& value,
+                                IntegerRange range, const std::string& description) {
+  return add_integer(cmd, name, value, range, description);
+}
+
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, long long& value,
+                                IntegerRange range, const std::string& description) {
+  return add_integer(cmd, name, value, range, description);
+}
+
+CLI::Option* add_number_option(CLI::App& cmd, const std::string& name, double& value,
+                               NumberRange range, const std::string& description) {
+  return cmd
+      .add_option_function<std::string>(
+          name,
+          [&value, name, range](const std::string& text) {
+            value = parse_number(name, text, range);
+          },
+          with_range(description, describe(range), std::isfinite(value) ? number_text(value) : ""))
+      ->type_name("NUM");
+}
+
+CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
+                                    std::vector<double>& values, NumberRange range,
+                                    const std::string& description) {
+  return cmd
+      .add_option_function<std::vector<std::string>>(
+          name,
+          [&values, name, range](const std::vector<std::string>& texts) {
+            for (const std::string& text : texts) values.push_back(parse_number(name, text, range));
+          },
+          with_range(description, describe(range), ""))
+      ->type_name("NUM")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+}  // namespace mrtsltp::app

@@ -1,0 +1,52 @@
+// Numeric command-line options with their documented range (docs/cli.md). The text as given is
+// parsed and checked here, not by CLI11, so that a value outside the range, NaN, inf, a fraction
+// where a whole number is needed, or a number too large for its type is refused with one line
+// naming the option (UsageError, exit 2), and a double is read exactly (correctly rounded, once).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
+namespace mrtsltp::app {
+
+// Whole numbers from min to max. A number written with an exponent or a ".0" ("1e6") is accepted
+// when it is whole.
+struct IntegerRange {
+  long long min, max;
+};
+
+// Finite numbers from min (excluded when min_excluded) to max (infinity: no upper bound).
+struct NumberRange {
+  double min;
+  bool min_excluded;
+  double max;
+};
+
+// "from 1 to 1048576", "> 0 and <= 1", ">= 0": as the help and the messages say it.
+std::string describe(const IntegerRange& range);
+std::string describe(const NumberRange& range);
+
+// The value of `text` within `range`, or UsageError "OPTION: 'TEXT' is not a whole number from
+// MIN to MAX" (resp. "is not a finite number > 0 and <= 1").
+long long parse_integer(const std::string& option, const std::string& text, IntegerRange range);
+double parse_number(const std::string& option, const std::string& text, NumberRange range);
+
+// An option whose value is checked as above when it is given; the description gets the range
+// and, unless `value` starts infinite, the default appended.
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, int& value,
+                                IntegerRange range, const std::string& description);
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, long long& value,
+                                IntegerRange range, const std::string& description);
+CLI::Option* add_number_option(CLI::App& cmd, const std::string& name, double& value,
+                               NumberRange range, const std::string& description);
+// Repeatable, one value per occurrence, in the order given.
+CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
+                                    std::vector<double>& values, NumberRange range,
+                                    const std::string& description);
+
+}  // namespace mrtsltp::app

@@ -1,0 +1,81 @@
+// One message format everywhere (docs/cli.md, "Exit status and errors"): every error is one line
+// `mrtsltp: error: WHERE: FIELD: what` on stderr with exit status 2, whether the CSV, an option's
+// value or CLI11's own parsing finds it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "cli_run.hpp"
+
+namespace mrtsltp::app::testing {
+namespace {
+
+struct ErrorCase {
+  const char* name;
+  const char* csv;  // the content of in.csv
+  const char*
+      arguments;        // after `mrtsltp`; IN, OUT and DIR stand for in.csv, out.csv, their folder
+  const char* message;  // the whole line after "mrtsltp: error: ", likewise
+};
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
+    text.replace(at, from.size(), to), at += to.size();
+  return text;
+}
+
+class OneLineErrors : public ::testing::TestWithParam<ErrorCase> {};
+
+TEST_P(OneLineErrors, ExitTwoWithOnePrefixedLineThatSaysWhereAndWhat) {
+  const ErrorCase& c = GetParam();
+  const std::string dir = temporary_directory(std::string("messages-") + c.name);
+  const std::string in = dir + "/in.csv", out = dir + "/out.csv";
+  write_file(in, c.csv);
+  const auto expand = [&](const std::string& text) {
+    return replaced(replaced(replaced(text, "IN", in), "OUT", out), "DIR", dir);
+  };
+  const auto r = run_cli(expand(c.arguments));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "mrtsltp: error: " + expand(c.message) + "\n");
+  EXPECT_FALSE(file_exists(out));
+}
+
+const char kLine[] = "q1,q2\n0,0\n1,1\n";
+
+const ErrorCase kCases[] = {
+    // The CSV: every error names its line and column, and the column's name where there is one.
+    {"TooFewFields", "q1,q2\n0,0\n1\n", "plan IN -o OUT --vmax 1 --amax 1",
+     "IN:3:2: q2: missing: the row has 1 fields, the header has 2"},
+    {"TooManyFields", "q1,q2\n0,0\n1, 2 ,3\n", "plan IN -o OUT --vmax 1 --amax 1",
+     "IN:3:7: the row has 3 fields, the header has 2"},
+    {"FeedNotPositive", "q1,vf\n0,1\n1,-2\n2,1\n", "plan IN -o OUT --vmax 1 --amax 1",
+     "IN:3:3: vf: feed velocity must be > 0, got '-2'"},
+    {"NumberOverflow", "q1\n0\n1e400\n", "plan IN -o OUT --vmax 1 --amax 1",
+     "IN:3:1: q1: '1e400' is out of the range of a double"},
+    {"Directory", "", "plan DIR -o OUT --vmax 1 --amax 1", "DIR: is a directory, not a file"},
+    // Options: the option is the field.
+    {"Lookahead", kLine, "plan IN -o OUT --vmax 1 --amax 1 --lookahead 0",
+     "--lookahead: expected auto or a whole number of segments from 1 to 1048576, got '0'"},
+    {"Period", kLine, "plan IN -o OUT --vmax 1 --amax 1 --period -0.001",
+     "--period: '-0.001' is not a finite number >= 1e-06 and <= 1"},
+    {"CornerTolerance", kLine, "plan IN -o OUT --vmax 1 --amax 1 --corner-tolerance 0",
+     "--corner-tolerance: '0' is not a finite number > 0"},
+    // CLI11's own errors, in the same format, with where to read more.
+    {"UnknownOption", kLine, "plan IN -o OUT --vmax 1 --amax 1 --vmx",
+     "The following argument was not expected: --vmx; see mrtsltp plan --help"},
+    {"MissingArgument", kLine, "plan IN -o OUT --vmax 1 --amax",
+     "--amax: 1 required TEXT missing; see mrtsltp plan --help"},
+    {"MissingOption", kLine, "plan IN -o OUT --vmax 1",
+     "--amax is required; see mrtsltp plan --help"},
+    {"BadNumber", kLine, "plan IN -o OUT --vmax 1 --amax 1 --filter-taps 1.5",
+     "--filter-taps: '1.5' is not a whole number from 0 to 10000"},
+    {"UnknownCommand", kLine, "plna IN", "plna: unknown command; see mrtsltp --help"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Table, OneLineErrors, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace mrtsltp::app::testing
