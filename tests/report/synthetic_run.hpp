@@ -20,6 +20,7 @@ struct SyntheticRun {
   bool input_times = true;  // false: input.csv's t is empty (unlimited feed)
   std::string model = std::string(MRTSLTP_MODELS_DIR) + "/robot6.xml";  // mrtsltp::sim defines it
   std::string frame_times_json = "[0.0, 0.5, 1.0, 1.5, 2.0]";           // "[]": the report chooses
+  bool other_frames = true;  // false: trajectory.csv without the columns of the other frames
 };
 
 namespace synthetic {
@@ -96,7 +97,13 @@ inline void write_synthetic_run(const std::string& dir, const SyntheticRun& run 
   std::ofstream tr(dir + "/trajectory.csv");
   tr.precision(10);
   tr << "t,cmd_q1,cmd_q2,cmd_q3,cmd_q4,cmd_q5,cmd_q6,act_q1,act_q2,act_q3,act_q4,act_q5,act_q6,"
-        "cmd_x,cmd_y,cmd_z,act_x,act_y,act_z\n";
+        "cmd_x,cmd_y,cmd_z,act_x,act_y,act_z";
+  if (run.other_frames) {
+    tr << ",preset_q1,preset_q2,preset_q3,preset_q4,preset_q5,preset_q6,torque1,torque2,torque3,"
+          "torque4,torque5,torque6,preset_x,preset_y,preset_z,load_x,load_y,load_z,"
+          "preset_contour_mm,contour_mm";
+  }
+  tr << "\n";
   Joints actual = preset.front();
   std::array<double, 6> v_max{}, a_max{};
   for (int i = 0; i <= cycles; ++i) {
@@ -121,7 +128,26 @@ inline void write_synthetic_run(const std::string& dir, const SyntheticRun& run 
       tr << "," << q;
     }
     tr << "," << c.x() << "," << c.y() << "," << c.z() << "," << a.x() << "," << a.y() << ","
-       << a.z() << "\n";
+       << a.z();
+    if (run.other_frames) {
+      // The controller's preset a bus cycle ahead of the command; torques as a swing of up to
+      // 0.9 of the 300 Nm limit; the preset's contour error measured until the fault at 1.3 s.
+      const Joints& ahead = preset[std::min(i + 1, cycles)];
+      for (double q : ahead) {
+        tr << "," << q;
+      }
+      for (int j = 0; j < 6; ++j) {
+        tr << "," << 270 * std::sin(3.0 * i * 0.001 + j);
+      }
+      const Eigen::Vector3d p = synthetic::tool_mm(ahead);
+      tr << "," << p.x() << "," << p.y() << "," << p.z() << "," << a.x() << "," << a.y() << ","
+         << a.z() << ",";
+      if (i * 0.001 <= 1.3) {
+        tr << (p - c).norm();
+      }
+      tr << "," << (a - c).norm();
+    }
+    tr << "\n";
   }
 
   auto array = [](const std::array<double, 6>& v, double scale) {
@@ -143,7 +169,8 @@ inline void write_synthetic_run(const std::string& dir, const SyntheticRun& run 
   "max_cartesian_error_mm": 6.5,
   "max_vel_ratio": [0.8, 0.5, 0.5, 0.7, 0.4, 0.8], "max_acc_ratio": [0.8, 0.7, 0.6, 0.8, 0.5, 0.8],
   "limits": {"max_velocity": )"
-          << array(v_max, 1.25) << R"(, "max_acceleration": )" << array(a_max, 1.25) << R"(},
+          << array(v_max, 1.25) << R"(, "max_acceleration": )" << array(a_max, 1.25)
+          << R"(, "max_torque_nm": [300, 300, 300, 300, 300, 300]},
   "thresholds": [
     {"name": "max_joint_error_rad", "limit": 0.02, "value": 0.012, "passed": true},
     {"name": "max_cartesian_error_mm", "limit": 5.0, "value": 6.5, "passed": false},

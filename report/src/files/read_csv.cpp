@@ -34,6 +34,25 @@ RunTrajectory read_trajectory_csv(const std::string& path) {
             "needs at least 2 rows (control cycles), has " + std::to_string(csv.rows()));
   }
   csv.require_increasing(t);
+  // The other frames: all of these columns, or none (a file written before them).
+  if (csv.find("preset_q1") < 0) {
+    return traj;
+  }
+  for (int j = 0; j < kAxes; ++j) {
+    traj.preset_q[j] = csv.numbers(csv.require(axis_name("preset_q", j)));
+    traj.torque[j] = csv.numbers(csv.require(axis_name("torque", j)));
+  }
+  for (int k = 0; k < 3; ++k) {
+    traj.preset_xyz[k] = csv.numbers(csv.require(std::string("preset_") + xyz[k]));
+    traj.load_xyz[k] = csv.numbers(csv.require(std::string("load_") + xyz[k]));
+  }
+  for (auto [name, column] : {std::pair{"preset_contour_mm", &traj.preset_contour_mm},
+                              std::pair{"contour_mm", &traj.contour_mm}}) {
+    const int c = csv.require(name);
+    for (std::size_t r = 0; r < csv.rows(); ++r) {
+      column->push_back(csv.value(r, c));  // empty: NaN, not measured
+    }
+  }
   return traj;
 }
 

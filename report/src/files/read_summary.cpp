@@ -296,6 +296,7 @@ RunSummary read_run_summary(const std::string& path) {
   if (const std::optional<Fields> limits = f.object("limits")) {
     s.max_velocity = limits->numbers("max_velocity", kAxes);
     s.max_acceleration = limits->numbers("max_acceleration", kAxes);
+    s.max_torque_nm = limits->numbers("max_torque_nm", kAxes);
   }
   f.required("thresholds");  // may be empty, but a summary without it is not a run's
   for (const Fields& t : f.objects("thresholds")) {

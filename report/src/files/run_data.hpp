@@ -24,6 +24,13 @@ struct RunTrajectory {
   AxisSignals act_q;      // actual, rad
   XyzSignals cmd_xyz;     // tool centre of the preset, mm
   XyzSignals act_xyz;     // tool centre of the actual, mm
+  // The other frames' columns, empty when the file has none (written before them): the
+  // controller's preset, the motor torques, their tool centres, and the distances from the
+  // intended path (NaN where not measured).
+  AxisSignals preset_q;             // rad
+  AxisSignals torque;               // Nm
+  XyzSignals preset_xyz, load_xyz;  // mm
+  std::vector<double> preset_contour_mm, contour_mm;
 };
 
 // input.csv: the planner's input positions. `t` is empty when the feed was unlimited (the column
@@ -69,6 +76,7 @@ struct RunSummary {
   std::vector<double> max_vel_ratio, max_acc_ratio;                         // per axis
   std::optional<double> residual_vibration_mm, settling_time_s;  // null: no rest at the end
   std::vector<double> max_velocity, max_acceleration;  // limits per axis; empty: not given
+  std::vector<double> max_torque_nm;                   // the drives' torque limits; likewise
   std::vector<ThresholdRow> thresholds;
   std::vector<RunEvent> events;
   std::vector<RunFault> faults;

@@ -34,16 +34,32 @@ std::string trajectory_csv(const RunOutput& run) {
   for (const char* prefix : {"cmd_q", "act_q"}) {
     for (int j = 1; j <= 6; ++j) out += std::string(",") + prefix + std::to_string(j);
   }
-  out += ",cmd_x,cmd_y,cmd_z,act_x,act_y,act_z\n";
+  out += ",cmd_x,cmd_y,cmd_z,act_x,act_y,act_z";
+  // The figures of the other frames (docs/run-output.md), after the paper's columns.
+  for (const char* prefix : {"preset_q", "torque"}) {
+    for (int j = 1; j <= 6; ++j) out += std::string(",") + prefix + std::to_string(j);
+  }
+  out += ",preset_x,preset_y,preset_z,load_x,load_y,load_z,preset_contour_mm,contour_mm\n";
   const auto& r = run.record;
-  out.reserve(r.t.size() * 260);
+  const auto& m = run.metrics;
+  out.reserve(r.t.size() * 560);
   for (std::size_t k = 0; k < r.t.size(); ++k) {
     number(out, r.t[k]);
     for (const auto* q : {&r.command[k], &r.actual[k]}) {
       for (int j = 0; j < 6; ++j) out += ',', number(out, (*q)(j));
     }
-    for (const auto* p : {&run.metrics.command_tcp_mm[k], &run.metrics.actual_tcp_mm[k]}) {
+    for (const auto* p : {&m.command_tcp_mm[k], &m.actual_tcp_mm[k]}) {
       for (int j = 0; j < 3; ++j) out += ',', number(out, (*p)(j));
+    }
+    for (const auto* q : {&r.preset[k], &r.torque[k]}) {
+      for (int j = 0; j < 6; ++j) out += ',', number(out, (*q)(j));
+    }
+    for (const auto* p : {&m.preset_tcp_mm[k], &m.load_tcp_mm[k]}) {
+      for (int j = 0; j < 3; ++j) out += ',', number(out, (*p)(j));
+    }
+    for (const double d : {m.preset_contour_mm[k], m.contour_mm[k]}) {
+      out += ',';
+      if (std::isfinite(d)) number(out, d);  // empty: not measured
     }
     out += '\n';
   }
@@ -147,7 +163,8 @@ std::string summary_json(const RunOutput& run) {
   s["settling_time_s"] = maybe(m.settling_time_s);
   s["ended_at_rest"] = r.ended_at_rest;
   s["limits"] = {{"max_velocity", vector_json(run.scenario.limits.max_velocity)},
-                 {"max_acceleration", vector_json(run.scenario.limits.max_acceleration)}};
+                 {"max_acceleration", vector_json(run.scenario.limits.max_acceleration)},
+                 {"max_torque_nm", vector_json(r.torque_limit)}};
   json thresholds = json::array();
   for (const auto& t : m.thresholds) {
     thresholds.push_back({{"name", t.name},

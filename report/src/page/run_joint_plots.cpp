@@ -174,6 +174,22 @@ ReportSection tracking_plots(PlotSink& sink, const RunTrajectory& tr, const RunS
       kJointGridColumns, kJointGridWidth, kJointGridHeight, "joint_errors",
       "Figs. 39-40: joint tracking error act_q - cmd_q per axis" +
           std::string(limit != nullptr ? ", and the threshold max_joint_error_rad" : "")));
+  if (!tr.torque[0].empty() && !s.max_torque_nm.empty()) {
+    section.images.push_back(sink.grid(
+        joint_panels("torque / limit", "", "time [s]",
+                     [&](int j, PlotSpec& p) {
+                       std::vector<double> ratio(tr.t.size());
+                       for (std::size_t i = 0; i < ratio.size(); ++i) {
+                         ratio[i] = tr.torque[j][i] / s.max_torque_nm[j];
+                       }
+                       p.series = {{"torque / limit", kActualColor, tr.t, ratio}};
+                       p.limits = plus_minus("limit", 1.0, "");
+                       p.events = markers;
+                     }),
+        kJointGridColumns, kJointGridWidth, kJointGridHeight, "torque_ratios",
+        "Total motor torque per joint as a fraction of its drive's limit (0x6072), +-1 the "
+        "limit"));
+  }
   return section;
 }
 

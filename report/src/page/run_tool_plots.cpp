@@ -82,6 +82,47 @@ Image tool_path_views(OffscreenContext& ctx, const XyzSignals& initial, const Ru
   return out;
 }
 
+// The distance between two tool-centre signals per sample, mm.
+std::vector<double> distance(const XyzSignals& a, const XyzSignals& b) {
+  std::vector<double> d(a[0].size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    d[i] = std::hypot(a[0][i] - b[0][i], a[1][i] - b[1][i], a[2][i] - b[2][i]);
+  }
+  return d;
+}
+
+// The samples where `y` was measured (not NaN): a series for the plot.
+Series measured(const std::string& name, Color color, const std::vector<double>& t,
+                const std::vector<double>& y) {
+  Series s{name, color, {}, {}};
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (std::isfinite(y[i])) {
+      s.x.push_back(t[i]);
+      s.y.push_back(y[i]);
+    }
+  }
+  return s;
+}
+
+// The tool's errors in every frame over time (docs/run-output.md defines each).
+PlotSpec frame_errors(const RunTrajectory& tr, const RunSummary& s) {
+  PlotSpec spec;
+  spec.title = "Tool centre errors in every frame";
+  spec.x_label = "time [s]";
+  spec.y_label = "[mm]";
+  spec.series = {{"drive frame", kErrorColor, tr.t, distance(tr.act_xyz, tr.cmd_xyz)},
+                 {"controller frame", colors::orange, tr.t, distance(tr.act_xyz, tr.preset_xyz)},
+                 {"load side", colors::brown, tr.t, distance(tr.load_xyz, tr.cmd_xyz)}};
+  for (Series contour : {measured("contour, tool", colors::black, tr.t, tr.contour_mm),
+                         measured("contour, preset", kPresetColor, tr.t, tr.preset_contour_mm)}) {
+    if (!contour.x.empty()) {
+      spec.series.push_back(std::move(contour));
+    }
+  }
+  spec.events = run_markers(s);
+  return spec;
+}
+
 }  // namespace
 
 ReportSection write_tool_plots(PlotSink& sink, const RunTrajectory& tr, const RunInput& input,
@@ -122,6 +163,14 @@ ReportSection write_tool_plots(PlotSink& sink, const RunTrajectory& tr, const Ru
       error, "cartesian_error",
       "Fig. 44: Cartesian error of the tool centre, per coordinate and as a distance" +
           std::string(limit != nullptr ? ", and the threshold max_cartesian_error_mm" : "")));
+  if (!tr.preset_q[0].empty()) {
+    section.images.push_back(sink.plot(
+        frame_errors(tr, s), "frame_errors",
+        "The tool centre's errors in every frame: actual against the drives' command (drive "
+        "frame) and against the controller's preset of the same cycle (controller frame), the "
+        "load side against the command, and the distances of the tool and of the preset from "
+        "the intended path (contour; the preset's over the planned cycles)"));
+  }
   return section;
 }
 

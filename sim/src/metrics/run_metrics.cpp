@@ -117,6 +117,8 @@ RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
   const ContourPath path = intended_path(scenario);
   for (auto* v : {&m.command_tcp_mm, &m.actual_tcp_mm, &m.preset_tcp_mm, &m.load_tcp_mm})
     v->reserve(n);
+  m.contour_mm.reserve(n);
+  m.preset_contour_mm.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     m.max_joint_error_rad =
         m.max_joint_error_rad.cwiseMax((record.actual[k] - record.command[k]).cwiseAbs());
@@ -130,17 +132,19 @@ RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
                                                   (m.load_tcp_mm[k] - m.command_tcp_mm[k]).norm());
     m.max_torque_ratio =
         m.max_torque_ratio.cwiseMax(record.torque[k].cwiseAbs().cwiseQuotient(record.torque_limit));
-    if (!path.empty())
-      m.max_contour_error_mm = std::max(m.max_contour_error_mm, path.distance(m.load_tcp_mm[k]));
+    m.contour_mm.push_back(path.distance(m.load_tcp_mm[k]));  // NaN without a path
+    m.preset_contour_mm.push_back(kNotApplicable);
+    if (!path.empty()) m.max_contour_error_mm = std::max(m.max_contour_error_mm, m.contour_mm[k]);
     if (k >= planned) continue;  // after a fault the preset is the last one sent, frozen
     m.max_controller_frame_joint_error_rad = m.max_controller_frame_joint_error_rad.cwiseMax(
         (record.actual[k] - record.preset[k]).cwiseAbs());
     m.max_controller_frame_cartesian_error_mm =
         std::max(m.max_controller_frame_cartesian_error_mm,
                  (m.actual_tcp_mm[k] - m.preset_tcp_mm[k]).norm());
+    m.preset_contour_mm[k] = path.distance(m.preset_tcp_mm[k]);
     if (!path.empty())
       m.max_preset_contour_error_mm =
-          std::max(m.max_preset_contour_error_mm, path.distance(m.preset_tcp_mm[k]));
+          std::max(m.max_preset_contour_error_mm, m.preset_contour_mm[k]);
   }
   if (path.empty()) m.max_contour_error_mm = m.max_preset_contour_error_mm = kNotApplicable;
   m.max_joint_error_overall_rad = m.max_joint_error_rad.maxCoeff();

@@ -119,7 +119,7 @@ TEST(HtmlInBrowser, RunReportRendersWithEveryImageLoaded) {
   const std::string dom = open_in_browser(chromium, (dir / "index.html").string());
   ASSERT_THAT(dom, HasSubstr("<h1>Scenario synthetic-two-segments</h1>"))
       << "chromium did not render the page";
-  EXPECT_THAT(dom, HasSubstr("data-loaded=\"17/17\""));  // 11 plots, 5 frames, contact sheet
+  EXPECT_THAT(dom, HasSubstr("data-loaded=\"19/19\""));  // 13 plots, 5 frames, contact sheet
   EXPECT_THAT(dom, HasSubstr("data-table=\"3\""));
 }
 

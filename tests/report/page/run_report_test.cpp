@@ -30,7 +30,8 @@ const std::vector<std::string> kPlots = {
     "input_positions",    "input_velocities",    "input_accelerations",
     "preset_positions",   "preset_velocities",   "preset_accelerations",
     "tracking_positions", "tracking_velocities", "joint_errors",
-    "tool_path",          "cartesian_error"};
+    "tool_path",          "cartesian_error",     "torque_ratios",
+    "frame_errors"};
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -122,6 +123,8 @@ TEST(RunReport, PlotsShowTheirSeriesLimitsAndEvents) {
       {"cartesian_error",
        {palette_color(0), palette_color(1), palette_color(2), colors::limit},
        500},
+      {"torque_ratios", {colors::green, colors::limit, colors::grey}, 2000},
+      {"frame_errors", {colors::orange, colors::brown, colors::black, colors::blue}, 300},
   };
   for (const Case& c : cases) {
     const Image img = read_png((dir / "plots" / (c.plot + ".png")).string());
@@ -194,9 +197,12 @@ TEST(RunReport, UnlimitedFeedAndDefaultFrameTimes) {
   test::SyntheticRun run;
   run.input_times = false;
   run.frame_times_json = "[]";
+  run.other_frames = false;  // and a trajectory.csv written before the other frames' columns
   test::write_synthetic_run(dir.path().string(), run);
   render_run_report(dir.path().string());
   const std::set<std::string> files = images_on_disk(dir.path());
+  EXPECT_EQ(files.count("plots/frame_errors.png"), 0U);
+  EXPECT_EQ(files.count("plots/torque_ratios.png"), 0U);
   EXPECT_EQ(files.count("plots/input_positions.png"), 1U);
   EXPECT_EQ(files.count("plots/input_velocities.png"), 0U);
   EXPECT_EQ(files.count("plots/input_accelerations.png"), 0U);
@@ -312,13 +318,19 @@ TEST_F(BadRunFiles, CsvCellThatIsNotANumber) {
 }
 
 TEST_F(BadRunFiles, CsvMissingColumn) {
-  replace("trajectory.csv", ",act_z\n", ",act_w\n");
+  replace("trajectory.csv", ",act_z,", ",act_w,");
   expect_refused({"trajectory.csv:1: field 'act_z': missing column in the header"});
+}
+
+// The other frames' columns come all together or not at all.
+TEST_F(BadRunFiles, CsvWithSomeOfTheOtherFramesColumns) {
+  replace("trajectory.csv", ",torque3,", ",torque_3,");
+  expect_refused({"trajectory.csv:1: field 'torque3': missing column in the header"});
 }
 
 TEST_F(BadRunFiles, CsvRaggedRow) {
   replace_cell("trajectory.csv", 5, 3, "1,2");
-  expect_refused({"trajectory.csv:5: 20 cells, the header has 19"});
+  expect_refused({"trajectory.csv:5: 40 cells, the header has 39"});
 }
 
 TEST_F(BadRunFiles, CsvTimeThatDoesNotIncrease) {

@@ -48,6 +48,9 @@ struct RunMetrics {
   double settling_time_s = 0;
   // Per cycle, forward kinematics, mm.
   std::vector<Eigen::Vector3d> command_tcp_mm, actual_tcp_mm, preset_tcp_mm, load_tcp_mm;
+  // Per cycle, distance from the intended path of the load side's tool and of the preset's
+  // (planned cycles only), mm; NaN where not measured.
+  std::vector<double> contour_mm, preset_contour_mm;
   std::vector<ThresholdResult> thresholds;
   bool passed = false;
 };
