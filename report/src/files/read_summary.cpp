@@ -291,6 +291,7 @@ RunSummary read_run_summary(const std::string& path) {
   s.max_torque_ratio = f.numbers("max_torque_ratio", kAxes);
   s.residual_vibration_mm = f.optional_number("residual_vibration_mm");
   s.settling_time_s = f.optional_number("settling_time_s");
+  s.planned_cycles = f.optional_number("planned_cycles");
   s.max_vel_ratio = f.numbers("max_vel_ratio", kAxes);
   s.max_acc_ratio = f.numbers("max_acc_ratio", kAxes);
   if (const std::optional<Fields> limits = f.object("limits")) {

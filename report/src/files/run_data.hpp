@@ -75,6 +75,7 @@ struct RunSummary {
   std::vector<double> max_torque_ratio;                                     // per axis
   std::vector<double> max_vel_ratio, max_acc_ratio;                         // per axis
   std::optional<double> residual_vibration_mm, settling_time_s;  // null: no rest at the end
+  std::optional<double> planned_cycles;                // rows whose preset came from the planner
   std::vector<double> max_velocity, max_acceleration;  // limits per axis; empty: not given
   std::vector<double> max_torque_nm;                   // the drives' torque limits; likewise
   std::vector<ThresholdRow> thresholds;

@@ -110,8 +110,14 @@ PlotSpec frame_errors(const RunTrajectory& tr, const RunSummary& s) {
   spec.title = "Tool centre errors in every frame";
   spec.x_label = "time [s]";
   spec.y_label = "[mm]";
+  // The controller frame over the planned rows: after a fault the preset is frozen.
+  std::vector<double> controller = distance(tr.act_xyz, tr.preset_xyz);
+  if (s.planned_cycles && *s.planned_cycles >= 1 && *s.planned_cycles < controller.size()) {
+    std::fill(controller.begin() + static_cast<std::ptrdiff_t>(*s.planned_cycles), controller.end(),
+              NAN);
+  }
   spec.series = {{"drive frame", kErrorColor, tr.t, distance(tr.act_xyz, tr.cmd_xyz)},
-                 {"controller frame", colors::orange, tr.t, distance(tr.act_xyz, tr.preset_xyz)},
+                 measured("controller frame", colors::orange, tr.t, controller),
                  {"load side", colors::brown, tr.t, distance(tr.load_xyz, tr.cmd_xyz)}};
   for (Series contour : {measured("contour, tool", colors::black, tr.t, tr.contour_mm),
                          measured("contour, preset", kPresetColor, tr.t, tr.preset_contour_mm)}) {
@@ -169,7 +175,8 @@ ReportSection write_tool_plots(PlotSink& sink, const RunTrajectory& tr, const Ru
         "The tool centre's errors in every frame: actual against the drives' command (drive "
         "frame) and against the controller's preset of the same cycle (controller frame), the "
         "load side against the command, and the distances of the tool and of the preset from "
-        "the intended path (contour; the preset's over the planned cycles)"));
+        "the intended path (contour); the controller frame and the preset's contour over the "
+        "planned cycles"));
   }
   return section;
 }
