@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "exit_status.hpp"
+#include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "scenario_files.hpp"
 
@@ -32,6 +33,7 @@ void check(const std::vector<std::string>& inputs) {
   for (const std::string& path : scenario_files(inputs)) {
     try {
       const sim::Scenario scenario = sim::load_scenario(path);
+      sim::check_model(scenario);
       const std::string input = describe_input(sim::joint_input(scenario));
       std::cout << "ok: " << scenario.name << " (" << input << ")\n";
     } catch (const sim::ScenarioError& e) {

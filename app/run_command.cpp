@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/report/files/suite.hpp"
+#include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "output_folder.hpp"
 #include "run_scenario.hpp"
@@ -48,6 +49,7 @@ std::vector<SuiteEntry> load_suite(const std::vector<std::string>& inputs) {
   for (const std::string& path : scenario_files(inputs)) {
     try {
       SuiteEntry entry{path, sim::load_scenario(path)};
+      sim::check_model(entry.scenario);
       sim::joint_input(entry.scenario);
       for (const SuiteEntry& other : suite) {
         if (other.scenario.name == entry.scenario.name)

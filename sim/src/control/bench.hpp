@@ -21,8 +21,10 @@ class Bench {
 
   // Loads the model with the robot standing at `start`, held there by its brakes until the drives
   // are enabled (MujocoAxis::disable), so the drives latch exactly the start position; then
-  // brings the bus to Op and the drives to Operation enabled. Throws std::runtime_error if they
-  // do not get there.
+  // brings the bus to Op and the drives to Operation enabled. Throws std::runtime_error saying
+  // which slave or drive is where if they do not get there within the start-up time-out (the run
+  // then ends with RunEnd::Error). The scenario's lost cycles count from the first cycle after
+  // start-up.
   Bench(const Scenario& scenario, const Eigen::VectorXd& start);
   Bench(const Bench&) = delete;  // the drives keep references to the axes
   Bench& operator=(const Bench&) = delete;

@@ -42,6 +42,13 @@ void Recorder::sample_sync(Bench& bench) {
   }
 }
 
+bool Recorder::executes(const Eigen::VectorXd& preset, double counts_per_rad) const {
+  for (int i = 0; i < Bench::kAxes; ++i) {
+    if (std::abs(command_(i) - preset(i)) * counts_per_rad > 1.0) return false;
+  }
+  return true;
+}
+
 bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench) {
   using ethercat::State;
   std::array<std::uint16_t, Bench::kAxes> statusword{}, error_code{};

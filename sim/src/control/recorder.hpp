@@ -25,6 +25,9 @@ class Recorder {
   // After it: the drives' reports, their first faults, and the whole row at time t with the
   // controller's preset. Returns whether every joint is at rest.
   bool finish_row(double t, const Eigen::VectorXd& preset, Bench& bench);
+  // Whether the set-points the drives applied in the last row are `preset`, to the count: the
+  // controller's latest preset has got through the bus's output delay.
+  bool executes(const Eigen::VectorXd& preset, double counts_per_rad) const;
   // The controller's own fault: buffer 3 ran empty at t.
   void underrun(double t) { record_.faults.push_back({t, -1, 0, FaultKind::Underrun}); }
 

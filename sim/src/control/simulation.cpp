@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "bench.hpp"
 #include "end_detector.hpp"
 #include "fault_injector.hpp"
 #include "mrtsltp/sim/control/controller.hpp"
+#include "mrtsltp/sim/plant/robot.hpp"
 #include "recorder.hpp"
 
 namespace mrtsltp::sim {
@@ -22,6 +24,24 @@ const char* run_end_name(RunEnd end) {
     case RunEnd::Error: return "error";
   }
   return "";
+}
+
+void check_model(const Scenario& scenario) {
+  try {
+    const Robot robot(scenario.model_file, 1);
+    for (int j = 0; j < Robot::kJoints; ++j) robot.servo_kp(j);  // each actuator is a servo
+    const mjVisual& vis = robot.model()->vis;
+    const RenderConfig& render = scenario.render;
+    if (render.enabled &&
+        (vis.global.offwidth < render.width || vis.global.offheight < render.height))
+      throw ModelError("the offscreen buffer " + std::to_string(vis.global.offwidth) + "x" +
+                       std::to_string(vis.global.offheight) + " is smaller than the frames' " +
+                       std::to_string(render.width) + "x" + std::to_string(render.height) +
+                       " (render.width, render.height); raise <visual><global offwidth " +
+                       "offheight/> in the model");
+  } catch (const ModelError& e) {
+    throw ScenarioError(scenario.model_origin + ": " + e.what());
+  }
 }
 
 namespace {
@@ -59,7 +79,11 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
     previous_preset = preset;
     recorder.sample_sync(bench);
     bench.robot().step();
-    const bool at_rest = recorder.finish_row(t, preset, bench);
+    // At rest, and (unless a fault's quick stop took over) executing the controller's latest
+    // preset: with a long output delay the drives are still on older ones when the controller is
+    // done, and the robot may not even have started.
+    const bool at_rest = recorder.finish_row(t, preset, bench) &&
+                         (end.faulted() || recorder.executes(preset, bench.counts_per_rad()));
     if (!end.faulted()) record.planned_cycles = record.t.size();
     if (!end.faulted() && !record.faults.empty()) {
       // A fault anywhere ends the motion in a controlled stop: every drive brakes on its quick

@@ -1,6 +1,7 @@
 // The process data frames on the wire: delay, jitter and loss (see link.hpp).
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 
 #include "mrtsltp/sim/ethercat/link.hpp"
 
@@ -24,6 +25,11 @@ Link::Link(const BusParameters& parameters, std::size_t drives)
     f.inputs.resize(drives);
     f.slave_working_counter.resize(drives);
   }
+}
+
+void Link::set_lost_cycles(std::vector<std::uint64_t> cycles) {
+  lost_cycles_ = std::move(cycles);
+  std::sort(lost_cycles_.begin(), lost_cycles_.end());
 }
 
 Frame& Link::send(std::uint64_t cycle) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sections.hpp"
+#include "utf8.hpp"
 
 namespace mrtsltp::sim {
 
@@ -26,6 +27,8 @@ std::string resolve_file(const Value& value, const fs::path& directory) {
 }
 
 namespace {
+
+bool is_utf8(const std::string& text) { return valid_utf8_prefix(text) == text.size(); }
 
 // A scenario is a page of settings; joint paths that need more belong in a CSV file. yaml-cpp
 // holds about 100 bytes per byte of a list of numbers, so this also bounds the memory a file takes.
@@ -90,19 +93,28 @@ std::string read_model(const std::optional<Value>& value, const std::string& fil
 
 Scenario load_scenario(const std::string& path) {
   using namespace scenario_detail;
+  std::error_code error;
+  const fs::path file = fs::absolute(path, error).lexically_normal();
+  // The file's name is in the record (summary.json, UTF-8) and in every message. (The names the
+  // file gives, model and CSV, are UTF-8 once its text is, and resolved against this path.)
+  if (!is_utf8(file.string()))
+    fail(path, 0, 0, "",
+         "the file name is not UTF-8" +
+             std::string(file.string() == path ? "" : " (its absolute path)") + "; rename it");
   const std::string text = read_text(path);
   const YAML::Node document = parse_document(path, text);
   const Map top = root_value(&path, document)
                       .map({"name", "description", "model", "max_sim_time_s", "limits", "planner",
                             "path", "events", "drive", "bus", "faults", "thresholds", "render"});
   Scenario scenario;
-  std::error_code error;
-  const fs::path file = fs::absolute(path, error).lexically_normal();
   const fs::path directory = file.parent_path();
   scenario.file = file.string();
   scenario.name = read_name(top.get("name"), path);
   if (auto v = top.get("description")) scenario.description = v->text();
   scenario.model_file = read_model(top.get("model"), path, directory);
+  scenario.model_origin =
+      top.get("model") ? where(path, top.get("model")->line(), top.get("model")->column(), "model")
+                       : where(path, 0, 0, "model");
   // Read first: every time in the file must lie within the run.
   if (auto v = top.get("max_sim_time_s")) {
     scenario.max_sim_time_s = v->positive();

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string_view>
+
+#include "utf8.hpp"
 
 namespace mrtsltp::sim::scenario_detail {
 namespace {
@@ -26,6 +29,51 @@ std::string printable(const std::string& text) {
     }
   }
   return out;
+}
+
+// A file name for a message: control bytes and bytes that are not UTF-8 as \xNN, the rest (UTF-8
+// names included) as it is, so that the name stays recognisable and the message one line.
+std::string printable_file(const std::string& name) {
+  std::string out;
+  std::string_view rest(name);
+  while (!rest.empty()) {
+    const std::size_t valid = valid_utf8_prefix(rest);
+    for (std::size_t i = 0; i <= valid && i < rest.size(); ++i) {
+      const auto byte = static_cast<unsigned char>(rest[i]);
+      if (i == valid || byte < 0x20 || byte == 0x7f) {
+        char escaped[8];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+        out += escaped;
+      } else {
+        out += rest[i];
+      }
+    }
+    rest.remove_prefix(std::min(rest.size(), valid + 1));
+  }
+  return out;
+}
+
+// YAML streams are Unicode text, and of the C0 controls only tab, line feed and carriage return
+// may appear (YAML 1.2, 5.1); yaml-cpp passes anything through. Everything the file says reaches
+// summary.json and the report, so the first offending byte is refused where it is.
+void require_text(const std::string& file, const std::string& text) {
+  const std::size_t valid = valid_utf8_prefix(text);
+  std::size_t bad = valid;
+  for (std::size_t i = 0; i < valid; ++i) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if ((byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') || byte == 0x7f) {
+      bad = i;
+      break;
+    }
+  }
+  if (bad == text.size()) return;
+  char what[96];
+  std::snprintf(what, sizeof what,
+                bad == valid ? "byte 0x%02x is not UTF-8: a scenario file is UTF-8 text"
+                             : "control character 0x%02x is not allowed in YAML text",
+                static_cast<unsigned char>(text[bad]));
+  const TextPosition at = position_of(text, bad);
+  fail(file, at.line, at.column, "", what);
 }
 
 std::string join_field(const std::string& parent, const std::string& key) {
@@ -84,19 +132,21 @@ std::string choice_hint(const std::string& word, const std::vector<std::string>&
   return hint;
 }
 
-void fail(const std::string& file, int line, int column, const std::string& field,
-          const std::string& what) {
-  std::string message = file;
+std::string where(const std::string& file, int line, int column, const std::string& field) {
+  std::string message = printable_file(file);
   if (line > 0) message += ":" + std::to_string(line);
   if (line > 0 && column > 0) message += ":" + std::to_string(column);
-  message += ": ";
   // A field path is built of the file's keys, which may be anything; keep the message readable.
   constexpr std::size_t kMaxField = 120;
   if (!field.empty())
     message +=
-        printable(field.size() > kMaxField ? field.substr(0, kMaxField) + "..." : field) + ": ";
-  message += printable(what);
-  throw ScenarioError(message);
+        ": " + printable(field.size() > kMaxField ? field.substr(0, kMaxField) + "..." : field);
+  return message;
+}
+
+void fail(const std::string& file, int line, int column, const std::string& field,
+          const std::string& what) {
+  throw ScenarioError(where(file, line, column, field) + ": " + printable(what));
 }
 
 std::string quoted(const std::string& text) {
@@ -359,6 +409,7 @@ std::string tab_hint(const std::string& text, int error_line) {
 }  // namespace
 
 YAML::Node parse_document(const std::string& file, const std::string& text) {
+  require_text(file, text);
   try {
     std::istringstream stream(text);
     YAML::Parser parser(stream);

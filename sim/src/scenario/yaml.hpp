@@ -22,6 +22,10 @@
 
 namespace mrtsltp::sim::scenario_detail {
 
+// "FILE:LINE:COLUMN: FIELD", the start of a message about a value (line, column and field as for
+// fail()); the file name with control and non-UTF-8 bytes as \xNN.
+std::string where(const std::string& file, int line, int column, const std::string& field);
+
 // Throws ScenarioError "FILE:LINE:COLUMN: FIELD: WHAT"; line and column are 1-based, 0 omits them,
 // an empty field omits it.
 [[noreturn]] void fail(const std::string& file, int line, int column, const std::string& field,

@@ -102,6 +102,11 @@ TEST(RunSuite, TwoScenariosOfOneNameAreRefusedNamingBothFiles) {
 
 // A bus that loses every frame never reaches Op: the run has started (the drives are being
 // brought up) and cannot go on. That is a result, not a crash: exit 1, and the whole record.
+// What a bus that loses every frame says (docs/ethercat.md, "Start-up in a run").
+constexpr const char* kNoOp =
+    "the EtherCAT slaves did not reach Op within 500 cycles: slave 1 is in Safe-Op, AL status "
+    "code 0x0000";
+
 TEST(RunRecord, ARunThatStopsWithAnErrorWritesItsWholeRecord) {
   const std::string dir = temporary_directory("error-record");
   write_file(dir + "/lossy.yaml", arc_scenario("lossy", "bus:\n  loss_probability: 1\n"));
@@ -110,7 +115,7 @@ TEST(RunRecord, ARunThatStopsWithAnErrorWritesItsWholeRecord) {
   const json summary = read_json(dir + "/out/summary.json");
   EXPECT_EQ(summary.at("end"), "error");
   EXPECT_FALSE(summary.at("passed").get<bool>());
-  EXPECT_EQ(summary.at("error"), "the EtherCAT slaves did not reach Op");
+  EXPECT_EQ(summary.at("error"), kNoOp);
   // No cycle of the run itself: the header only.
   EXPECT_EQ(read_file(dir + "/out/trajectory.csv").find('\n') + 1,
             read_file(dir + "/out/trajectory.csv").size());
@@ -132,12 +137,11 @@ TEST(RunSuite, AnErrorRunIsAnErrorInTheSuitesJunitAndRunsJson) {
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[1].at("scenario"), "lossy");
   EXPECT_EQ(runs[1].at("end"), "error");
-  EXPECT_EQ(runs[1].at("error"), "the EtherCAT slaves did not reach Op");
+  EXPECT_EQ(runs[1].at("error"), kNoOp);
   EXPECT_TRUE(runs[0].at("passed").get<bool>());
   const std::string junit = read_file(dir + "/out/junit.xml");
   EXPECT_NE(junit.find("tests=\"2\" failures=\"0\" errors=\"1\""), std::string::npos) << junit;
-  EXPECT_NE(junit.find("<error message=\"the EtherCAT slaves did not reach Op\"/>"),
-            std::string::npos)
+  EXPECT_NE(junit.find("<error message=\"" + std::string(kNoOp) + "\"/>"), std::string::npos)
       << junit;
 }
 

@@ -44,7 +44,26 @@ std::vector<Malformed> malformed_files() {
       {"stray_comma", "# yaml-cpp 0.7 would loop\n  ,\n",
        ":2:3: YAML syntax error: unexpected ','"},
       {"binary", "path: \"\x01\xff\\q\"\n",
-       ":1:12: YAML syntax error: unknown escape character: q"},
+       ":1:8: control character 0x01 is not allowed in YAML text"},
+      // Text that is not UTF-8, found before yaml-cpp reads it; columns count characters.
+      {"latin1", "description: caf\xe9\n" + kPath,
+       ":1:17: byte 0xe9 is not UTF-8: a scenario file is UTF-8 text"},
+      {"after_multibyte", kPath + "description: \xe6\x97\xa5\xe6\x9c\xac\xff\n",
+       ":2:16: byte 0xff is not UTF-8: a scenario file is UTF-8 text"},
+      {"overlong", kPath + "name: a\xc0\x80\n",
+       ":2:8: byte 0xc0 is not UTF-8: a scenario file is UTF-8 text"},
+      {"surrogate", kPath + "name: \xed\xa0\x80\n",
+       ":2:7: byte 0xed is not UTF-8: a scenario file is UTF-8 text"},
+      {"above_10ffff", kPath + "# \xf4\x90\x80\x80\n",
+       ":2:3: byte 0xf4 is not UTF-8: a scenario file is UTF-8 text"},
+      {"stray_continuation", "\x80" + kPath,
+       ":1:1: byte 0x80 is not UTF-8: a scenario file is UTF-8 text"},
+      {"truncated_at_end", kPath + "# \xe6\x97",
+       ":2:3: byte 0xe6 is not UTF-8: a scenario file is UTF-8 text"},
+      {"nul", kPath + std::string("# a\0b\n", 6),
+       ":2:4: control character 0x00 is not allowed in YAML text"},
+      {"escape_sequence", kPath + "description: \x1b[2J\n",
+       ":2:14: control character 0x1b is not allowed in YAML text"},
       {"too_large", kPath + "# " + std::string(1 << 20, 'x') + "\n",
        ": the file is larger than 1 MiB (long joint paths belong in a CSV file, path.joints.csv)"},
       {"deep_nesting", "path: " + std::string(3000, '['),
@@ -286,6 +305,23 @@ TEST_F(ScenarioLoadErrors, FileItselfMissingOrAFolder) {
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()), root() + "/scenarios: not a regular file");
   }
+}
+
+TEST_F(ScenarioLoadErrors, AFileNameThatIsNotUtf8IsRefusedAndEscaped) {
+  // The name would be in summary.json; the message shows it escaped, on one line.
+  const std::string file = write("caf\xe9\n.yaml", "name: cafe\n" + kPath);
+  try {
+    load_scenario(file);
+    ADD_FAILURE() << "loaded without an error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              root() + "/scenarios/caf\\xe9\\x0a.yaml: the file name is not UTF-8; rename it");
+  }
+  // A UTF-8 name and UTF-8 text load as they are.
+  const Scenario s =
+      load_scenario(write("caf\xc3\xa9.yaml", "name: cafe\ndescription: \xe6\x97\xa5\n" + kPath));
+  EXPECT_EQ(s.description, "\xe6\x97\xa5");
+  EXPECT_EQ(s.file, root() + "/scenarios/caf\xc3\xa9.yaml");
 }
 
 TEST_F(ScenarioLoadErrors, WithoutAModelBesideItAScenarioGetsTheBuiltRobot) {

@@ -70,6 +70,12 @@ struct RunRecord {
   bool error_is_defect = false;  // the error was not a std::runtime_error: a bug of ours
 };
 
+// Loads the scenario's model as a run does (the joints j1..j6, actuators act1..act6 as position
+// servos, the site tcp) and checks that its offscreen buffer holds the scenario's frames when
+// rendering is on. Throws ScenarioError at the scenario's `model` key if the model cannot be used,
+// so that `check` and `run` refuse it before anything runs.
+void check_model(const Scenario& scenario);
+
 // Runs the scenario with the given planner input. Never throws for a failure once the run has
 // started: the bus or the drives not coming up, the physics diverging (std::runtime_error) or a
 // defect (any other exception) end the record with RunEnd::Error and the message, keeping every

@@ -50,6 +50,9 @@ class Link {
     outage_begin_ = first;
     outage_end_ = first + count;
   }
+  // Frames sent in these master cycles are lost, in place of BusParameters::lost_cycles (so that
+  // a harness can schedule them once start-up is over). Allocates: call it outside the cycle.
+  void set_lost_cycles(std::vector<std::uint64_t> cycles);
 
  private:
   double uniform();  // [0, 1)

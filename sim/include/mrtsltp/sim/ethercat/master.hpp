@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "mrtsltp/sim/ethercat/drive.hpp"
@@ -63,6 +64,11 @@ class Master {
   CycleReport cycle();
   // Fault injection: the frames of the next `count` cycles are lost.
   void lose_frames(std::uint64_t count) { link_.lose_frames(cycle_, count); }
+  // Frames sent in these master cycles are lost, in place of BusParameters::lost_cycles
+  // (Link::set_lost_cycles). Allocates: call it outside the cycle.
+  void set_lost_cycles(std::vector<std::uint64_t> cycles) {
+    link_.set_lost_cycles(std::move(cycles));
+  }
 
   const TxPdo& input(std::size_t axis) const { return slaves_[axis].input; }
   const RxPdo& output(std::size_t axis) const { return slaves_[axis].output; }  // last sent

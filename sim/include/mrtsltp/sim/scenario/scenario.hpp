@@ -128,8 +128,11 @@ struct RenderConfig {
 struct Scenario {
   std::string name;  // defaults to the file's stem
   std::string description;
-  std::string file;            // absolute path of the YAML file
-  std::string model_file;      // absolute path of the MJCF
+  std::string file;        // absolute path of the YAML file
+  std::string model_file;  // absolute path of the MJCF
+  // Where the model was named, for errors about it: "FILE:LINE:COLUMN: model" (just "FILE: model"
+  // when the default was taken).
+  std::string model_origin;
   planner::AxisLimits limits;  // 6 axes
   PlannerConfig planner;
   PathConfig path;
