@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "mrtsltp/io/message_text.hpp"
 #include "mrtsltp/robot/kinematics.hpp"
 
 namespace mrtsltp::app {
@@ -37,8 +38,8 @@ std::vector<double> parse_numbers(const std::string& what, const std::vector<std
     const auto [end, error] = std::from_chars(begin, item.data() + item.size(), v);
     if (item.empty() || error != std::errc() || end != item.data() + item.size() ||
         !std::isfinite(v)) {
-      throw UsageError(what + ": value " + std::to_string(values.size() + 1) + " '" + item +
-                       "' is not a finite number");
+      throw UsageError(what + ": value " + std::to_string(values.size() + 1) + " " +
+                       io::quoted(item) + " is not a finite number");
     }
     values.push_back(v);
   }

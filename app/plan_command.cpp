@@ -59,7 +59,7 @@ io::CommandSchedule parse_commands(const PlanArguments& args) {
   for (const std::string& item : args.overrides) {
     const auto colon = item.find(':');
     if (colon == std::string::npos)
-      throw UsageError("--override: expected T:F (time in s, factor), got '" + item + "'");
+      throw UsageError("--override: expected T:F (time in s, factor), got " + io::quoted(item));
     commands.push_back({io::TimedCommand::Kind::FeedOverride,
                         parse_number("--override", item.substr(0, colon), kTimeRange),
                         parse_number("--override", item.substr(colon + 1), kOverrideRange)});
@@ -123,7 +123,7 @@ Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& tex
     const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
     if (item.empty() || error != std::errc() || end != item.data() + item.size() ||
         !std::isfinite(v) || !(v > 0)) {
-      throw UsageError(option + ": '" + item + "' is not a finite number > 0");
+      throw UsageError(option + ": " + io::quoted(item) + " is not a finite number > 0");
     }
     values.push_back(v);
   }

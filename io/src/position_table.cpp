@@ -66,7 +66,7 @@ bool read_line(std::streambuf& input, std::string& text) {
 // escaped and cut (io/message_text.hpp).
 std::string shown_field(std::string_view name) {
   const std::string plain = escaped(name);
-  return plain == name && name.size() <= kMaxShownText ? plain : quoted(name);
+  return plain == name && name.size() <= kMaxShownText ? plain : io::quoted(name);
 }
 
 class Reader {
@@ -149,7 +149,7 @@ class Reader {
     // The previous row's feed is used now that a segment starts on it (the last one's is not).
     if (pending_feed_ && !(pending_feed_->value > 0)) {
       fail(pending_feed_->line, pending_feed_->column, "vf",
-           "feed velocity must be > 0, got " + quoted(pending_feed_->text));
+           "feed velocity must be > 0, got " + io::quoted(pending_feed_->text));
     }
     pending_feed_.reset();
     Eigen::VectorXd q(table_.axes);
@@ -200,9 +200,9 @@ class Reader {
     if (!f.text.empty() && *first == '+') ++first;
     const auto [end, error] = std::from_chars(first, last, value);
     if (error == std::errc::result_out_of_range && end == last)
-      fail(line, f.column, field, quoted(f.text) + " is out of the range of a double");
+      fail(line, f.column, field, io::quoted(f.text) + " is out of the range of a double");
     if (f.text.empty() || error != std::errc() || end != last)
-      fail(line, f.column, field, quoted(f.text) + " is not a number");
+      fail(line, f.column, field, io::quoted(f.text) + " is not a number");
     if (!std::isfinite(value)) fail(line, f.column, field, "value is not finite");
     return value;
   }

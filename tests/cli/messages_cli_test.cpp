@@ -77,5 +77,43 @@ const ErrorCase kCases[] = {
 INSTANTIATE_TEST_SUITE_P(Table, OneLineErrors, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// What the user wrote reaches the terminal escaped and cut: no control character, one short line.
+TEST(MessagesShowUserText, EscapedAndCutNeverRaw) {
+  const std::string dir = temporary_directory("messages-raw");
+  const std::string in = dir + "/in.csv", out = dir + "/out.csv";
+  const std::string plan = "plan " + in + " -o " + out + " --vmax 1 --amax 1";
+  write_file(in, "q1,q\x1b]0;title\x07\r\n0,0\n");
+  auto r = run_cli(plan);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "mrtsltp: error: " + in +
+                       ":1:4: 'q\\x1b]0;title\\x07': unknown column (expected q1..qN, and "
+                       "optionally t or vf); is the header line missing?\n");
+  write_file(in, "q1," + std::string(60'000, 'q') + "\n0,0\n");
+  r = run_cli(plan);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("...' (60000 bytes): unknown column"), std::string::npos) << r.err;
+  EXPECT_LE(r.err.size(), 301u);
+  write_file(in, "q1\n0\n1\n");
+  r = run_cli(plan + " --override $(printf '1:\\033[2J')");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "mrtsltp: error: --override: '\\x1b[2J' is not a finite number >= 0.001 and "
+            "<= 100\n");
+}
+
+// A 200 MB line (a sparse file of zero bytes: no disk space, no line end) is refused at its line
+// after reading just past the maximum line length, not after reading it all.
+TEST(MessagesShowUserText, AHugeLineIsRefusedEarly) {
+  const std::string dir = temporary_directory("messages-huge");
+  const std::string in = dir + "/in.csv";
+  write_file(in, "");
+  std::filesystem::resize_file(in, 200'000'000);
+  const auto r = run_cli("plan " + in + " -o " + dir + "/out.csv --vmax 1 --amax 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "mrtsltp: error: " + in +
+                       ":1:65537: the line is longer than 65536 bytes, the longest a position CSV "
+                       "may have\n");
+}
+
 }  // namespace
 }  // namespace mrtsltp::app::testing
