@@ -1,17 +1,34 @@
-# The command-line tool: parses arguments and files, calls the libraries, maps errors to exit codes.
+# The command line, as two executables (docs/architecture.md, "Two executables"):
+#   mrtsltp      plan, path, fk, ik and check: the planner, the robot, io and the scenario loader,
+#                no MuJoCo, OSMesa or LLVM, so that it starts in a few milliseconds;
+#   mrtsltp-sim  run and report: the simulation and the report. `mrtsltp run|report` hands its
+#                command line over to it (app/sim_handoff.hpp); it is built and installed beside
+#                mrtsltp.
+# Both parse arguments and files, call the libraries and map errors to exit statuses. The sources
+# are listed, not globbed: each file belongs to one side.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)  # ordered_json: the --json keys in a stable order
-# The subcommands that need the simulation and the report; the others need the planner only.
-set(MRTSLTP_APP_SIM_SOURCES run_command.cpp check_command.cpp report_command.cpp scenario_files.cpp
-    run_scenario.cpp output_folder.cpp workers.cpp shard.cpp)
-file(GLOB MRTSLTP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(source ${MRTSLTP_APP_SIM_SOURCES})
-  list(REMOVE_ITEM MRTSLTP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
-endforeach()
-add_executable(mrtsltp ${MRTSLTP_APP_SOURCES})
-target_link_libraries(mrtsltp PRIVATE mrtsltp::planner mrtsltp::robot mrtsltp::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+include(GNUInstallDirs)
+
+# What both share: the exit-status mapping, the numeric options, the scenario files of a command.
+add_library(mrtsltp_cli STATIC exit_status.cpp options.cpp scenario_files.cpp)
+target_link_libraries(mrtsltp_cli PUBLIC mrtsltp::io CLI11::CLI11)
+
+add_executable(mrtsltp main.cpp plan_command.cpp path_command.cpp kinematics_commands.cpp)
+target_link_libraries(mrtsltp PRIVATE mrtsltp_cli mrtsltp::planner mrtsltp::robot mrtsltp::io
+                      nlohmann_json::nlohmann_json)
+install(TARGETS mrtsltp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 if(MRTSLTP_BUILD_SIM)
-  target_sources(mrtsltp PRIVATE ${MRTSLTP_APP_SIM_SOURCES})
-  target_link_libraries(mrtsltp PRIVATE mrtsltp::report)
+  # check loads scenarios, which needs yaml-cpp but not MuJoCo (sim/CMakeLists.txt).
+  target_sources(mrtsltp PRIVATE check_command.cpp sim_handoff.cpp)
+  target_link_libraries(mrtsltp PRIVATE mrtsltp::scenario)
   target_compile_definitions(mrtsltp PRIVATE MRTSLTP_WITH_SIM=1)
+
+  add_executable(mrtsltp-sim sim_main.cpp run_command.cpp run_scenario.cpp output_folder.cpp
+                 workers.cpp shard.cpp report_command.cpp)
+  target_link_libraries(mrtsltp-sim PRIVATE mrtsltp_cli mrtsltp::report mrtsltp::sim
+                        mrtsltp::scenario nlohmann_json::nlohmann_json)
+  add_dependencies(mrtsltp mrtsltp-sim)  # `mrtsltp run` needs its sibling
+  install(TARGETS mrtsltp-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

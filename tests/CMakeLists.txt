@@ -65,6 +65,18 @@ if(MRTSLTP_BUILD_SIM)
   set_tests_properties(BundledScenariosPassTheirThresholds PROPERTIES TIMEOUT 600)
 endif()
 
+# `mrtsltp` starts light: it loads no MuJoCo, OSMesa, GL, LLVM or libpng (docs/architecture.md);
+# the same check on mrtsltp-sim, which does, must fail.
+if(TARGET mrtsltp)
+  add_test(NAME LightCommandLineLoadsNoSimulation
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/light-start-check.sh $<TARGET_FILE:mrtsltp>)
+endif()
+if(TARGET mrtsltp-sim)
+  add_test(NAME LightStartCheckCatchesTheSimulation
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/light-start-check.sh $<TARGET_FILE:mrtsltp-sim>)
+  set_tests_properties(LightStartCheckCatchesTheSimulation PROPERTIES WILL_FAIL TRUE)
+endif()
+
 # Suites that run the command-line tool need it built first.
 foreach(suite cli_tests cli_run_tests scenario_tests sim_tests report_tests)
   if(TARGET ${suite} AND TARGET mrtsltp)

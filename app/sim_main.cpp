@@ -1,0 +1,19 @@
+// mrtsltp-sim: the commands that need the simulation and the report, `run` and `report`.
+// `mrtsltp run|report ...` hands its command line over to this executable (app/sim_handoff.hpp),
+// so that plan, path, fk, ik and check start without loading MuJoCo, OSMesa and LLVM. Run directly,
+// it behaves as `mrtsltp run|report`.
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "exit_status.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App root{
+      "mrtsltp run|report: the simulation harness of the MSLTP/MRTSLTP planner (see mrtsltp "
+      "--help)."};
+  root.name("mrtsltp");
+  root.require_subcommand(1);
+  mrtsltp::app::add_run_command(root);
+  mrtsltp::app::add_report_command(root);
+  return mrtsltp::app::run_command_line(root, argc, argv);
+}
