@@ -1,9 +1,9 @@
 # The command line, as two executables (docs/architecture.md, "Two executables"):
-#   mrtsltp      plan, path, fk, ik and check: the planner, the robot, io and the scenario loader,
-#                no MuJoCo, OSMesa or LLVM, so that it starts in a few milliseconds;
-#   mrtsltp-sim  run and report: the simulation and the report. `mrtsltp run|report` hands its
-#                command line over to it (app/sim_handoff.hpp); it is built and installed beside
-#                mrtsltp.
+#   mrtsltp      plan, path, fk and ik: the planner, the robot and io, no MuJoCo, OSMesa or LLVM,
+#                so that it starts in a few milliseconds;
+#   mrtsltp-sim  run, check (it loads the robot model with MuJoCo) and report: the simulation and
+#                the report. `mrtsltp run|check|report` hands its command line over to it
+#                (app/sim_handoff.hpp); it is built and installed beside mrtsltp.
 # Both parse arguments and files, call the libraries and map errors to exit statuses. The sources
 # are listed, not globbed: each file belongs to one side.
 find_package(CLI11 REQUIRED)
@@ -20,13 +20,11 @@ target_link_libraries(mrtsltp PRIVATE mrtsltp_cli mrtsltp::planner mrtsltp::robo
 install(TARGETS mrtsltp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(MRTSLTP_BUILD_SIM)
-  # check loads scenarios, which needs yaml-cpp but not MuJoCo (sim/CMakeLists.txt).
-  target_sources(mrtsltp PRIVATE check_command.cpp sim_handoff.cpp)
-  target_link_libraries(mrtsltp PRIVATE mrtsltp::scenario)
+  target_sources(mrtsltp PRIVATE sim_handoff.cpp)
   target_compile_definitions(mrtsltp PRIVATE MRTSLTP_WITH_SIM=1)
 
   add_executable(mrtsltp-sim sim_main.cpp run_command.cpp run_scenario.cpp output_folder.cpp
-                 workers.cpp shard.cpp report_command.cpp)
+                 workers.cpp shard.cpp check_command.cpp report_command.cpp)
   target_link_libraries(mrtsltp-sim PRIVATE mrtsltp_cli mrtsltp::report mrtsltp::sim
                         mrtsltp::scenario nlohmann_json::nlohmann_json)
   add_dependencies(mrtsltp mrtsltp-sim)  # `mrtsltp run` needs its sibling

@@ -1,6 +1,6 @@
 // mrtsltp: plan, simulate and check multi-axis look-ahead trajectories (see README.md). This
-// executable loads neither MuJoCo nor OSMesa: `run` and `report` are handed over to mrtsltp-sim
-// (app/sim_handoff.hpp).
+// executable loads neither MuJoCo nor OSMesa: `run`, `check` and `report` are handed over to
+// mrtsltp-sim (app/sim_handoff.hpp).
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -23,7 +23,6 @@ int main(int argc, char** argv) {
   mrtsltp::app::add_kinematics_commands(root);
   mrtsltp::app::add_path_command(root);
 #ifdef MRTSLTP_WITH_SIM
-  mrtsltp::app::add_check_command(root);
   mrtsltp::app::add_sim_command_summaries(root);
 #endif
   return mrtsltp::app::run_command_line(root, argc, argv);

@@ -16,13 +16,16 @@ namespace mrtsltp::app {
 
 bool is_sim_command(const char* name) {
   const std::string_view command(name);
-  return command == "run" || command == "report";
+  return command == "run" || command == "check" || command == "report";
 }
 
 void add_sim_command_summaries(CLI::App& root) {
   root.add_subcommand("run",
                       "Run scenarios end to end (planner, controller, EtherCAT drives, MuJoCo) and "
                       "write their results and reports (mrtsltp run --help)");
+  root.add_subcommand("check",
+                      "Validate scenario files without running them, the robot model included "
+                      "(mrtsltp check --help)");
   root.add_subcommand("report",
                       "Re-render the report of a run from its files (mrtsltp report --help)");
 }
