@@ -6,6 +6,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRTSLTP_SANITIZE=ON -DMRTSLTP_WERROR="${MRTSLTP_WERROR:-OFF}" \
   -DMRTSLTP_BUILD_SIM=OFF -DMRTSLTP_BUILD_BENCHMARKS=OFF
-cmake --build build-sanitize -j2 --target planner_tests robot_tests io_tests cli_tests mrtsltp
+cmake --build build-sanitize -j2 --target planner_tests robot_tests io_tests alloc_tests cli_tests mrtsltp
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build-sanitize --output-on-failure -j2

@@ -42,6 +42,20 @@ mrtsltp_add_test_suite(planner_tests DIRS planner LIBS mrtsltp_planner_test_supp
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 mrtsltp_add_test_suite(robot_tests DIRS robot LIBS mrtsltp::robot mrtsltp_planner_test_support)
 mrtsltp_add_test_suite(io_tests DIRS io LIBS mrtsltp::io)
+# The real-time claim: nothing on the per-period path allocates after construction (the planner;
+# with the simulation, the drives and the master). A binary of its own, because it replaces the
+# global operator new to count its calls (alloc/counting_new.cpp).
+add_library(mrtsltp_alloc_counter OBJECT alloc/counting_new.cpp)
+target_link_libraries(mrtsltp_alloc_counter PUBLIC GTest::gtest)
+set(MRTSLTP_ALLOC_DIRS alloc)
+set(MRTSLTP_ALLOC_LIBS mrtsltp_alloc_counter mrtsltp::planner)
+if(MRTSLTP_BUILD_SIM)
+  list(APPEND MRTSLTP_ALLOC_DIRS alloc/sim)
+  list(APPEND MRTSLTP_ALLOC_LIBS mrtsltp::ethercat)
+endif()
+mrtsltp_add_test_suite(alloc_tests DIRS ${MRTSLTP_ALLOC_DIRS} LIBS ${MRTSLTP_ALLOC_LIBS})
+target_include_directories(alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/alloc
+                           ${CMAKE_CURRENT_SOURCE_DIR}/sim/ethercat)  # the fake axis
 if(TARGET mrtsltp)
   mrtsltp_add_test_suite(cli_tests DIRS cli LIBS mrtsltp_cli_test_support mrtsltp::planner)
 endif()

@@ -57,7 +57,7 @@ class RealtimePlanner::Impl {
   void set_feed_override(double factor);
   void stop();
   void resume();
-  PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out);
+  PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out) noexcept;
   int axes() const { return limits_.axes(); }
 
  private:
@@ -275,7 +275,7 @@ ScaledTransition::End RealtimePlanner::Impl::advance_scaled(double local) {
   return block_.scaled.advance(local, target, parabola, limits_.max_acceleration, options_.period);
 }
 
-PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
+PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out) noexcept {
   const std::int64_t sample = sample_index_++;
   const double t = static_cast<double>(sample) * options_.period;
   current_time_ = t;
@@ -382,7 +382,7 @@ double RealtimePlanner::path_speed() const { return impl_->path_speed_; }
 double RealtimePlanner::current_speed_cap() const {
   return impl_->window_.count() > 0 ? impl_->speed_cap(impl_->window_.slot(0)) : 0.0;
 }
-PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) {
+PlannerStatus RealtimePlanner::next_sample(Eigen::Ref<Eigen::VectorXd> out) noexcept {
   return impl_->next_sample(out);
 }
 double RealtimePlanner::next_sample_time() const {

@@ -1,35 +1,12 @@
-// The 1 ms cycle must not allocate: counts global operator new around cycles of a bus with loss,
-// jitter, faults and recovery. This file replaces the global allocation functions of the test
-// binary with counting ones that forward to malloc/free (allowed by [replacement.functions]).
+// The 1 ms cycle must not allocate: counts global operator new (counting_new.cpp) around cycles of
+// a bus with loss, jitter, faults and recovery, the drives' servo loops included.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "counting_new.hpp"
 #include "fake_axis.hpp"
 #include "mrtsltp/sim/ethercat/master.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-
-// Out of line: GCC 12 otherwise inlines free() next to a new-expression and warns
-// (-Wmismatched-new-delete), although the pair is consistent.
-[[gnu::noinline]] void* acquire(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size != 0 ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-void* operator new(std::size_t size) { return acquire(size); }
-void* operator new[](std::size_t size) { return acquire(size); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
 
 namespace mrtsltp::sim::ethercat {
 namespace {
@@ -49,12 +26,8 @@ TEST(EthercatAllocation, CyclesDoNotAllocate) {
   Master master(bus, std::move(drives));
   const double cpr = master.drive(0).counts_per_rad();
 
-  const long before = g_allocations.load();
-  static int* volatile probe;  // volatile: the new/delete pair may not be elided
-  probe = new int(1);
-  delete probe;
-  ASSERT_EQ(g_allocations.load(), before + 1) << "the counter must see allocations";
-  const long start = g_allocations.load();
+  mrtsltp::testing::expect_counter_sees_allocations();
+  const long start = mrtsltp::testing::allocations();
   master.request_state(AlState::kOp);
   master.enable();
   for (int k = 0; k < 3000; ++k) {
@@ -66,7 +39,7 @@ TEST(EthercatAllocation, CyclesDoNotAllocate) {
     master.cycle();
     for (FakeAxis& a : axes) a.step(0.001);
   }
-  EXPECT_EQ(g_allocations.load(), start);
+  EXPECT_EQ(mrtsltp::testing::allocations(), start);
   EXPECT_GT(master.drive(0).status().position_actual, 0) << "the axes must have moved";
 }
 

@@ -127,8 +127,9 @@ class RealtimePlanner {
   static constexpr double kMinFeedOverride = 1e-3;
   static constexpr double kMaxFeedOverride = 100;
 
-  // Writes the position at the next sample time into `out` (size axes()).
-  PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out);
+  // Writes the position at the next sample time into `out` (size axes()). Neither allocates nor
+  // throws (tests/alloc counts operator new around it, and every command and append()).
+  PlannerStatus next_sample(Eigen::Ref<Eigen::VectorXd> out) noexcept;
 
   // Time of the sample the next call to next_sample() returns.
   double next_sample_time() const;
