@@ -26,7 +26,8 @@ endfunction()
 
 # The independent trajectory checker, the run helper and the time-optimal reference.
 add_library(mrtsltp_planner_test_support STATIC
-  planner/planner_run.cpp planner/trajectory_check.cpp planner/time_optimal.cpp)
+  planner/planner_run.cpp planner/trajectory_check.cpp planner/time_optimal.cpp
+  planner/command_case.cpp)
 target_include_directories(mrtsltp_planner_test_support PUBLIC planner)
 target_link_libraries(mrtsltp_planner_test_support PUBLIC mrtsltp::planner GTest::gtest)
 # Runs the command-line tool and collects its exit status and output.
@@ -40,6 +41,9 @@ mrtsltp_add_test_suite(planner_tests DIRS planner LIBS mrtsltp_planner_test_supp
 # The planner's unit tests also test its internals (segment, transition, straight profile,
 # look-ahead), whose headers are private to the library.
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+# The soak (scripts/soak.sh): not registered with ctest, its length is the caller's.
+add_executable(planner_soak soak/planner_soak.cpp)
+target_link_libraries(planner_soak PRIVATE mrtsltp_planner_test_support GTest::gtest GTest::gtest_main)
 mrtsltp_add_test_suite(robot_tests DIRS robot LIBS mrtsltp::robot mrtsltp_planner_test_support)
 mrtsltp_add_test_suite(io_tests DIRS io LIBS mrtsltp::io)
 # The real-time claim: nothing on the per-period path allocates after construction (the planner;

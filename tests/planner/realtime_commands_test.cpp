@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
+#include <string>
 
+#include "command_case.hpp"
 #include "mrtsltp/planner/realtime.hpp"
-#include "mrtsltp/planner/s_filter.hpp"
 #include "planner_run.hpp"
 #include "trajectory_check.hpp"
 
@@ -18,73 +18,11 @@ using testing::check_run;
 using testing::Command;
 using testing::speeds;
 
-Eigen::VectorXd random_vector(std::mt19937_64& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int j = 0; j < n; ++j) v[j] = u(rng);
-  return v;
-}
-
 TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
-  std::uniform_real_distribution<double> u(0, 1);
+  // Seeds 1..800 here; the soak (scripts/soak.sh) draws the same kind of case from other seeds.
   for (std::uint64_t seed = 1; seed <= 800; ++seed) {
-    std::mt19937_64 rng(seed);
-    const int n = 1 + static_cast<int>(seed % 6);
-    const AxisLimits limits{Eigen::VectorXd::Constant(n, 1 + 3 * u(rng)),
-                            Eigen::VectorXd::Constant(n, 5 + 40 * u(rng))};
-    PlannerOptions options;
-    options.lookahead = 1 + static_cast<int>(seed % 12);
-    if (seed % 4 == 0) options.corner_tolerance = 0.01;
-    std::vector<Eigen::VectorXd> points{random_vector(rng, n, 1)};
-    const int m = 3 + static_cast<int>(u(rng) * 20);
-    for (int i = 0; i < m; ++i) {
-      const double kind = u(rng);
-      if (kind < 0.1 && points.size() > 1)
-        points.push_back(points[points.size() - 2]);  // reversal
-      else if (kind < 0.2)
-        points.push_back(points.back() + random_vector(rng, n, 1e-4));
-      else
-        points.push_back(points.back() + random_vector(rng, n, 0.6));
-    }
-    // Commands at random times from t = 0 (anywhere: before the first motion, within the first
-    // period, straight parts, transitions, accelerating, braking), on and off the sample grid.
-    std::vector<Command> commands;
-    double t = 0;
-    bool stopped = false;
-    for (int c = 0; c < 8; ++c) {
-      const double when = u(rng);
-      if (c > 0 || when >= 0.4) t += 0.001 * std::floor(600 * u(rng));
-      if (when < 0.2 || when >= 0.7) t += 0.001 * u(rng);  // off the grid, sub-period
-      const double kind = u(rng);
-      if (kind < 0.6) {
-        commands.push_back({Command::Override, t, std::pow(10.0, -2 + 3 * u(rng))});
-      } else if (!stopped) {
-        commands.push_back({Command::Stop, t});
-        stopped = true;
-      } else {
-        commands.push_back({Command::Resume, t});
-        stopped = false;
-      }
-    }
-    if (stopped) commands.push_back({Command::Resume, t + 0.5});
-    const auto run = testing::run_planner(limits, options, points, {}, 5'000'000, commands);
-    const auto result = check_run(limits, options, points, run);
-    ASSERT_TRUE(result.failures.empty()) << "seed " << seed << ": " << result.failures.front();
-    if (seed % 4 != 0) continue;
-    // The S-filter's output through the same commands (its tail included): limits, exact end at
-    // rest, and the path within the filter's own corner-cutting bound.
-    const int taps = 1 + static_cast<int>(seed % 30);
-    const std::vector<Eigen::VectorXd> filtered = testing::filter_until_settled(run.samples, taps);
-    testing::CheckInput in;
-    in.polyline = testing::distinct_points(points);
-    in.max_velocity = limits.max_velocity;
-    in.max_acceleration = limits.max_acceleration;
-    in.corner_tolerance = options.corner_tolerance;
-    in.extra_deviation =
-        s_filter_deviation_bound(limits.max_acceleration, taps, options.period).norm();
-    in.ends_stopped = run.statuses.back() == PlannerStatus::Stopped;
-    const auto f = testing::check_trajectory(in, filtered);
-    ASSERT_TRUE(f.failures.empty()) << "seed " << seed << " filtered: " << f.failures.front();
+    const std::string failure = testing::first_failure(testing::random_command_case(seed));
+    ASSERT_EQ(failure, "") << "seed " << seed;
   }
 }
 
