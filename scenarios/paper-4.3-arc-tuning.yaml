@@ -13,8 +13,8 @@ events:
   - {at_s: 0.4, override: 0.1}
   - {at_s: 1.5, override: 1}
 thresholds:
-  max_joint_error_rad: 0.001
-  max_cartesian_error_mm: 0.3
+  max_joint_error_rad: 0.0048     # 1.5 x V_max (1 - k_vff) / Kp: the cruise lag at 4 rad/s, +50 %
+  max_cartesian_error_mm: 2.0     # 1.5 x 0.8 ms x the preset's peak tool speed on this arc (1.4-1.6 m/s)
   max_vel_ratio: 1.0
   max_acc_ratio: 1.0
   max_duration_s: 3.0

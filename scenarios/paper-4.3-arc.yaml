@@ -10,8 +10,8 @@ planner:
   lookahead: 100
   filter_taps: 50
 thresholds:
-  max_joint_error_rad: 0.001
-  max_cartesian_error_mm: 0.3
+  max_joint_error_rad: 0.0048     # 1.5 x V_max (1 - k_vff) / Kp: the cruise lag at 4 rad/s, +50 %
+  max_cartesian_error_mm: 2.0     # 1.5 x 0.8 ms x the preset's peak tool speed on this arc (1.4-1.6 m/s)
   max_vel_ratio: 1.0
   max_acc_ratio: 1.0
   max_duration_s: 1.5

@@ -10,8 +10,8 @@ events:
   - {at_s: 0.3, stop: true}
   - {at_s: 0.8, resume: true}
 thresholds:
-  max_joint_error_rad: 0.001
-  max_cartesian_error_mm: 0.3
+  max_joint_error_rad: 0.0048     # 1.5 x V_max (1 - k_vff) / Kp: the cruise lag at 4 rad/s, +50 %
+  max_cartesian_error_mm: 1.5   # 1.5 x 1250 mm/s x 0.8 ms: the lag at the tool speed, +50 %
   max_vel_ratio: 1.0
   max_acc_ratio: 1.0
   max_duration_s: 2.0

@@ -8,7 +8,7 @@ planner:
 events:
   - {at_s: 0.3, stop: true}
 thresholds:
-  max_joint_error_rad: 0.001
+  max_joint_error_rad: 0.0048     # 1.5 x V_max (1 - k_vff) / Kp: the cruise lag at 4 rad/s, +50 %
   max_vel_ratio: 1.0
   max_acc_ratio: 1.0
   max_duration_s: 0.8

@@ -30,9 +30,10 @@ bus:
   seed: 11
 thresholds:
   # A late frame makes a drive hold its previous target for a cycle and then take the newest: a
-  # step of v T (up to 4 mrad at 4 rad/s) in what it executes, hence wider bounds than the paper's.
-  max_joint_error_rad: 0.006
-  max_cartesian_error_mm: 1.5
+  # step of v T (up to 4 mrad at 4 rad/s) in what it executes, on top of the drive's cruise lag
+  # (1 - k_vff) V_max / Kp = 3.2 mrad with its +50 % (docs/simulation.md, "Thresholds").
+  max_joint_error_rad: 0.0088
+  max_cartesian_error_mm: 1.8  # 1.5 x 800 mm/s x 0.8 ms lag + the 0.8 mm step of a late frame
   max_vel_ratio: 1.0
   max_acc_ratio: 1.0
   max_duration_s: 3.0

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -15,8 +16,6 @@
 namespace mrtsltp::sim {
 
 namespace {
-constexpr int kSubsteps = 1;
-
 // Each start-up phase (the ESM to Op, then CiA 402 to Operation enabled) is a few handshakes, and
 // the master sees each answer one bus round trip (output delay + 1 + input delay cycles) after its
 // request. As a real master does for a state change, it gives a phase a time-out and then reports
@@ -83,19 +82,42 @@ std::string enable_failure(const ethercat::Master& master, std::uint64_t cycles)
   return out.str();
 }
 
+
+std::uint32_t rescaled(std::uint32_t counts, double scale) {
+  const double x = std::round(counts * scale);
+  return static_cast<std::uint32_t>(
+      std::min(x, static_cast<double>(std::numeric_limits<std::int32_t>::max())));
+}
+
+int substeps_of(const Scenario& scenario) {
+  return static_cast<int>(
+      std::lround(scenario.drive.servo.loop_rate_hz * scenario.drive.cycle_time_s));
+}
 }  // namespace
 
+ethercat::DriveParameters axis_drive_parameters(const Scenario& scenario, int axis) {
+  ethercat::DriveParameters p = scenario.drive;
+  const auto a = static_cast<std::size_t>(axis);
+  const double scale = scenario.plant.gear_ratio[a] / p.gear_ratio;
+  p.following_error_window_counts = rescaled(p.following_error_window_counts, scale);
+  p.position_window_counts = rescaled(p.position_window_counts, scale);
+  p.enable_window_counts = rescaled(p.enable_window_counts, scale);
+  p.gear_ratio = scenario.plant.gear_ratio[a];
+  p.max_torque_nm = scenario.plant.torque_limit_nm[a];
+  return p;
+}
+
 Bench::Bench(const Scenario& scenario, const Eigen::VectorXd& start)
-    : robot_(scenario.model_file, kSubsteps) {
+    : robot_(scenario.model_file, scenario.plant, substeps_of(scenario)) {
   robot_.set_joint_positions(robot::Vector6d(start));
-  robot_.set_ctrl(robot::Vector6d(start));
   axes_.reserve(kAxes);  // the drives keep references: no reallocation
   std::vector<ethercat::Drive> drives;
   for (int i = 0; i < kAxes; ++i) {
-    axes_.emplace_back(robot_, i);
-    drives.emplace_back(scenario.drive, axes_.back());
+    const ethercat::DriveParameters parameters = axis_drive_parameters(scenario, i);
+    axes_.emplace_back(robot_, i, parameters);
+    drives.emplace_back(parameters, axes_.back());
+    counts_per_rad_[static_cast<std::size_t>(i)] = drives.back().counts_per_rad();
   }
-  counts_per_rad_ = drives.front().counts_per_rad();
   master_ = std::make_unique<ethercat::Master>(startup_bus(scenario.bus), std::move(drives));
   const std::uint64_t timeout = startup_timeout_cycles(scenario.bus);
   master_->request_state(ethercat::AlState::kOp);
@@ -115,17 +137,25 @@ Bench::Bench(const Scenario& scenario, const Eigen::VectorXd& start)
 
 void Bench::hold(const Eigen::VectorXd& start) {
   for (int i = 0; i < kAxes; ++i)
-    master_->set_target(i, ethercat::rad_to_bus_counts(start[i], counts_per_rad_));
+    master_->set_target(i, ethercat::rad_to_bus_counts(start[i], counts_per_rad(i)));
   master_->cycle();
-  robot_.step();
+  step_physics();
+}
+
+void Bench::step_physics() {
+  for (int s = 0; s < robot_.substeps(); ++s) {
+    for (MujocoAxis& axis : axes_) axis.servo_step();
+    robot_.substep();
+  }
+  robot_.finish_cycle();
 }
 
 bool Bench::exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset,
                      double period) {
   for (int i = 0; i < kAxes; ++i) {
     const double velocity = (preset[i] - previous_preset[i]) / period;
-    master_->set_target(i, ethercat::rad_to_bus_counts(preset[i], counts_per_rad_),
-                        static_cast<std::int32_t>(std::lround(velocity * counts_per_rad_)));
+    master_->set_target(i, ethercat::rad_to_bus_counts(preset[i], counts_per_rad(i)),
+                        static_cast<std::int32_t>(std::lround(velocity * counts_per_rad(i))));
   }
   return master_->cycle().frame_received;
 }

@@ -32,19 +32,19 @@ Recorder::Recorder(RunRecord& record, std::size_t max_cycles, Bench& bench) : re
 }
 
 void Recorder::sample_sync(Bench& bench) {
-  const double per_rad = bench.counts_per_rad();
-  // The load side: on today's rigid plant the joint positions are the link's own.
+  // The load side: the link joints after the reducers (on the paper's bench, the motors).
   load_ = bench.robot().joint_positions();
   for (int i = 0; i < Bench::kAxes; ++i) {
+    const double per_rad = bench.counts_per_rad(i);
     const MujocoAxis& axis = bench.axis(i);
     command_(i) = ethercat::counts_to_rad(ethercat::to_counts(axis.set_point(), per_rad), per_rad);
     actual_(i) = ethercat::counts_to_rad(ethercat::to_counts(axis.position(), per_rad), per_rad);
   }
 }
 
-bool Recorder::executes(const Eigen::VectorXd& preset, double counts_per_rad) const {
+bool Recorder::executes(const Eigen::VectorXd& preset, const Bench& bench) const {
   for (int i = 0; i < Bench::kAxes; ++i) {
-    if (std::abs(command_(i) - preset(i)) * counts_per_rad > 1.0) return false;
+    if (std::abs(command_(i) - preset(i)) * bench.counts_per_rad(i) > 1.0) return false;
   }
   return true;
 }
@@ -59,9 +59,11 @@ bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench)
     const MujocoAxis& axis = bench.axis(i);
     statusword[i] = drive.status().statusword;
     error_code[i] = drive.status().error_code;
-    following_error(i) = drive.status().following_error / bench.counts_per_rad();
+    following_error(i) = drive.status().following_error / bench.counts_per_rad(i);
     torque(i) = axis.torque();
-    at_rest = at_rest && std::abs(axis.velocity()) < kRestSpeed;
+    // Rotor and link: on the loaded arm a link can still swing on its reducer.
+    at_rest = at_rest && std::abs(axis.velocity()) < kRestSpeed &&
+              std::abs(bench.robot().joint_velocities()(i)) < kRestSpeed;
     const State state = drive.state();
     if (state != State::kFault && state != State::kFaultReactionActive) continue;
     bool known = false;  // each drive's first fault is recorded

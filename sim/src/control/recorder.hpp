@@ -27,9 +27,11 @@ class Recorder {
   bool finish_row(double t, const Eigen::VectorXd& preset, Bench& bench);
   // Whether the set-points the drives applied in the last row are `preset`, to the count: the
   // controller's latest preset has got through the bus's output delay.
-  bool executes(const Eigen::VectorXd& preset, double counts_per_rad) const;
+  bool executes(const Eigen::VectorXd& preset, const Bench& bench) const;
   // The controller's own fault: buffer 3 ran empty at t.
   void underrun(double t) { record_.faults.push_back({t, -1, 0, FaultKind::Underrun}); }
+  // MuJoCo's instability warning at t: the physics is no longer valid, the run ends there.
+  void diverged(double t) { record_.faults.push_back({t, -1, 0, FaultKind::PhysicsDiverged}); }
 
  private:
   RunRecord& record_;

@@ -28,8 +28,8 @@ const char* run_end_name(RunEnd end) {
 
 void check_model(const Scenario& scenario) {
   try {
-    const Robot robot(scenario.model_file, 1);
-    for (int j = 0; j < Robot::kJoints; ++j) robot.servo_kp(j);  // each actuator is a servo
+    // Loading with the scenario's plant checks every joint, rotor, motor actuator and reducer.
+    const Robot robot(scenario.model_file, scenario.plant, 1);
     const mjVisual& vis = robot.model()->vis;
     const RenderConfig& render = scenario.render;
     if (render.enabled &&
@@ -53,6 +53,8 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
   // planning_cycles of them unless a stall holds it.
   const auto planning_cycles =
       static_cast<std::size_t>(std::lround(scenario.planner.planning_period_s / period));
+  // A plant the physics cannot integrate even braked at its start throws PhysicsDiverged here:
+  // the run ends as an error (simulate), with the message and no cycle recorded.
   Bench bench(scenario, input.positions.front());
   Controller controller(scenario.limits, scenario.planner, input, scenario.events);
   FaultInjector faults(scenario.faults, period);
@@ -78,12 +80,23 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
     if (!bench.exchange(preset, previous_preset, period)) ++record.lost_frames;
     previous_preset = preset;
     recorder.sample_sync(bench);
-    bench.robot().step();
+    try {
+      bench.step_physics();
+    } catch (const PhysicsDiverged&) {
+      // Nothing after this is physics (MuJoCo has reset the state): the record ends with this
+      // cycle's row, taken at its SYNC0 before the step, and a fault.
+      recorder.diverged(t);
+      recorder.finish_row(t, preset, bench);
+      if (!end.faulted()) record.planned_cycles = record.t.size();
+      record.end = RunEnd::Fault;
+      record.duration_s = t;
+      break;
+    }
     // At rest, and (unless a fault's quick stop took over) executing the controller's latest
     // preset: with a long output delay the drives are still on older ones when the controller is
     // done, and the robot may not even have started.
     const bool at_rest = recorder.finish_row(t, preset, bench) &&
-                         (end.faulted() || recorder.executes(preset, bench.counts_per_rad()));
+                         (end.faulted() || recorder.executes(preset, bench));
     if (!end.faulted()) record.planned_cycles = record.t.size();
     if (!end.faulted() && !record.faults.empty()) {
       // A fault anywhere ends the motion in a controlled stop: every drive brakes on its quick

@@ -50,9 +50,10 @@ void validate(const ServoGains& g, double cycle_time_s) {
   const double steps = g.loop_rate_hz * cycle_time_s;
   require(steps >= 1.0 && std::abs(steps - std::round(steps)) <= 1e-9 * steps, "loop_rate_hz");
   require(positive(g.position_gain_1_s), "position_gain_1_s");
-  // A sampled loop with about one and a half steps of delay (velocity estimate, torque hold)
-  // loses its phase margin well before the Nyquist frequency: at most rate / 10.
-  require(positive(g.velocity_bandwidth_hz) && g.velocity_bandwidth_hz <= g.loop_rate_hz / 10,
+  // A sampled loop with about one and a half steps of delay (velocity estimate, torque hold) and
+  // the current lag loses its phase margin well before the Nyquist frequency: at rate / 10 the
+  // loaded arm already rings without settling (docs/simulation.md); at most rate / 20.
+  require(positive(g.velocity_bandwidth_hz) && g.velocity_bandwidth_hz <= g.loop_rate_hz / 20,
           "velocity_bandwidth_hz");
   // The position loop must be slower than the velocity loop it commands.
   require(g.position_gain_1_s <= 2 * kPi * g.velocity_bandwidth_hz, "position_gain_1_s");

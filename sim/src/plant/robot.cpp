@@ -1,23 +1,49 @@
-// Loading and stepping the MuJoCo model of the robot (see robot.hpp).
+// Loading the MuJoCo model of the robot, applying the plant parameters, stepping it (see
+// robot.hpp).
 #include "mrtsltp/sim/plant/robot.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
+#include <vector>
 
 namespace mrtsltp::sim {
 namespace {
+
+// A held joint: 1e7 N m s/rad moves the joint well under a microradian per second under the
+// drives' few hundred N m or gravity.
+constexpr double kHeldDamping = 1e7;
+// The MuJoCo warnings that mean the state is no longer physics (it resets the state, or zeroes a
+// bad ctrl, and carries on).
+constexpr mjtWarning kDivergence[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC,
+                                      mjWARN_BADCTRL};
+
+// MuJoCo's default warning and error handlers print and append to MUJOCO_LOG.TXT in the working
+// folder. Warnings are read from mjData (substep); errors become exceptions.
+void ignore_warning(const char*) {}
+void throw_error(const char* message) { throw ModelError(std::string("MuJoCo error: ") + message); }
+void install_handlers() {
+  mju_user_warning = ignore_warning;
+  mju_user_error = throw_error;
+}
 
 void require_finite(const robot::Vector6d& v, const char* what) {
   if (!v.allFinite())
     throw std::invalid_argument(std::string("Robot: ") + what + " has a non-finite entry");
 }
 
+int warnings(const mjData* d) {
+  int n = 0;
+  for (const mjtWarning w : kDivergence) n += d->warning[w].number;
+  return n;
+}
+
 }  // namespace
 
-Robot::Robot(const std::string& mjcf_path, int substeps) : path_(mjcf_path), substeps_(substeps) {
+Robot::Robot(const std::string& mjcf_path, const PlantParameters& plant, int substeps)
+    : path_(mjcf_path), plant_(plant), substeps_(substeps) {
   if (substeps < 1) throw std::invalid_argument("Robot: substeps must be >= 1");
+  install_handlers();
   char error[1000] = "";
   model_.reset(mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof error));
   if (!model_) {
@@ -29,147 +55,197 @@ Robot::Robot(const std::string& mjcf_path, int substeps) : path_(mjcf_path), sub
   if (!data_) throw ModelError("cannot allocate MuJoCo data for '" + mjcf_path + "'");
   const mjModel* m = model_.get();
   for (int i = 0; i < kJoints; ++i) {
-    const std::string joint = "j" + std::to_string(i + 1);
-    const std::string actuator = "act" + std::to_string(i + 1);
-    const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
-    if (j < 0)
-      throw ModelError("MJCF model '" + mjcf_path + "' has no joint named '" + joint + "'");
-    if (m->jnt_type[j] != mjJNT_HINGE) {
-      throw ModelError("MJCF model '" + mjcf_path + "': joint '" + joint + "' is not a hinge");
+    const std::string n = std::to_string(i + 1);
+    const int link = id_of(mjOBJ_JOINT, "j" + n), motor = id_of(mjOBJ_JOINT, "m" + n);
+    for (const int j : {link, motor}) {
+      if (m->jnt_type[j] != mjJNT_HINGE) {
+        throw ModelError("MJCF model '" + mjcf_path + "': joint '" +
+                         std::string(mj_id2name(m, mjOBJ_JOINT, j)) + "' is not a hinge");
+      }
     }
-    const int a = mj_name2id(m, mjOBJ_ACTUATOR, actuator.c_str());
-    if (a < 0) {
-      throw ModelError("MJCF model '" + mjcf_path + "' has no actuator named '" + actuator + "'");
+    const int a = id_of(mjOBJ_ACTUATOR, "act" + n);
+    if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != motor ||
+        m->actuator_gaintype[a] != mjGAIN_FIXED || m->actuator_biastype[a] != mjBIAS_NONE) {
+      throw ModelError("MJCF model '" + mjcf_path + "': actuator 'act" + n +
+                       "' is not a motor (torque) actuator on joint 'm" + n + "'");
     }
-    if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j) {
-      throw ModelError("MJCF model '" + mjcf_path + "': actuator '" + actuator +
-                       "' does not drive joint '" + joint + "'");
-    }
-    qpos_adr_[i] = m->jnt_qposadr[j];
-    dof_adr_[i] = m->jnt_dofadr[j];
+    const int t = id_of(mjOBJ_TENDON, "twist" + n);
+    link_qpos_[i] = m->jnt_qposadr[link];
+    link_dof_[i] = m->jnt_dofadr[link];
+    motor_qpos_[i] = m->jnt_qposadr[motor];
+    motor_dof_[i] = m->jnt_dofadr[motor];
     actuator_[i] = a;
-    model_damping_[i] = m->dof_damping[m->jnt_dofadr[j]];
-    model_force_limit_[i] =
-        m->actuator_forcelimited[a]
-            ? std::min(-m->actuator_forcerange[2 * a], m->actuator_forcerange[2 * a + 1])
-            : std::numeric_limits<double>::infinity();
+    tendon_[i] = t;
   }
-  tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
-  if (tcp_site_ < 0) throw ModelError("MJCF model '" + mjcf_path + "' has no site named 'tcp'");
+  tcp_site_ = id_of(mjOBJ_SITE, "tcp");
+  payload_body_ = id_of(mjOBJ_BODY, "payload");
   model_->opt.timestep = kControlPeriod / substeps_;
+  apply_plant();
   mj_forward(model_.get(), data_.get());
 }
 
-void Robot::set_feedforward_torque(int joint, double torque_nm) {
-  data_->qfrc_applied[dof_adr_[checked_joint(joint)]] = torque_nm;
+int Robot::id_of(mjtObj type, const std::string& name) const {
+  const int id = mj_name2id(model_.get(), type, name.c_str());
+  if (id < 0) {
+    throw ModelError("MJCF model '" + path_ + "' has no " + mju_type2Str(type) + " named '" + name +
+                     "'");
+  }
+  return id;
 }
 
-void Robot::set_force_limit(int joint, double limit_nm) {
-  const int i = checked_joint(joint);
-  const double limit = std::min(std::abs(limit_nm), model_force_limit_[i]);
-  const int a = actuator_[i];
-  model_->actuator_forcelimited[a] = 1;
-  model_->actuator_forcerange[2 * a] = -limit;
-  model_->actuator_forcerange[2 * a + 1] = limit;
+void Robot::apply_plant() {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  const PlantParameters& p = plant_;
+  for (int i = 0; i < kJoints; ++i) {
+    // The rotor as the joint sees it: J_rotor N^2; its friction as given at the joint.
+    const double ratio = p.gear_ratio[static_cast<std::size_t>(i)];
+    m->dof_armature[motor_dof_[i]] =
+        p.rotor_inertia_kgm2[static_cast<std::size_t>(i)] * ratio * ratio;
+    m->dof_frictionloss[motor_dof_[i]] = p.coulomb_friction_nm[static_cast<std::size_t>(i)];
+    m->dof_damping[motor_dof_[i]] = p.viscous_friction_nms_rad[static_cast<std::size_t>(i)];
+    m->dof_armature[link_dof_[i]] = 0;
+    m->dof_damping[link_dof_[i]] = p.loaded() ? 0.0 : kHeldDamping;  // the bench: no dynamics
+    m->dof_frictionloss[link_dof_[i]] = 0;
+    m->tendon_stiffness[tendon_[i]] = 0;
+    m->tendon_damping[tendon_[i]] = 0;
+  }
+  // The payload: a solid sphere of radius 50 mm at the tool centre (its inertia 2/5 m r^2).
+  const double r = 0.05, mass = p.loaded() ? p.payload_kg : 0.0;
+  m->body_mass[payload_body_] = mass;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * payload_body_ + k] = 0.4 * mass * r * r;
+  // MuJoCo keeps the inertia of "simple" bodies (rotor 1 hangs from the world) as a constant of
+  // the compiled model (dof_M0): recompute the constants for the new armatures and masses.
+  mj_setConst(m, d);
+  // The drives' load inertia, and the reducer's damping for its damping ratio, at the reference
+  // pose: the link side from the joint-space inertia matrix.
+  mj_forward(m, d);
+  std::vector<mjtNum> full(static_cast<std::size_t>(m->nv) * m->nv);
+  mj_fullM(m, full.data(), d->qM);
+  for (int i = 0; i < kJoints; ++i) {
+    const auto a = static_cast<std::size_t>(i);
+    const double rotor = m->dof_armature[motor_dof_[i]];
+    if (!p.loaded()) {
+      drive_inertia_[a] = rotor;
+      continue;
+    }
+    const double link = full[static_cast<std::size_t>(link_dof_[i]) * m->nv +
+                             static_cast<std::size_t>(link_dof_[i])];
+    drive_inertia_[a] = rotor + link;
+    // The two inertias against each other through the spring: c = 2 zeta sqrt(k mu), with the
+    // reduced inertia mu = I_rotor I_link / (I_rotor + I_link).
+    const double k = p.joint_stiffness_nm_rad[a], mu = rotor * link / (rotor + link);
+    m->tendon_stiffness[tendon_[i]] = k;
+    m->tendon_damping[tendon_[i]] = 2 * p.reducer_damping_ratio[a] * std::sqrt(k * mu);
+  }
 }
 
-double Robot::force_limit(int joint) const {
-  return model_->actuator_forcerange[2 * actuator_[checked_joint(joint)] + 1];
+void Robot::set_motor_torque(int joint, double torque_nm) {
+  data_->ctrl[actuator_[checked_joint(joint)]] = torque_nm;
 }
 
-void Robot::set_joint_held(int joint, bool held) {
-  // 1e7 N m s/rad: the servo's few hundred N m (or gravity) move the joint by well under a
-  // microradian per second.
-  const int i = checked_joint(joint);
-  model_->dof_damping[dof_adr_[i]] = held ? 1e7 : model_damping_[i];
+double Robot::motor_torque(int joint) const { return data_->ctrl[actuator_[checked_joint(joint)]]; }
+
+void Robot::update_held_damping(int joint) {
+  const auto a = static_cast<std::size_t>(joint);
+  const bool held = braked_[a] || jammed_[a];
+  model_->dof_damping[motor_dof_[joint]] = held ? kHeldDamping : plant_.viscous_friction_nms_rad[a];
+  if (plant_.loaded()) model_->dof_damping[link_dof_[joint]] = jammed_[a] ? kHeldDamping : 0.0;
+}
+
+void Robot::set_brake(int joint, bool engaged) {
+  braked_[static_cast<std::size_t>(checked_joint(joint))] = engaged;
+  update_held_damping(joint);
+}
+
+void Robot::set_jammed(int joint) {
+  jammed_[static_cast<std::size_t>(checked_joint(joint))] = true;
+  update_held_damping(joint);
+  // The collision stops the axis at once (and a held joint must not carry a velocity, see
+  // links_follow_rotors).
+  data_->qvel[motor_dof_[joint]] = 0;
+  data_->qvel[link_dof_[joint]] = 0;
 }
 
 robot::Vector6d Robot::joint_positions() const {
   robot::Vector6d q;
-  for (int i = 0; i < kJoints; ++i) q(i) = data_->qpos[qpos_adr_[i]];
+  for (int i = 0; i < kJoints; ++i) q(i) = data_->qpos[link_qpos_[i]];
   return q;
 }
 
 robot::Vector6d Robot::joint_velocities() const {
   robot::Vector6d v;
-  for (int i = 0; i < kJoints; ++i) v(i) = data_->qvel[dof_adr_[i]];
+  for (int i = 0; i < kJoints; ++i) v(i) = data_->qvel[link_dof_[i]];
   return v;
+}
+
+double Robot::motor_position(int joint) const {
+  return data_->qpos[motor_qpos_[checked_joint(joint)]];
+}
+
+double Robot::motor_velocity(int joint) const {
+  return data_->qvel[motor_dof_[checked_joint(joint)]];
+}
+
+robot::Vector6d Robot::motor_positions() const {
+  robot::Vector6d q;
+  for (int i = 0; i < kJoints; ++i) q(i) = data_->qpos[motor_qpos_[i]];
+  return q;
 }
 
 void Robot::set_joint_positions(const robot::Vector6d& q) {
   require_finite(q, "joint positions");
-  for (int i = 0; i < kJoints; ++i) data_->qpos[qpos_adr_[i]] = q(i);
+  for (int i = 0; i < kJoints; ++i) {
+    data_->qpos[link_qpos_[i]] = q(i);
+    data_->qpos[motor_qpos_[i]] = q(i);
+  }
+  mju_zero(data_->qvel, model_->nv);
   mj_forward(model_.get(), data_.get());
-}
-
-void Robot::set_joint_velocities(const robot::Vector6d& qdot) {
-  require_finite(qdot, "joint velocities");
-  for (int i = 0; i < kJoints; ++i) data_->qvel[dof_adr_[i]] = qdot(i);
-  mj_forward(model_.get(), data_.get());
-}
-
-void Robot::set_ctrl(const robot::Vector6d& ctrl) {
-  require_finite(ctrl, "ctrl");
-  for (int i = 0; i < kJoints; ++i) data_->ctrl[actuator_[i]] = ctrl(i);
-}
-
-robot::Vector6d Robot::ctrl() const {
-  robot::Vector6d c;
-  for (int i = 0; i < kJoints; ++i) c(i) = data_->ctrl[actuator_[i]];
-  return c;
-}
-
-robot::Vector6d Robot::actuator_forces() const {
-  robot::Vector6d f;
-  for (int i = 0; i < kJoints; ++i) f(i) = data_->actuator_force[actuator_[i]];
-  return f;
+  if (!plant_.loaded()) return;
+  // The loaded arm starts in static equilibrium on its reducers, the rotors at q: each link sags
+  // by the twist that carries its gravity torque, k (q_motor - q_link) = bias(q_link). A fixed
+  // point; the twist is 1e-3 of the stiffness' scale, so a few rounds converge to rounding.
+  for (int round = 0; round < 10; ++round) {
+    for (int i = 0; i < kJoints; ++i) {
+      const double k = plant_.joint_stiffness_nm_rad[static_cast<std::size_t>(i)];
+      data_->qpos[link_qpos_[i]] = q(i) - data_->qfrc_bias[link_dof_[i]] / k;
+    }
+    mj_forward(model_.get(), data_.get());
+  }
 }
 
 int Robot::checked_joint(int joint) const {
   if (joint < 0 || joint >= kJoints) {
     throw std::invalid_argument("Robot: joint index " + std::to_string(joint) + " is not in 0..5");
   }
-  const int a = actuator_[joint];
-  if (model_->actuator_gaintype[a] != mjGAIN_FIXED ||
-      model_->actuator_biastype[a] != mjBIAS_AFFINE) {
-    throw ModelError("MJCF model '" + path_ + "': actuator act" + std::to_string(joint + 1) +
-                     " is not an affine position servo (gaintype fixed, biastype affine)");
-  }
-  return a;
+  return joint;
 }
 
-void Robot::set_servo_gains(int joint, double kp, double kv) {
-  const int a = checked_joint(joint);
-  if (!(std::isfinite(kp) && std::isfinite(kv) && kp >= 0.0 && kv >= 0.0)) {
-    throw std::invalid_argument("Robot: servo gains must be finite and >= 0");
-  }
-  // force = gain * ctrl + bias0 + bias1 * q + bias2 * qdot (MuJoCo's affine actuator).
-  model_->actuator_gainprm[a * mjNGAIN + 0] = kp;
-  model_->actuator_biasprm[a * mjNBIAS + 0] = 0.0;
-  model_->actuator_biasprm[a * mjNBIAS + 1] = -kp;
-  model_->actuator_biasprm[a * mjNBIAS + 2] = -kv;
+void Robot::links_follow_rotors() {
+  // Positions only: the links are held (a very large damping), and a velocity on a held joint
+  // would be an enormous explicit acceleration, which MuJoCo takes for a diverged state.
+  for (int i = 0; i < kJoints; ++i) data_->qpos[link_qpos_[i]] = data_->qpos[motor_qpos_[i]];
 }
 
-double Robot::servo_kp(int joint) const {
-  return model_->actuator_gainprm[checked_joint(joint) * mjNGAIN];
-}
-
-double Robot::servo_kv(int joint) const {
-  return -model_->actuator_biasprm[checked_joint(joint) * mjNBIAS + 2];
-}
-
-void Robot::step() {
+void Robot::substep() {
   mjModel* m = model_.get();
   mjData* d = data_.get();
-  const int bad_before = d->warning[mjWARN_BADQACC].number;
-  for (int i = 0; i < substeps_; ++i) mj_step(m, d);
-  mj_kinematics(m, d);
-  // MuJoCo resets the state silently when the accelerations blow up; that must not pass unseen.
-  if (d->warning[mjWARN_BADQACC].number != bad_before) {
-    throw std::runtime_error("simulation of '" + path_ +
-                             "' diverged (bad accelerations) near t = " + std::to_string(d->time) +
-                             " s");
+  const int before = warnings(d);
+  const double t = d->time;  // MuJoCo resets the time too when it resets a diverged state
+  mj_step(m, d);
+  if (!plant_.loaded()) links_follow_rotors();
+  // MuJoCo resets the state silently when it blows up; that must not pass unseen.
+  if (warnings(d) != before) {
+    throw PhysicsDiverged(
+        "physics diverged (MuJoCo: unstable state) at t = " + std::to_string(t) + " s", t);
   }
+}
+
+void Robot::finish_cycle() { mj_kinematics(model_.get(), data_.get()); }
+
+void Robot::step() {
+  for (int i = 0; i < substeps_; ++i) substep();
+  finish_cycle();
 }
 
 Eigen::Vector3d Robot::tcp_position_mm() const {

@@ -9,6 +9,7 @@ const char* fault_kind_name(FaultKind kind) {
     case FaultKind::Communication: return "communication";
     case FaultKind::DriveFault: return "drive_fault";
     case FaultKind::Underrun: return "underrun";
+    case FaultKind::PhysicsDiverged: return "physics_diverged";
   }
   return "";
 }

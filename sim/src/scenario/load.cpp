@@ -103,9 +103,10 @@ Scenario load_scenario(const std::string& path) {
              std::string(file.string() == path ? "" : " (its absolute path)") + "; rename it");
   const std::string text = read_text(path);
   const YAML::Node document = parse_document(path, text);
-  const Map top = root_value(&path, document)
-                      .map({"name", "description", "model", "max_sim_time_s", "limits", "planner",
-                            "path", "events", "drive", "bus", "faults", "thresholds", "render"});
+  const Map top =
+      root_value(&path, document)
+          .map({"name", "description", "model", "max_sim_time_s", "limits", "planner", "path",
+                "events", "plant", "drive", "bus", "faults", "thresholds", "render"});
   Scenario scenario;
   const fs::path directory = file.parent_path();
   scenario.file = file.string();
@@ -125,6 +126,7 @@ Scenario load_scenario(const std::string& path) {
   scenario.planner = read_planner(top.get("planner"));
   scenario.path = read_path(top.require("path"), directory);
   scenario.events = read_events(top.get("events"), scenario.max_sim_time_s);
+  scenario.plant = read_plant(top.get("plant"));
   scenario.drive = read_drive(top.get("drive"));
   scenario.bus = read_bus(top.get("bus"), scenario.max_sim_time_s, scenario.drive.cycle_time_s);
   scenario.faults =

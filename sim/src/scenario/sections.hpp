@@ -33,6 +33,9 @@ ethercat::BusParameters read_bus(const std::optional<Value>& section, double max
 Thresholds read_thresholds(const std::optional<Value>& section);
 RenderConfig read_render(const std::optional<Value>& section, double max_sim_time_s);
 
+// plant_section.cpp: the preset (default loaded) with the file's overrides.
+PlantParameters read_plant(const std::optional<Value>& section);
+
 // timeline.cpp: sorted by time; times within [0, max_sim_time_s].
 std::vector<io::TimedCommand> read_events(const std::optional<Value>& section,
                                           double max_sim_time_s);

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
@@ -122,10 +125,39 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
 
 ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
   ethercat::DriveParameters drive;
-  const auto map =
-      section_map(section, {"use_velocity_offset", "use_torque_offset", "max_missed_frames",
-                            "following_error_window_rad", "following_error_timeout_ms"});
+  const auto map = section_map(
+      section, {"use_velocity_offset", "use_torque_offset", "max_missed_frames",
+                "following_error_window_rad", "following_error_timeout_ms", "loop_rate_hz",
+                "position_gain_1_s", "velocity_bandwidth_hz", "velocity_integral_time_s",
+                "current_bandwidth_hz", "velocity_feedforward_gain", "torque_feedforward"});
   if (!map) return drive;
+  // The servo loops' settings: read together, then checked by validate(ServoGains), whose message
+  // names the field out of range (a bandwidth is judged against the loop rate of the same file);
+  // it is reported at that key, or at the section when the key is a default.
+  ethercat::ServoGains& servo = drive.servo;
+  const std::pair<const char*, double ethercat::ServoGains::*> servo_keys[] = {
+      {"loop_rate_hz", &ethercat::ServoGains::loop_rate_hz},
+      {"position_gain_1_s", &ethercat::ServoGains::position_gain_1_s},
+      {"velocity_bandwidth_hz", &ethercat::ServoGains::velocity_bandwidth_hz},
+      {"velocity_integral_time_s", &ethercat::ServoGains::velocity_integral_time_s},
+      {"current_bandwidth_hz", &ethercat::ServoGains::current_bandwidth_hz},
+      {"velocity_feedforward_gain", &ethercat::ServoGains::velocity_feedforward_gain}};
+  for (const auto& [key, member] : servo_keys) {
+    if (auto v = map->get(key)) servo.*member = v->number();
+  }
+  try {
+    ethercat::validate(servo, drive.cycle_time_s);
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const auto& [key, member] : servo_keys) {
+      const std::string name = key;
+      const bool named = message.size() >= name.size() &&
+                         message.compare(message.size() - name.size(), name.size(), name) == 0;
+      if (named && map->has(key)) map->get(key)->fail(message);
+    }
+    map->self().fail(message);
+  }
+  if (auto v = map->get("torque_feedforward")) servo.torque_feedforward = v->flag();
   if (auto v = map->get("use_velocity_offset")) drive.use_velocity_offset = v->flag();
   if (auto v = map->get("use_torque_offset")) drive.use_torque_offset = v->flag();
   if (auto v = map->get("max_missed_frames"))

@@ -23,39 +23,49 @@ Scenario paper_scenario() {
 
 planner::Waypoints paper_input(const std::string& name) { return robot::paper_joint_path(name); }
 
-TEST(Simulation, PaperFastLineTracksWithinThePapersErrors) {
-  const Scenario s = paper_scenario();
-  const RunRecord r = simulate(s, paper_input("5.2-line"));
-  ASSERT_EQ(r.end, RunEnd::Finished);
-  EXPECT_TRUE(r.faults.empty());
-  const RunMetrics m = evaluate(s, r);
-  EXPECT_LT(m.max_joint_error_overall_rad, 1e-3) << "the paper: joint error below 0.001 rad";
-  EXPECT_LT(m.max_cartesian_error_mm, 1.0) << "the paper: about 1 mm on the fast line";
-  EXPECT_GT(m.max_joint_error_overall_rad, 1e-5)
-      << "the actual comes from the physics, not the command";
-  EXPECT_LE(m.max_velocity_ratio.maxCoeff(), 1 + 1e-6);
-  EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1 + 1e-3);  // quantisation-free preset
-  // What the drives executed has the preset's limits too: no jump at the hand-over after enable
-  // (the brakes held the start, so the drives latched it to the count). Encoder quantisation adds
-  // up to 4 counts / T^2 = 0.24 rad/s^2 of noise to the second difference.
-  for (std::size_t k = 1; k + 1 < r.command.size(); ++k) {
-    const robot::Vector6d a = (r.command[k + 1] - 2 * r.command[k] + r.command[k - 1]) / 1e-6;
-    ASSERT_LE(a.cwiseAbs().maxCoeff(), 30 + 0.25) << "cycle " << k;
+// The CSP drive's following error at cruise: the velocity loop's integral takes the velocity error
+// to zero, so v = Kp e + k_vff v (docs/ethercat.md, "Servo loops").
+double cruise_following_error(const Scenario& s, double v) {
+  return (1 - s.drive.servo.velocity_feedforward_gain) * v / s.drive.servo.position_gain_1_s;
+}
+
+TEST(Simulation, FastLineFollowsWithTheFeedforwardDeficit) {
+  for (const PlantPreset preset : {PlantPreset::Loaded, PlantPreset::PaperBench}) {
+    Scenario s = paper_scenario();
+    s.plant = plant_preset(preset);
+    const RunRecord r = simulate(s, paper_input("5.2-line"));
+    ASSERT_EQ(r.end, RunEnd::Finished);
+    EXPECT_TRUE(r.faults.empty());
+    const RunMetrics m = evaluate(s, r);
+    // The fast line reaches V_max = 4 rad/s on an axis: the error is the cruise lag there, plus
+    // what the accelerations and the reducers add, well under half of it again.
+    const double lag = cruise_following_error(s, 4.0);
+    EXPECT_GT(m.max_joint_error_overall_rad, 0.9 * lag) << plant_preset_name(preset);
+    EXPECT_LT(m.max_joint_error_overall_rad, 1.5 * lag) << plant_preset_name(preset);
+    EXPECT_LE(m.max_velocity_ratio.maxCoeff(), 1 + 1e-6);
+    EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1 + 1e-3);  // quantisation-free preset
+    // What the drives executed has the preset's limits too: no jump at the hand-over after enable
+    // (the brakes held the start, so the drives latched it to the count). Encoder quantisation adds
+    // up to 4 counts / T^2 = 0.24 rad/s^2 of noise to the second difference.
+    for (std::size_t k = 1; k + 1 < r.command.size(); ++k) {
+      const robot::Vector6d a = (r.command[k + 1] - 2 * r.command[k] + r.command[k - 1]) / 1e-6;
+      ASSERT_LE(a.cwiseAbs().maxCoeff(), 30 + 0.25) << "cycle " << k;
+    }
+    // The robot ends where the path ends, at rest.
+    const Eigen::VectorXd end = paper_input("5.2-line").positions.back();
+    // The run ends when every joint is at rest; the servo's integral is still settling the last
+    // 1e-4 rad of gravity sag then.
+    EXPECT_LT((r.actual.back() - robot::Vector6d(end)).cwiseAbs().maxCoeff(), 2e-4);
   }
-  // The robot ends where the path ends, at rest.
-  const Eigen::VectorXd end = paper_input("5.2-line").positions.back();
-  // The run ends when every joint is at rest; the servo's integral is still settling the last
-  // 1e-4 rad of gravity sag then.
-  EXPECT_LT((r.actual.back() - robot::Vector6d(end)).cwiseAbs().maxCoeff(), 2e-4);
 }
 
 TEST(Simulation, SlowRunsTrackCloser) {
   const Scenario s = paper_scenario();
   const RunMetrics fast = evaluate(s, simulate(s, paper_input("5.2-arc")));
   const RunMetrics slow = evaluate(s, simulate(s, paper_input("5.2-arc-slow")));
+  // The lag scales with the speed: the slow arc is about 5 times slower.
   EXPECT_LT(slow.max_joint_error_overall_rad, 0.6 * fast.max_joint_error_overall_rad);
-  EXPECT_LT(slow.max_cartesian_error_mm, 0.06) << "the paper: below 0.06 mm on the slow arc";
-  EXPECT_LT(slow.max_joint_error_overall_rad, 4e-4) << "the paper: [-0.0004, 0.0003] rad slow";
+  EXPECT_LT(slow.max_cartesian_error_mm, 0.6 * fast.max_cartesian_error_mm);
 }
 
 TEST(Simulation, BusDelayIsAPureShiftOfNCycles) {
@@ -65,8 +75,9 @@ TEST(Simulation, BusDelayIsAPureShiftOfNCycles) {
     const RunRecord r = simulate(s, paper_input("5.2-arc"));
     ASSERT_EQ(r.end, RunEnd::Finished) << delay;
     // The drive executes the controller's preset of `delay` cycles earlier, exactly up to the
-    // encoder count: an N-cycle delay is an N ms shift and nothing else.
-    const std::size_t shift = delay;
+    // encoder count: an N-cycle delay is an N ms shift and nothing else. Its interpolation adds
+    // one cycle: at each SYNC0 its demand is the target of the cycle before.
+    const std::size_t shift = delay + 1;
     double worst = 0;
     for (std::size_t k = shift; k < r.t.size(); ++k) {
       worst = std::max(worst, (r.command[k] - r.preset[k - shift]).cwiseAbs().maxCoeff());
@@ -135,6 +146,30 @@ TEST(Simulation, PlannerStallIsAnUnderrunEndingInAControlledStop) {
   // The drives saw the quick stop: statusword of Quick stop active or Switch on disabled after it.
   const std::size_t k = static_cast<std::size_t>(std::lround(r.faults.front().time_s / 1e-3)) + 5;
   EXPECT_NE(r.statusword[k][0] & 0x6F, 0x27) << "no longer Operation enabled";
+}
+
+}  // namespace
+}  // namespace mrtsltp::sim
+
+namespace mrtsltp::sim {
+namespace {
+
+TEST(Simulation, APlantThePhysicsCannotIntegrateEndsTheRunAsAnError) {
+  // A wrist reducer too stiff for the wrist without payload: its period, 2 pi sqrt(mu / k) with
+  // the reduced inertia mu of about 0.0005 kg m^2, is 0.7 ms against the 0.5 ms step; the explicit
+  // spring blows up while the robot still stands braked, before the run's first cycle.
+  Scenario s = paper_scenario();
+  s.plant.payload_kg = 0;
+  s.plant.joint_stiffness_nm_rad[5] = 4e4;
+  const RunRecord r = simulate(s, paper_input("5.2-line"));
+  EXPECT_EQ(r.end, RunEnd::Error);
+  EXPECT_FALSE(r.error_is_defect);
+  EXPECT_NE(r.error.find("physics diverged"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.t.empty());
+  EXPECT_FALSE(evaluate(s, r).passed);
+  // The same reducer with the payload's inertia on the wrist is slow enough: the run goes.
+  s.plant.payload_kg = 5;
+  EXPECT_EQ(simulate(s, paper_input("5.2-line")).end, RunEnd::Finished);
 }
 
 }  // namespace

@@ -73,6 +73,8 @@ TEST(ServoLoop, ReferenceIsInterpolatedForEachSampleInstant) {
   for (const double rate : {1000.0, 2000.0, 4000.0, 8000.0}) {
     ServoGains g;
     g.loop_rate_hz = rate;
+    g.velocity_bandwidth_hz = rate / 20;  // the fastest loop the rate allows
+    g.position_gain_1_s = 2 * kPi * g.velocity_bandwidth_hz / 5;
     ServoLoop loop(g, kCycle, 0.5, kCountsPerRad);
     loop.start(0);
     double previous = 0.0;
@@ -212,7 +214,7 @@ TEST(ServoLoop, RejectsGainsThatCannotWork) {
   g.loop_rate_hz = 2500;  // not a whole number of steps per 1 ms cycle
   EXPECT_THROW(make(g), std::invalid_argument);
   g = {};
-  g.velocity_bandwidth_hz = 201;  // above rate / 10
+  g.velocity_bandwidth_hz = 101;  // above rate / 20
   EXPECT_THROW(make(g), std::invalid_argument);
   g = {};
   g.position_gain_1_s = 2 * kPi * 100 * 1.01;  // faster than the velocity loop

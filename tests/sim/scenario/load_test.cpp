@@ -76,7 +76,7 @@ std::vector<Malformed> malformed_files() {
       {"unknown_no_hint", kPath + "colour: red\n",
        ":2:1: colour: unknown key; expected one of: name description model max_sim_time_s limits "
        "planner path "
-       "events drive bus faults thresholds render"},
+       "events plant drive bus faults thresholds render"},
       {"unknown_nested", kPath + "planner: {lookahed: 3}\n",
        ":2:11: planner.lookahed: unknown key; did you mean 'lookahead'?"},
       {"duplicate", kPath + "planner:\n  lookahead: 3\n  lookahead: 4\n",
@@ -179,6 +179,32 @@ std::vector<Malformed> malformed_files() {
       {"name", kPath + "name: my/scenario\n",
        ":2:7: name: must be 1 to 100 letters, digits, '.', '_' or '-', not starting with '.', got "
        "'my/scenario'"},
+      // The plant and the drive's loops.
+      {"plant_preset", kPath + "plant: {preset: paper-bnch}\n",
+       ":2:17: plant.preset: unknown value 'paper-bnch'; did you mean 'paper-bench'?"},
+      {"plant_bench_payload", kPath + "plant: {preset: paper-bench, payload_kg: 3}\n",
+       ":2:42: plant.payload_kg: the paper-bench preset has no load (motors without load); use "
+       "preset: loaded"},
+      {"plant_payload", kPath + "plant: {payload_kg: 101}\n",
+       ":2:21: plant.payload_kg: must be at most 100 kg, got 101"},
+      {"plant_list", kPath + "plant: {coulomb_friction_nm: [1, 2, 3]}\n",
+       ":2:30: plant.coulomb_friction_nm: expected a list of 6 values, got 3"},
+      {"plant_negative", kPath + "plant: {viscous_friction_nms_rad: [1, 1, 1, 1, -1, 1]}\n",
+       ":2:48: plant.viscous_friction_nms_rad[4]: must be >= 0, got -1"},
+      {"plant_gear", kPath + "plant: {gear_ratio: 0.5}\n",
+       ":2:21: plant.gear_ratio: must be at least 1, got 0.5"},
+      {"plant_stiffness", kPath + "plant: {joint_stiffness_nm_rad: 0}\n",
+       ":2:33: plant.joint_stiffness_nm_rad: must be > 0, got 0"},
+      {"drive_bandwidth", kPath + "drive: {loop_rate_hz: 1000, velocity_bandwidth_hz: 60}\n",
+       ":2:52: drive.velocity_bandwidth_hz: ethercat: parameter out of range: "
+       "velocity_bandwidth_hz"},
+      {"drive_rate", kPath + "drive: {loop_rate_hz: 2500}\n",
+       ":2:23: drive.loop_rate_hz: ethercat: parameter out of range: loop_rate_hz"},
+      {"drive_feedforward", kPath + "drive: {velocity_feedforward_gain: 1.2}\n",
+       ":2:36: drive.velocity_feedforward_gain: ethercat: parameter out of range: "
+       "velocity_feedforward_gain"},
+      {"drive_torque_ff", kPath + "drive: {torque_feedforward: 1}\n",
+       ":2:29: drive.torque_feedforward: expected true or false, got '1'"},
       // Files.
       {"missing_model", kPath + "model: nowhere.xml\n",
        ":2:8: model: file not found: {root}/scenarios/nowhere.xml"},
@@ -328,6 +354,42 @@ TEST_F(ScenarioLoadErrors, WithoutAModelBesideItAScenarioGetsTheBuiltRobot) {
   // No ../models/robot6.xml next to this file: the default is the source tree's model.
   const std::string file = write("deeper/s.yaml", kPath);
   EXPECT_EQ(load_scenario(file).model_file, std::string(MRTSLTP_MODELS_DIR) + "/robot6.xml");
+}
+
+}  // namespace
+}  // namespace mrtsltp::sim
+
+namespace mrtsltp::sim {
+namespace {
+
+using ScenarioPlant = ScenarioDirectory;
+
+TEST_F(ScenarioPlant, PresetsAndOverridesOneNumberOrSix) {
+  const Scenario loaded = load_scenario(write("loaded.yaml", kPath));
+  EXPECT_EQ(loaded.plant.preset, PlantPreset::Loaded);  // the default
+  EXPECT_EQ(loaded.plant.payload_kg, plant_preset(PlantPreset::Loaded).payload_kg);
+  const Scenario s = load_scenario(
+      write("overrides.yaml", kPath + "plant:\n  payload_kg: 20\n  coulomb_friction_nm: 2\n"
+                                      "  gear_ratio: [100, 100, 100, 50, 50, 50]\n"
+                                      "drive: {velocity_feedforward_gain: 0.7, torque_feedforward: "
+                                      "false, loop_rate_hz: 4000, velocity_bandwidth_hz: 150}\n"));
+  EXPECT_EQ(s.plant.payload_kg, 20);
+  for (const double c : s.plant.coulomb_friction_nm) EXPECT_EQ(c, 2);
+  EXPECT_EQ(s.plant.gear_ratio[0], 100);
+  EXPECT_EQ(s.plant.gear_ratio[5], 50);
+  // What was not overridden keeps the preset's value.
+  EXPECT_EQ(s.plant.joint_stiffness_nm_rad,
+            plant_preset(PlantPreset::Loaded).joint_stiffness_nm_rad);
+  EXPECT_EQ(s.drive.servo.velocity_feedforward_gain, 0.7);
+  EXPECT_FALSE(s.drive.servo.torque_feedforward);
+  EXPECT_EQ(s.drive.servo.loop_rate_hz, 4000);
+  EXPECT_EQ(s.drive.servo.velocity_bandwidth_hz, 150);
+  const Scenario bench =
+      load_scenario(write("bench.yaml", kPath + "plant: {preset: paper-bench}\n"));
+  EXPECT_EQ(bench.plant.preset, PlantPreset::PaperBench);
+  EXPECT_EQ(bench.plant.payload_kg, 0);
+  EXPECT_EQ(bench.plant.coulomb_friction_nm,
+            plant_preset(PlantPreset::PaperBench).coulomb_friction_nm);
 }
 
 }  // namespace

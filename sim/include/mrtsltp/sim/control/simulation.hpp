@@ -43,11 +43,12 @@ struct RunRecord {
   // The set-point each drive applied at t (on the quick stop ramp after a fault), rad (counts).
   std::vector<robot::Vector6d> command;
   std::vector<robot::Vector6d> actual;  // the drive's position actual value at t, rad (counts)
-  // The joints' load-side (link) positions at t, rad, unquantised: what a laser tracker at the
-  // tool sees through forward kinematics. On a rigid plant the same as the encoder's side.
+  // The joints' load-side (link) positions at t, rad, unquantised: the arm after its reducers,
+  // what a laser tracker at the tool sees through forward kinematics (on the paper's bench, the
+  // motors: there is no load).
   std::vector<robot::Vector6d> load;
-  // The total motor torque each axis applied over the cycle, Nm at the joint, and each drive's
-  // torque limit (0x6072).
+  // The total motor torque of each axis in the cycle's last servo step (the drive's saturated
+  // demand, which its limit bounds), Nm at the joint, and each drive's torque limit (0x6072).
   std::vector<robot::Vector6d> torque;
   robot::Vector6d torque_limit = robot::Vector6d::Zero();
   // The rows whose preset came from the planner: all of them, or those before the first fault.
@@ -80,6 +81,8 @@ void check_model(const Scenario& scenario);
 // started: the bus or the drives not coming up, the physics diverging (std::runtime_error) or a
 // defect (any other exception) end the record with RunEnd::Error and the message, keeping every
 // whole cycle recorded before it.
+// MuJoCo's instability warning during the run is its fault (FaultKind::PhysicsDiverged, with its
+// time): the record ends with the cycle it happened in, without a controlled stop.
 RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input);
 
 }  // namespace mrtsltp::sim

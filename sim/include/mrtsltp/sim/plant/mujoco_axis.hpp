@@ -1,43 +1,52 @@
-// The physics behind one emulated drive: a joint of the MuJoCo robot and its position servo
-// (ethercat::Axis). The drive's position set-point becomes the servo's ctrl; its velocity
-// feedforward enters as ctrl = q_ref + (KV / KP) v_ff, so that the servo's damping term acts on the
-// velocity error (KP (q_ref - q) + KV (v_ff - qdot)); an integral term KP / T_i of the position
-// error stands for the drive's PI velocity loop; its torque feedforward is a joint torque; its
-// torque limit bounds the servo's force.
+// The physics behind one emulated drive (ethercat::Axis): the drive's servo loops
+// (ethercat::ServoLoop) on the encoder of rotor i of the MuJoCo robot, their torque applied to it
+// by its motor actuator. Per bus cycle the drive gives the axis its CSP demand (command()); per
+// physics substep the bench calls servo_step() before the robot steps, so the loops run at the
+// inner rate with the encoder sampled at each substep's instant.
 #pragma once
 
+#include <cstdint>
+
 #include "mrtsltp/sim/ethercat/axis.hpp"
+#include "mrtsltp/sim/ethercat/parameters.hpp"
+#include "mrtsltp/sim/ethercat/servo_loop.hpp"
 #include "mrtsltp/sim/plant/robot.hpp"
 
 namespace mrtsltp::sim {
 
 class MujocoAxis final : public ethercat::Axis {
  public:
-  // The axis starts braked where the joint stands (a robot at power-on).
-  MujocoAxis(Robot& robot, int joint);
+  // The axis starts braked where the rotor stands (a robot at power-on). `drive` are the
+  // parameters of its drive (servo gains, encoder, gear); the loops' load inertia is the robot's
+  // drive_inertia(joint). Throws std::invalid_argument for invalid gains.
+  MujocoAxis(Robot& robot, int joint, const ethercat::DriveParameters& drive);
 
+  // The encoder side: the rotor (motor angle / gear), rad and rad/s.
   double position() const override;
   double velocity() const override;
+  // The loops' saturated torque demand of the latest step, N m (0 while disabled): what the
+  // drive's limit bounds and its torque-limit bit reads.
   double torque() const override;
   void command(const ethercat::AxisCommand& command) override;
-  // Power stage off: the holding brake engages and holds the joint where it is.
+  // Power stage off: no torque, the holding brake holds the rotor where it is.
   void disable() override;
-  // Fault injection: the joint is blocked for good (a collision), brake or not.
+  // One inner step of the loops at the current encoder reading; sets the motor torque for the
+  // coming physics substep. No allocation.
+  void servo_step();
+  // Fault injection: the axis jams for good (a collision), brake or not.
   void block();
-  // The position set-point of the current cycle (what the servo was last told to reach), rad.
-  double set_point() const { return set_point_; }
+  // The position demand at the current SYNC0 (the target of the cycle before), rad; where the
+  // brake holds while disabled.
+  double set_point() const;
 
  private:
+  std::int64_t encoder_counts() const;
+
   Robot* robot_;
   int joint_;
-  // T_i = 1/30 s: the integral corner at about 5 Hz, a tenth of the 45 Hz position loop, removes
-  // the gravity sag without overshoot (docs/simulation.md, tracking study).
-  static constexpr double kIntegralTime = 1.0 / 30;
-  double feedforward_torque_ = 0;
-  double integral_torque_ = 0;
-  double set_point_ = 0;
-  bool braked_ = false;
-  bool blocked_ = false;
+  double counts_per_rad_;
+  ethercat::ServoLoop loop_;
+  bool powered_ = false;
   double held_position_ = 0;
 };
 

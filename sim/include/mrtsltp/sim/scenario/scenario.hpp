@@ -16,6 +16,7 @@
 #include "mrtsltp/planner/waypoints.hpp"
 #include "mrtsltp/robot/kinematics.hpp"
 #include "mrtsltp/sim/ethercat/parameters.hpp"
+#include "mrtsltp/sim/scenario/plant.hpp"
 
 namespace mrtsltp::sim {
 
@@ -72,13 +73,15 @@ struct PlannerConfig {
 
 // What a run's fault was: a drive's (by its error code) or the controller's own.
 enum class FaultKind {
-  FollowingError,  // a drive's following error (0x8611)
-  Watchdog,        // a drive missed too many frames (0x8130)
-  Communication,   // a drive lost fieldbus control: its ESM left Op (0x7500)
-  DriveFault,      // any other drive error code
-  Underrun,        // the controller's buffer 3 ran empty while there was path left to give
+  FollowingError,   // a drive's following error (0x8611)
+  Watchdog,         // a drive missed too many frames (0x8130)
+  Communication,    // a drive lost fieldbus control: its ESM left Op (0x7500)
+  DriveFault,       // any other drive error code
+  Underrun,         // the controller's buffer 3 ran empty while there was path left to give
+  PhysicsDiverged,  // MuJoCo warned that the state blew up: the run ends at once (no stop)
 };
-// "following_error", "watchdog", "communication", "drive_fault", "underrun": the one spelling in
+// "following_error", "watchdog", "communication", "drive_fault", "underrun", "physics_diverged":
+// the one spelling in
 // scenario files (thresholds.expected_fault), summary.json and the report.
 const char* fault_kind_name(FaultKind kind);
 
@@ -137,7 +140,8 @@ struct Scenario {
   PlannerConfig planner;
   PathConfig path;
   std::vector<io::TimedCommand> events;  // velocity tuning, stop, resume at given times
-  ethercat::DriveParameters drive;
+  PlantParameters plant = plant_preset(PlantPreset::Loaded);  // the mechanics
+  ethercat::DriveParameters drive;  // gear ratio and torque limit: per axis from `plant`
   ethercat::BusParameters bus;
   std::vector<FaultInjection> faults;
   Thresholds thresholds;
