@@ -61,9 +61,9 @@ bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench)
     error_code[i] = drive.status().error_code;
     following_error(i) = drive.status().following_error / bench.counts_per_rad(i);
     torque(i) = axis.torque();
-    // Rotor and link: on the loaded arm a link can still swing on its reducer.
-    at_rest = at_rest && std::abs(axis.velocity()) < kRestSpeed &&
-              std::abs(bench.robot().joint_velocities()(i)) < kRestSpeed;
+    // The drives' side: a link still ringing on its reducer at a few micrometres is the settling
+    // metrics' (the load side), not a reason to run on.
+    at_rest = at_rest && std::abs(axis.velocity()) < kRestSpeed;
     const State state = drive.state();
     if (state != State::kFault && state != State::kFaultReactionActive) continue;
     bool known = false;  // each drive's first fault is recorded

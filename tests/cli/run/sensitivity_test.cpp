@@ -63,7 +63,7 @@ std::string thresholds(const std::string& key, const std::string& value) {
 const std::string kFastLine = "path: {paper_case: 5.2-line}\nplanner: {filter_taps: 50}\n";
 const std::string kFastArc = "path: {paper_case: 5.2-arc}\nplanner: {filter_taps: 50}\n";
 const std::string kSlowArc = "path: {paper_case: 5.2-arc-slow}\nplanner: {filter_taps: 50}\n";
-// The servo without its velocity feedforward lags by v KV / KP: several times the error.
+// The drive without its velocity feedforward lags by v / Kp: ten times its lag with k_vff 0.9.
 const std::string kNoVelocityFeedforward = "drive: {use_velocity_offset: false}\n";
 
 TEST(Sensitivity, DriveFrameErrorsGrowWithoutVelocityFeedforward) {
@@ -100,11 +100,13 @@ TEST(Sensitivity, ContourErrorsGrowWithALongerSFilter) {
 
 TEST(Sensitivity, LimitsBeyondTheArmsTorqueFail) {
   // Ten times the paper's A_max, unfiltered: the planned accelerations need more torque than the
-  // drives have (0x6072, 300 Nm); the arm falls behind until its drive trips on following error.
+  // drives have (0x6072); the arm falls behind until its drive trips on following error. The
+  // drive's one saturation keeps the ratio at 1 at most, so reaching the limit is what must fail:
+  // a limit of 0.95 (the fast line needs at most 0.28 of the torque, the variant all of it).
   const std::string beyond =
       "path: {paper_case: 5.2-line}\nlimits: {max_velocity_rad_s: 8, max_acceleration_rad_s2: "
-      "300}\nmax_sim_time_s: 5\nthresholds: {max_torque_ratio: 1}\n";
-  expect_says_no("max_torque_ratio", kFastLine + thresholds("max_torque_ratio", "1"), beyond);
+      "300}\nmax_sim_time_s: 5\nthresholds: {max_torque_ratio: 0.95}\n";
+  expect_says_no("max_torque_ratio", kFastLine + thresholds("max_torque_ratio", "0.95"), beyond);
 }
 
 TEST(Sensitivity, ThePresetsRatiosReachTheLimitsAtAHigherFeed) {
@@ -118,13 +120,15 @@ TEST(Sensitivity, ThePresetsRatiosReachTheLimitsAtAHigherFeed) {
   }
 }
 
-TEST(Sensitivity, SettlingGrowsWithoutVelocityFeedforward) {
-  // Without feedforward the tool still lags when the demand stops, and travels that lag after.
+TEST(Sensitivity, ResidualVibrationGrowsWithoutTheSFilter) {
+  // On the loaded arm (reducers, payload) the S-filter's jerk-limited stop leaves the links still
+  // (0.009 mm peak to peak, settled in 8 ms on the slow arc); without it the stop's acceleration
+  // step rings the reducers: 0.32 mm, 0.15 s (measured, docs/simulation.md).
+  const std::string unfiltered = "path: {paper_case: 5.2-arc-slow}\nplanner: {filter_taps: 0}\n";
   for (const auto& [key, limit] :
-       {std::pair<std::string, std::string>{"max_residual_vibration_mm", "0.2"},
-        {"max_settling_time_s", "0.05"}}) {
-    expect_says_no(key, kSlowArc + thresholds(key, limit),
-                   kSlowArc + kNoVelocityFeedforward + thresholds(key, limit));
+       {std::pair<std::string, std::string>{"max_residual_vibration_mm", "0.05"},
+        {"max_settling_time_s", "0.04"}}) {
+    expect_says_no(key, kSlowArc + thresholds(key, limit), unfiltered + thresholds(key, limit));
   }
 }
 
