@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -81,7 +81,6 @@ std::string enable_failure(const ethercat::Master& master, std::uint64_t cycles)
   }
   return out.str();
 }
-
 
 std::uint32_t rescaled(std::uint32_t counts, double scale) {
   const double x = std::round(counts * scale);

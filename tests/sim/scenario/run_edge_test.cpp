@@ -180,8 +180,8 @@ TEST_F(ScenarioRunEdges, AModelThatIsNotTheRobotIsRefusedByCheckAndRun) {
     SCOPED_TRACE(command);
     expect_refused(cli(command), other + ":5:8: model: MJCF model '", directory);
   }
-  EXPECT_NE(cli("check '" + other + "'").err.find("has no actuator named 'act1'"),
-            std::string::npos);
+  // The first part of the robot it lacks: the rotor of axis 1 (docs/robot-model.md).
+  EXPECT_NE(cli("check '" + other + "'").err.find("has no joint named 'm1'"), std::string::npos);
   const Result r = cli("check '" + wide + "'");
   expect_refused(r,
                  wide +
