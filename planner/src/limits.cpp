@@ -1,10 +1,20 @@
 #include "mrtsltp/planner/limits.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "mrtsltp/planner/realtime.hpp"
+
 namespace mrtsltp::planner {
+
+bool speed_is_representable(double v) {
+  const double lowest = RealtimePlanner::kMinFeedOverride * v;
+  return lowest * lowest >= DBL_MIN;
+}
+
+const double kMinRepresentableSpeed = std::sqrt(DBL_MIN) / RealtimePlanner::kMinFeedOverride;
 
 namespace {
 void validate_values(const Eigen::VectorXd& values, const char* what) {
@@ -31,6 +41,14 @@ void validate(const AxisLimits& limits) {
   }
   validate_values(limits.max_velocity, "max velocity");
   validate_values(limits.max_acceleration, "max acceleration");
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (!speed_is_representable(limits.max_velocity[j])) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.17g", limits.max_velocity[j]);
+      throw std::invalid_argument("max velocity of axis " + std::to_string(j + 1) + " is " + text +
+                                  ", below the lowest speed the planner can represent, 1.5e-151");
+    }
+  }
 }
 
 }  // namespace mrtsltp::planner

@@ -84,6 +84,9 @@ class RealtimePlanner::Impl {
   void replan_straight_at(std::int64_t sample);
   void command_issued();
   void command_answered(double time);
+  // Throws std::invalid_argument when the segment to `position` cannot be planned exactly.
+  void check_representable(const Eigen::Ref<const Eigen::VectorXd>& position, double length,
+                           double feed) const;
 
   AxisLimits limits_;
   PlannerOptions options_;
@@ -139,12 +142,47 @@ void RealtimePlanner::Impl::append(const Eigen::Ref<const Eigen::VectorXd>& posi
   if (std::isnan(feed) || !(feed > 0)) {
     throw std::invalid_argument("feed velocity must be > 0, got " + std::to_string(feed));
   }
-  if (!std::isfinite((position - window_.last_point()).norm())) {
-    throw std::invalid_argument("segment length overflows");
-  }
+  const double length = (position - window_.last_point()).norm();
+  if (!std::isfinite(length)) throw std::invalid_argument("segment length overflows");
+  if (!is_repeated_point(position, window_.last_point()))
+    check_representable(position, length, feed);
   // An adaptive window learns at once whether it needs more: the reverse pass runs as each
   // segment arrives (incrementally, a few steps each once the window covers what it needs).
   if (window_.append(position, feed) && window_.adaptive()) window_.update_bounds(caps_);
+}
+
+// A segment the plan can represent (issue 11: --vmax 1e-300 planned nothing). Its lowest speed
+// cap, at the lowest feed override, must square to a normal double (speed_is_representable: the
+// axes' V_max are checked at construction, the feed here), and its slowest traversal, from rest
+// to rest at that cap (L / v + v / A, the trapezoid of eq. 14-16; any faster cap or a start at
+// speed takes less), must last at most 2^53 periods, so that the block clock's sample counts and
+// times within the block stay exact integers and doubles (block_clock.hpp). V_i and A_i are those
+// of eq. 3, computed here without the segment's direction vector (append must not allocate).
+void RealtimePlanner::Impl::check_representable(const Eigen::Ref<const Eigen::VectorXd>& position,
+                                                double length, double feed) const {
+  if (!speed_is_representable(feed)) {
+    throw std::invalid_argument("feed velocity " + std::to_string(feed) +
+                                " is below the lowest speed the planner can represent, 1.5e-151");
+  }
+  double speed = feed, accel = std::numeric_limits<double>::infinity();
+  const Eigen::VectorXd& from = window_.last_point();
+  for (Eigen::Index j = 0; j < position.size(); ++j) {
+    const double share = std::abs(position[j] - from[j]) / length;  // |R_ij|
+    if (share == 0) continue;
+    speed = std::min(speed, limits_.max_velocity[j] / share);
+    accel = std::min(accel, limits_.max_acceleration[j] / share);
+  }
+  const double slowest = kMinFeedOverride * speed;
+  const double duration = length / slowest + slowest / accel;
+  constexpr double kMaxPeriods = 9007199254740992.0;  // 2^53
+  if (!(duration <= kMaxPeriods * options_.period)) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the segment would take up to %.3g s at the lowest feed override, more than 2^53 "
+                  "periods of %.3g s: V_max, A_max, the feed or the period is too small for it",
+                  duration, options_.period);
+    throw std::invalid_argument(text);
+  }
 }
 
 void RealtimePlanner::Impl::finish() { window_.finish(); }
