@@ -1,6 +1,8 @@
 // `mrtsltp plan INPUT.csv -o OUTPUT.csv --vmax V --amax A [options]` (docs/cli.md): plans the
 // input positions with the streaming planner, no simulation, and writes the sampled trajectory.
 #include <CLI/CLI.hpp>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -114,7 +116,9 @@ int parse_lookahead(const std::string& text) {
 }
 
 // "V" or "V1,V2,...,VN" -> one value per axis.
-Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& text, int axes) {
+// `speed_like`: a speed limit, refused below what the planner can represent.
+Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& text, int axes,
+                               bool speed_like = false) {
   std::vector<double> values;
   std::stringstream stream(text);
   std::string item;
@@ -124,6 +128,11 @@ Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& tex
     if (item.empty() || error != std::errc() || end != item.data() + item.size() ||
         !std::isfinite(v) || !(v > 0)) {
       throw UsageError(option + ": " + io::quoted(item) + " is not a finite number > 0");
+    }
+    if (speed_like && !planner::speed_is_representable(v)) {
+      throw UsageError(option + ": '" + item +
+                       "' is below the lowest speed the planner can represent, 1.5e-151 (its "
+                       "square at the lowest feed override underflows)");
     }
     values.push_back(v);
   }
@@ -135,15 +144,38 @@ Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& tex
   return Eigen::Map<const Eigen::VectorXd>(values.data(), axes);
 }
 
+// Refuses an output that is the input file itself (the same device and inode, whatever the
+// names: a link, a path through another directory, standard input redirected from it): writing
+// the plan would destroy what is being read.
+void refuse_output_over_input(const PlanArguments& args) {
+  struct stat input, output;
+  const bool input_known = args.input == "-" ? ::fstat(STDIN_FILENO, &input) == 0
+                                             : ::stat(args.input.c_str(), &input) == 0;
+  if (args.output == "-" || !input_known || ::stat(args.output.c_str(), &output) != 0) return;
+  if (input.st_dev == output.st_dev && input.st_ino == output.st_ino) {
+    throw UsageError("-o: '" + args.output + "' is the input file (" +
+                     (args.input == "-" ? std::string("standard input") : "'" + args.input + "'") +
+                     "); writing the plan there would destroy it");
+  }
+}
+
 void run_plan(const PlanArguments& args) {
-  std::ifstream in = io::open_input_file(args.input);
+  if (args.json && args.output == "-")
+    throw UsageError("--json: the summary goes to standard output, which -o - already takes");
+  refuse_output_over_input(args);
+  // A plan killed by SIGINT or SIGTERM leaves no OUTPUT.tmp.PID.N behind.
+  io::remove_temporaries_on_signal();
+  const std::string input_name = args.input == "-" ? "stdin" : args.input;
+  std::ifstream file_in;
+  if (args.input != "-") file_in = io::open_input_file(args.input);
+  std::istream& in = args.input == "-" ? std::cin : file_in;
   io::PositionTable table;
   try {
-    table = io::read_position_table(in, args.input);
+    table = io::read_position_table(in, input_name);
   } catch (const io::PositionTableError& e) {
     throw UsageError(e.what());
   }
-  planner::AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes),
+  planner::AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes, true),
                              parse_per_axis("--amax", args.amax, table.axes)};
   planner::PlannerOptions options;
   options.lookahead = parse_lookahead(args.lookahead);
@@ -195,7 +227,7 @@ void run_plan(const PlanArguments& args) {
     try {
       planner::fill_window(*planner, source);
     } catch (const std::invalid_argument& e) {
-      throw UsageError(args.input + ":" + std::to_string(table.lines[source.last_index()]) + ": " +
+      throw UsageError(input_name + ":" + std::to_string(table.lines[source.last_index()]) + ": " +
                        e.what());
     }
     const double t = planner->next_sample_time();
@@ -266,11 +298,13 @@ void add_plan_command(CLI::App& root) {
       "trajectory sampled every period: header t,q1..qN, first row the first position, last rows\n"
       "the last position at rest.");
   cmd->add_option("input", args->input,
-                  "CSV with header q1..qN (N = 1..32), optional t (times, s: feed of segment i is\n"
+                  "CSV (- : standard input) with header q1..qN (N = 1..32), optional t (times, s: feed of segment i is\n"
                   "L_i/(t_{i+1}-t_i)) or vf (feed of the segment starting on that row); neither:\n"
                   "unlimited feed")
       ->required();
-  cmd->add_option("-o,--output", args->output, "output CSV, written completely or not at all")
+  cmd->add_option("-o,--output", args->output,
+                  "output CSV (- : standard output), a file written completely or not at all; not\n"
+                  "the input")
       ->required();
   cmd->add_option("--vmax", args->vmax, "max velocity per axis, rad/s: one value or V1,...,VN")
       ->required();

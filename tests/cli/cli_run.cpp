@@ -30,14 +30,19 @@ std::string read_file(const std::string& path) {
 
 bool file_exists(const std::string& path) { return std::filesystem::exists(path); }
 
-CliResult run_cli(const std::string& arguments) { return run_cli_with_environment("", arguments); }
+std::string cli_path() { return MRTSLTP_CLI_PATH; }
 
-CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments) {
+CliResult run_cli(const std::string& arguments, const std::string& input_file) {
+  return run_cli_with_environment("", arguments, input_file);
+}
+
+CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments,
+                                   const std::string& input_file) {
   static int counter = 0;
   const std::string dir = temporary_directory("run" + std::to_string(counter++));
   const std::string out = dir + "/stdout", err = dir + "/stderr";
   const std::string command = environment + " " + std::string(MRTSLTP_CLI_PATH) + " " + arguments +
-                              " >" + out + " 2>" + err + " </dev/null";
+                              " >" + out + " 2>" + err + " <" + input_file;
   const int raw = std::system(command.c_str());
   CliResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

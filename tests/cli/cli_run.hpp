@@ -11,9 +11,14 @@ struct CliResult {
 };
 
 // `arguments` is appended to the executable's path as shell words (quote them as needed).
-CliResult run_cli(const std::string& arguments);
+// Standard input is `input_file` (default /dev/null).
+CliResult run_cli(const std::string& arguments, const std::string& input_file = "/dev/null");
 // The same with `environment` ("NAME=VALUE ...", shell words) set for the command only.
-CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments);
+CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments,
+                                   const std::string& input_file = "/dev/null");
+
+// The built executable.
+std::string cli_path();
 
 // A fresh empty directory for one test's files.
 std::string temporary_directory(const std::string& name);
