@@ -176,7 +176,7 @@ void RealtimePlanner::Impl::check_representable(const Eigen::Ref<const Eigen::Ve
   const double duration = length / slowest + slowest / accel;
   constexpr double kMaxPeriods = 9007199254740992.0;  // 2^53
   if (!(duration <= kMaxPeriods * options_.period)) {
-    char text[160];
+    char text[256];
     std::snprintf(text, sizeof text,
                   "the segment would take up to %.3g s at the lowest feed override, more than 2^53 "
                   "periods of %.3g s: V_max, A_max, the feed or the period is too small for it",

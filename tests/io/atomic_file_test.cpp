@@ -84,14 +84,41 @@ TEST(AtomicFile, FailuresNameThePathAndLeaveNothingBehind) {
   } catch (const FileError& e) {
     EXPECT_THAT(e.what(), HasSubstr("missing/out.csv: cannot create the output file"));
   }
-  fs::create_directory(dir / "taken");  // rename onto a directory fails
+  fs::create_directory(dir / "taken");  // a directory is refused before anything is written
   try {
     write_file_atomic((dir / "taken").string(), "x");
     FAIL() << "expected FileError";
   } catch (const FileError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("taken: cannot move the finished output into place"));
+    EXPECT_THAT(e.what(), HasSubstr("taken: cannot write the output file: Is a directory"));
   }
-  EXPECT_EQ(names_in(dir), std::vector<std::string>{"taken"}) << "temporary file left";
+  try {  // a directory that appears while writing: the rename onto it fails
+    AtomicFile file((dir / "late").string());
+    file.stream() << "x";
+    fs::create_directory(dir / "late");
+    file.commit();
+    FAIL() << "expected FileError";
+  } catch (const FileError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("late: cannot move the finished output into place"));
+  }
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"late", "taken"})) << "temporary file left";
+}
+
+TEST(AtomicFile, ADeviceIsWrittenDirectly) {
+  AtomicFile file("/dev/null");
+  EXPECT_TRUE(file.direct());
+  file.stream() << "anything\n";
+  EXPECT_NO_THROW(file.commit());
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+}
+
+TEST(AtomicFile, ThroughASymbolicLinkTheFileIsReplacedAndTheLinkStays) {
+  const fs::path dir = scratch("link");
+  write_file_atomic((dir / "real.csv").string(), "old\n");
+  fs::create_symlink(dir / "real.csv", dir / "link.csv");
+  write_file_atomic((dir / "link.csv").string(), "new\n");
+  EXPECT_TRUE(fs::is_symlink(dir / "link.csv"));
+  EXPECT_EQ(read(dir / "real.csv"), "new\n");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"link.csv", "real.csv"}));
 }
 
 }  // namespace
