@@ -1,8 +1,8 @@
 // `mrtsltp plan INPUT.csv -o OUTPUT.csv --vmax V --amax A [options]` (docs/cli.md): plans the
 // input positions with the streaming planner, no simulation, and writes the sampled trajectory.
-#include <CLI/CLI.hpp>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -298,7 +298,8 @@ void add_plan_command(CLI::App& root) {
       "trajectory sampled every period: header t,q1..qN, first row the first position, last rows\n"
       "the last position at rest.");
   cmd->add_option("input", args->input,
-                  "CSV (- : standard input) with header q1..qN (N = 1..32), optional t (times, s: feed of segment i is\n"
+                  "CSV (- : standard input) with header q1..qN (N = 1..32), optional t (times, s: "
+                  "feed of segment i is\n"
                   "L_i/(t_{i+1}-t_i)) or vf (feed of the segment starting on that row); neither:\n"
                   "unlimited feed")
       ->required();

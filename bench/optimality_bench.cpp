@@ -1,6 +1,6 @@
 // How far the planner's durations are from time-optimal, as a reported figure: over a corpus of
-// random sharp 6-axis polylines, the paper's cases (joint paths of robot/path.hpp) and dense curves,
-// the planned duration against the phase-plane optimum of the path the trajectory actually
+// random sharp 6-axis polylines, the paper's cases (joint paths of robot/path.hpp) and dense
+// curves, the planned duration against the phase-plane optimum of the path the trajectory actually
 // followed (tests/planner/time_optimal.hpp, the tests' own reference: same limits, same corner
 // deviations). Counters: median and max of the ratio, per family and over all. Run:
 // build/bin/optimality_bench (README.md, "Performance").
@@ -39,8 +39,8 @@ double ratio(const Waypoints& path, const AxisLimits& limits) {
   std::size_t end = samples.size() - 1;
   while (end > 0 && samples[end - 1] == samples.back()) --end;
   const double planned = static_cast<double>(end) * options.period;
-  return planned / mrtsltp::planner::testing::time_optimal_duration(
-                       samples, limits.max_velocity, limits.max_acceleration, 1e-4);
+  return planned / mrtsltp::planner::testing::time_optimal_duration(samples, limits.max_velocity,
+                                                                    limits.max_acceleration, 1e-4);
 }
 
 std::vector<Waypoints> sharp_polylines(int count) {
@@ -66,7 +66,8 @@ std::vector<Waypoints> dense_curves() {
     Waypoints w;
     for (int i = 0; i < n; ++i) {
       Eigen::VectorXd p(6);
-      for (int j = 0; j < 6; ++j) p[j] = 0.8 * std::sin(2 * M_PI * (0.5 + 0.3 * j) * i / (n - 1.0) + j);
+      for (int j = 0; j < 6; ++j)
+        p[j] = 0.8 * std::sin(2 * M_PI * (0.5 + 0.3 * j) * i / (n - 1.0) + j);
       w.positions.push_back(p);
     }
     paths.push_back(w);

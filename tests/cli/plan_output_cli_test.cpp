@@ -64,9 +64,8 @@ TEST_F(PlanOutputCli, AnOutputThatIsTheInputIsRefusedWhateverItsName) {
   ASSERT_EQ(::symlink(in().c_str(), (dir_ + "/soft.csv").c_str()), 0);
   const std::string before = read_file(in());
   for (const std::string& target :
-       {in(), dir_ + "/hard.csv", dir_ + "/soft.csv", dir_ + "/../" +
-                                                          std::filesystem::path(dir_).filename().string() +
-                                                          "/in.csv"}) {
+       {in(), dir_ + "/hard.csv", dir_ + "/soft.csv",
+        dir_ + "/../" + std::filesystem::path(dir_).filename().string() + "/in.csv"}) {
     const CliResult r = run_cli("plan " + in() + " -o " + target + limits_);
     EXPECT_EQ(r.status, 2) << target;
     EXPECT_NE(r.err.find("is the input file"), std::string::npos) << r.err;
@@ -119,8 +118,8 @@ void expect_signal_removes_the_temporary(const std::string& dir, int signal) {
     csv += std::to_string(i * 1e-3) + "," + std::to_string((i % 2) * 1e-3) + "\n";
   write_file(dir + "/big.csv", csv);
   const std::string exe = cli_path(), out = dir + "/out.csv";
-  std::vector<std::string> words{exe,    "plan",   dir + "/big.csv", "-o", out, "--vmax",
-                                 "0.05", "--amax", "20"};
+  std::vector<std::string> words{exe,      "plan", dir + "/big.csv", "-o", out,
+                                 "--vmax", "0.05", "--amax",         "20"};
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
