@@ -169,14 +169,19 @@ void run_plan(const PlanArguments& args) {
   std::ifstream file_in;
   if (args.input != "-") file_in = io::open_input_file(args.input);
   std::istream& in = args.input == "-" ? std::cin : file_in;
-  io::PositionTable table;
+  // Streamed: positions are read as the planner takes them, samples written as they are made, so
+  // memory is the planner's window whatever the input's length (docs/cli.md).
+  std::unique_ptr<io::PositionReader> reader;
+  std::unique_ptr<io::PositionStream> source;
   try {
-    table = io::read_position_table(in, input_name);
+    reader = std::make_unique<io::PositionReader>(in, input_name);
+    source = std::make_unique<io::PositionStream>(*reader);
   } catch (const io::PositionTableError& e) {
     throw UsageError(e.what());
   }
-  planner::AxisLimits limits{parse_per_axis("--vmax", args.vmax, table.axes, true),
-                             parse_per_axis("--amax", args.amax, table.axes)};
+  const int axes = reader->axes();
+  planner::AxisLimits limits{parse_per_axis("--vmax", args.vmax, axes, true),
+                             parse_per_axis("--amax", args.amax, axes)};
   planner::PlannerOptions options;
   options.lookahead = parse_lookahead(args.lookahead);
   options.period = args.period;
@@ -188,8 +193,7 @@ void run_plan(const PlanArguments& args) {
       throw UsageError("--max-jerk: give either --max-jerk or --filter-taps, not both");
     try {
       filter_taps = planner::s_filter_taps_for_jerk(
-          limits.max_acceleration, parse_per_axis("--max-jerk", args.max_jerk, table.axes),
-          args.period);
+          limits.max_acceleration, parse_per_axis("--max-jerk", args.max_jerk, axes), args.period);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--max-jerk: ") + e.what());
     }
@@ -203,32 +207,30 @@ void run_plan(const PlanArguments& args) {
   io::CommandSchedule schedule = parse_commands(args);
   std::unique_ptr<planner::RealtimePlanner> planner;
   try {
-    planner =
-        std::make_unique<planner::RealtimePlanner>(limits, options, table.waypoints.positions[0]);
+    planner = std::make_unique<planner::RealtimePlanner>(limits, options, source->start());
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   std::unique_ptr<planner::SFilter> filter;
-  if (filter_taps > 0)
-    filter = std::make_unique<planner::SFilter>(filter_taps, table.waypoints.positions[0]);
+  if (filter_taps > 0) filter = std::make_unique<planner::SFilter>(filter_taps, source->start());
 
   io::AtomicFile file(args.output);
   std::ostream& out = file.stream();
   out << "t";
-  for (int j = 1; j <= table.axes; ++j) out << ",q" << j;
+  for (int j = 1; j <= axes; ++j) out << ",q" << j;
   out << "\n";
 
   const auto wall_start = std::chrono::steady_clock::now();
-  planner::WaypointSource source(table.waypoints);
-  Eigen::VectorXd planned(table.axes), sample(table.axes), previous(table.axes);
+  Eigen::VectorXd planned(axes), sample(axes), previous(axes);
   long long samples = 0, rest_run = 0;
   double rest_since = 0;
   while (true) {
     try {
-      planner::fill_window(*planner, source);
+      planner::fill_window(*planner, *source);
+    } catch (const io::PositionTableError& e) {
+      throw UsageError(e.what());  // the reader's, with its line and column
     } catch (const std::invalid_argument& e) {
-      throw UsageError(input_name + ":" + std::to_string(table.lines[source.last_index()]) + ": " +
-                       e.what());
+      throw UsageError(input_name + ":" + std::to_string(source->line()) + ": " + e.what());
     }
     const double t = planner->next_sample_time();
     schedule.deliver(*planner);
@@ -266,9 +268,9 @@ void run_plan(const PlanArguments& args) {
     nlohmann::ordered_json summary;
     summary["duration_s"] = rest_since;
     summary["segments"] = planner->segments_appended();
-    summary["points"] = table.waypoints.positions.size();
+    summary["points"] = source->rows();
     summary["samples"] = samples;
-    summary["axes"] = table.axes;
+    summary["axes"] = axes;
     if (options.lookahead == planner::kAdaptiveLookahead) {
       summary["lookahead"] = "auto";
     } else {

@@ -119,12 +119,12 @@ class Reader {
       roles_.push_back(role);
       names_.push_back(name);
     }
-    table_.axes = rules_.axes > 0 ? rules_.axes : highest;
-    if (table_.axes == 0) fail(line, 1, "", "the header names no position column q1..qN");
-    for (int j = 0; j < table_.axes; ++j) {
+    axes_ = rules_.axes > 0 ? rules_.axes : highest;
+    if (axes_ == 0) fail(line, 1, "", "the header names no position column q1..qN");
+    for (int j = 0; j < axes_; ++j) {
       if (std::find(roles_.begin(), roles_.end(), j) == roles_.end()) {
         fail(line, 1, "q" + std::to_string(j + 1),
-             "column is missing (the header has q1..q" + std::to_string(table_.axes) + ")");
+             "column is missing (the header has q1..q" + std::to_string(axes_) + ")");
       }
     }
     const bool times = std::find(roles_.begin(), roles_.end(), kTime) != roles_.end();
@@ -133,7 +133,7 @@ class Reader {
   }
 
   // `end_column`: the column just after the line's last character, where a missing field would be.
-  void row(int line, const std::vector<Field>& fields, int end_column) {
+  void row(int line, const std::vector<Field>& fields, int end_column, PositionRow& out) {
     if (fields.size() < roles_.size()) {
       fail(line, end_column, names_[fields.size()],
            "missing: the row has " + std::to_string(fields.size()) + " fields, the header has " +
@@ -144,7 +144,7 @@ class Reader {
            "the row has " + std::to_string(fields.size()) + " fields, the header has " +
                std::to_string(roles_.size()));
     }
-    if (table_.waypoints.positions.size() == rules_.max_rows)
+    if (rows_ == rules_.max_rows)
       fail(line, 1, "", "more than " + std::to_string(rules_.max_rows) + " rows");
     // The previous row's feed is used now that a segment starts on it (the last one's is not).
     if (pending_feed_ && !(pending_feed_->value > 0)) {
@@ -152,7 +152,8 @@ class Reader {
            "feed velocity must be > 0, got " + io::quoted(pending_feed_->text));
     }
     pending_feed_.reset();
-    Eigen::VectorXd q(table_.axes);
+    Eigen::VectorXd& q = out.position;
+    q.resize(axes_);
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const double value = number(line, fields[c], names_[c]);
       if (roles_[c] >= 0) {
@@ -162,35 +163,39 @@ class Reader {
           if (!problem.empty()) fail(line, fields[c].column, names_[c], problem);
         }
       } else if (roles_[c] == kTime) {
-        if (!table_.waypoints.times.empty() && !(value > table_.waypoints.times.back()))
+        if (rows_ > 0 && !(value > last_time_))
           fail(line, fields[c].column, "t", "times must increase strictly");
-        table_.waypoints.times.push_back(value);
+        last_time_ = out.time = value;
       } else {
-        table_.waypoints.feeds.push_back(value);
+        out.feed = value;
         pending_feed_ = PendingFeed{value, line, fields[c].column, std::string(fields[c].text)};
       }
     }
-    table_.waypoints.positions.push_back(std::move(q));
-    table_.lines.push_back(line);
+    out.line = line;
+    if (rows_ == 0) {
+      first_position_ = q;
+    } else if (!distinct_) {
+      distinct_ = !planner::is_repeated_point(q, first_position_);
+    }
+    ++rows_;
   }
 
-  PositionTable finish(int last_line) {
+  // The checks only the end of the text can make.
+  void finish(int last_line) const {
     if (roles_.empty())
       fail(last_line, 0, "", "the file is empty: expected a header line q1,...,qN");
-    bool distinct = false;
-    for (std::size_t i = 1; i < table_.waypoints.positions.size() && !distinct; ++i) {
-      distinct =
-          !planner::is_repeated_point(table_.waypoints.positions[i], table_.waypoints.positions[0]);
-    }
-    if (!distinct) {
+    if (!distinct_) {
       fail(0, 0, "",
            "needs at least 2 distinct positions, found " +
-               std::string(table_.waypoints.positions.empty() ? "no data rows" : "only one"));
+               std::string(rows_ == 0 ? "no data rows" : "only one"));
     }
-    return std::move(table_);
   }
 
   bool has_header() const { return !roles_.empty(); }
+  int axes() const { return axes_; }
+  bool has_role(int role) const {
+    return std::find(roles_.begin(), roles_.end(), role) != roles_.end();
+  }
 
  private:
   double number(int line, const Field& f, const std::string& field) const {
@@ -219,35 +224,117 @@ class Reader {
   std::vector<int> roles_;
   std::vector<std::string> names_;  // as shown in messages
   std::optional<PendingFeed> pending_feed_;
-  PositionTable table_;
+  int axes_ = 0;
+  std::size_t rows_ = 0;
+  double last_time_ = 0;
+  Eigen::VectorXd first_position_;
+  bool distinct_ = false;  // a row differs from the first
 };
 
 }  // namespace
 
+class PositionReader::Impl {
+ public:
+  Impl(std::istream& in, std::string name, PositionTableRules rules)
+      : in_(in), name_(std::move(name)), rules_(std::move(rules)), reader_(name_, rules_) {}
+
+  // The next header or data line's fields into `fields`; false at the end of the text.
+  bool next_fields(std::vector<Field>& fields, int& end_column) {
+    while (read_line(*in_.rdbuf(), text_)) {
+      ++line_;
+      if (text_.size() > kMaxLineBytes) {
+        reader_.fail(line_, static_cast<int>(kMaxLineBytes) + 1, "",
+                     "the line is longer than " + std::to_string(kMaxLineBytes) +
+                         " bytes, the longest a position CSV may have");
+      }
+      if (line_ == 1 && text_.rfind("\xEF\xBB\xBF", 0) == 0)
+        text_.erase(0, 3);  // a UTF-8 byte order mark
+      const std::string_view trimmed = trim(text_);
+      if (trimmed.empty() || trimmed.front() == '#') continue;
+      fields = split(text_);
+      end_column = static_cast<int>(trim_end(text_).size()) + 1;
+      return true;
+    }
+    return false;
+  }
+
+  std::istream& in_;
+  std::string name_;
+  PositionTableRules rules_;
+  Reader reader_;
+  std::string text_;
+  int line_ = 0;
+};
+
+PositionReader::PositionReader(std::istream& in, std::string name, PositionTableRules rules)
+    : impl_(std::make_unique<Impl>(in, std::move(name), std::move(rules))) {
+  std::vector<Field> fields;
+  int end_column = 0;
+  if (!impl_->next_fields(fields, end_column)) impl_->reader_.finish(impl_->line_);  // empty
+  impl_->reader_.header(impl_->line_, fields);
+}
+
+PositionReader::~PositionReader() = default;
+
+int PositionReader::axes() const { return impl_->reader_.axes(); }
+bool PositionReader::has_times() const { return impl_->reader_.has_role(kTime); }
+bool PositionReader::has_feeds() const { return impl_->reader_.has_role(kFeed); }
+
+bool PositionReader::next(PositionRow& row) {
+  std::vector<Field> fields;
+  int end_column = 0;
+  if (!impl_->next_fields(fields, end_column)) {
+    impl_->reader_.finish(impl_->line_);
+    return false;
+  }
+  impl_->reader_.row(impl_->line_, fields, end_column, row);
+  return true;
+}
+
+PositionStream::PositionStream(PositionReader& reader) : reader_(reader) {
+  if (!reader_.next(current_)) return;  // unreachable: the end's check throws without rows
+  rows_ = 1;
+}
+
+bool PositionStream::exhausted() {
+  if (!has_ahead_ && !at_end_) {
+    has_ahead_ = reader_.next(ahead_);
+    at_end_ = !has_ahead_;
+    if (has_ahead_) ++rows_;
+  }
+  return at_end_;
+}
+
+const Eigen::VectorXd* PositionStream::next(double& feed) {
+  if (exhausted()) return nullptr;
+  std::swap(previous_, current_);
+  std::swap(current_, ahead_);
+  has_ahead_ = false;
+  // As planner::feed_of_segment_ending_at: from the times, from the previous row's vf, or none; a
+  // repeated point (merged by the planner) has none.
+  feed = std::numeric_limits<double>::infinity();
+  if (reader_.has_times()) {
+    const double length = (current_.position - previous_.position).norm();
+    if (length > 0) feed = length / (current_.time - previous_.time);
+  } else if (reader_.has_feeds()) {
+    feed = previous_.feed;
+  }
+  return &current_.position;
+}
+
 PositionTable read_position_table(std::istream& in, const std::string& name,
                                   const PositionTableRules& rules) {
-  Reader reader(name, rules);
-  std::string text;
-  int line = 0;
-  while (read_line(*in.rdbuf(), text)) {
-    ++line;
-    if (text.size() > kMaxLineBytes) {
-      reader.fail(line, static_cast<int>(kMaxLineBytes) + 1, "",
-                  "the line is longer than " + std::to_string(kMaxLineBytes) +
-                      " bytes, the longest a position CSV may have");
-    }
-    if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0)
-      text.erase(0, 3);  // a UTF-8 byte order mark
-    const std::string_view trimmed = trim(text);
-    if (trimmed.empty() || trimmed.front() == '#') continue;
-    const std::vector<Field> fields = split(text);
-    if (reader.has_header()) {
-      reader.row(line, fields, static_cast<int>(trim_end(text).size()) + 1);
-    } else {
-      reader.header(line, fields);
-    }
+  PositionReader reader(in, name, rules);
+  PositionTable table;
+  table.axes = reader.axes();
+  PositionRow row;
+  while (reader.next(row)) {
+    table.waypoints.positions.push_back(row.position);
+    if (reader.has_times()) table.waypoints.times.push_back(row.time);
+    if (reader.has_feeds()) table.waypoints.feeds.push_back(row.feed);
+    table.lines.push_back(row.line);
   }
-  return reader.finish(line);
+  return table;
 }
 
 }  // namespace mrtsltp::io
