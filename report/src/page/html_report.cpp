@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "html_text.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
 
 namespace mrtsltp::report {
@@ -32,39 +33,6 @@ tr.pass td.status{color:#1b5e20;font-weight:bold}tr.fail td.status{color:#b71c1c
 figure{margin:1.5em 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}
 figcaption{color:#444;margin-top:.3em}
 )";
-
-std::string escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-// Percent-encodes everything but unreserved characters and '/', so a file name with spaces or
-// '#' still resolves to the file.
-std::string url_path(const std::string& path) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
-  std::string out;
-  for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == '/') {
-      out += static_cast<char>(c);
-    } else {
-      out += '%';
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  return out;
-}
 
 std::string number(double v) {
   if (std::isnan(v)) {
@@ -93,32 +61,33 @@ void check_image(const fs::path& dir, const ReportImage& image) {
 }
 
 std::string shown(const std::string& text, double value, const std::string& unit) {
-  return text.empty() ? number(value) + unit : escape(text);
+  return text.empty() ? number(value) + unit : html_escape(text);
 }
 
 void write_thresholds(std::ostringstream& html, const std::vector<ThresholdRow>& rows) {
   html << "<h2>Thresholds</h2>\n<table>\n<thead><tr><th>threshold</th><th>value</th>"
           "<th></th><th>limit</th><th>result</th></tr></thead>\n<tbody>\n";
   for (const ThresholdRow& r : rows) {
-    const std::string unit = r.unit.empty() ? "" : " " + escape(r.unit);
-    html << "<tr class=\"" << (r.passed ? "pass" : "fail") << "\"><td>" << escape(r.name)
+    const std::string unit = r.unit.empty() ? "" : " " + html_escape(r.unit);
+    html << "<tr class=\"" << (r.passed ? "pass" : "fail") << "\"><td>" << html_escape(r.name)
          << "</td><td class=\"num\">" << shown(r.value_text, r.value, unit) << "</td><td>"
-         << escape(r.comparison) << "</td><td class=\"num\">" << shown(r.limit_text, r.limit, unit)
-         << "</td><td class=\"status\">" << (r.passed ? "PASS" : "FAIL") << "</td></tr>\n";
+         << html_escape(r.comparison) << "</td><td class=\"num\">"
+         << shown(r.limit_text, r.limit, unit) << "</td><td class=\"status\">"
+         << (r.passed ? "PASS" : "FAIL") << "</td></tr>\n";
   }
   html << "</tbody>\n</table>\n";
 }
 
 void write_table(std::ostringstream& html, const ReportTable& table) {
-  html << "<h2>" << escape(table.heading) << "</h2>\n<table>\n<thead><tr>";
+  html << "<h2>" << html_escape(table.heading) << "</h2>\n<table>\n<thead><tr>";
   for (const std::string& c : table.columns) {
-    html << "<th>" << escape(c) << "</th>";
+    html << "<th>" << html_escape(c) << "</th>";
   }
   html << "</tr></thead>\n<tbody>\n";
   for (const auto& row : table.rows) {
     html << "<tr>";
     for (const std::string& cell : row) {
-      html << "<td>" << escape(cell) << "</td>";
+      html << "<td>" << html_escape(cell) << "</td>";
     }
     html << "</tr>\n";
   }
@@ -151,15 +120,15 @@ void write_html_report(const std::string& path, const HtmlReport& report) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       << "<title>" << escape(report.title) << "</title>\n<style>" << kStyle << "</style>\n"
-       << "</head>\n<body>\n<h1>" << escape(report.title) << "</h1>\n"
+       << "<title>" << html_escape(report.title) << "</title>\n<style>" << kStyle << "</style>\n"
+       << "</head>\n<body>\n<h1>" << html_escape(report.title) << "</h1>\n"
        << "<p><span class=\"verdict " << (verdict ? "pass" : "fail") << "\">"
        << (verdict ? "PASS" : "FAIL") << "</span> " << passed << " of " << report.thresholds.size()
        << " thresholds passed</p>\n";
   if (!report.facts.empty()) {
     html << "<dl class=\"facts\">\n";
     for (const auto& [key, value] : report.facts) {
-      html << "<dt>" << escape(key) << "</dt><dd>" << escape(value) << "</dd>\n";
+      html << "<dt>" << html_escape(key) << "</dt><dd>" << html_escape(value) << "</dd>\n";
     }
     html << "</dl>\n";
   }
@@ -170,10 +139,10 @@ void write_html_report(const std::string& path, const HtmlReport& report) {
     write_table(html, table);
   }
   for (const ReportSection& section : report.sections) {
-    html << "<h2>" << escape(section.heading) << "</h2>\n";
+    html << "<h2>" << html_escape(section.heading) << "</h2>\n";
     for (const ReportImage& image : section.images) {
-      html << "<figure><img src=\"" << escape(url_path(image.path)) << "\" alt=\""
-           << escape(image.caption) << "\"><figcaption>" << escape(image.caption)
+      html << "<figure><img src=\"" << html_escape(html_url_path(image.path)) << "\" alt=\""
+           << html_escape(image.caption) << "\"><figcaption>" << html_escape(image.caption)
            << "</figcaption></figure>\n";
     }
   }
