@@ -24,7 +24,8 @@ if(MRTSLTP_BUILD_SIM)
   target_compile_definitions(mrtsltp PRIVATE MRTSLTP_WITH_SIM=1)
 
   add_executable(mrtsltp-sim sim_main.cpp run_command.cpp run_scenario.cpp output_folder.cpp
-                 workers.cpp shard.cpp check_command.cpp report_command.cpp)
+                 workers.cpp shard.cpp check_command.cpp report_command.cpp merge_command.cpp
+                 baseline.cpp)
   target_link_libraries(mrtsltp-sim PRIVATE mrtsltp_cli mrtsltp::report mrtsltp::sim
                         mrtsltp::scenario nlohmann_json::nlohmann_json)
   add_dependencies(mrtsltp mrtsltp-sim)  # `mrtsltp run` needs its sibling

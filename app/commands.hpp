@@ -29,5 +29,6 @@ void add_path_command(CLI::App& root);         // the paper's cases as planner i
 void add_run_command(CLI::App& root);
 void add_check_command(CLI::App& root);
 void add_report_command(CLI::App& root);  // re-render a run's report (app/report_command.cpp)
+void add_merge_command(CLI::App& root);   // suite outputs (shards) as one (app/merge_command.cpp)
 
 }  // namespace mrtsltp::app

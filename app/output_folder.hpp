@@ -10,7 +10,8 @@ namespace mrtsltp::app {
 
 // Creates `folder` (and its parents) if needed and proves it writable by creating and removing a
 // file in it; `subfolders` (the runs of a suite) must not exist as anything but folders. Throws
-// UsageError "--output: ...".
-void prepare_output_folder(const std::string& folder, const std::vector<std::string>& subfolders);
+// UsageError "WHERE: ...", WHERE naming the option or argument that gave the folder.
+void prepare_output_folder(const std::string& folder, const std::vector<std::string>& subfolders,
+                           const std::string& where = "--output");
 
 }  // namespace mrtsltp::app

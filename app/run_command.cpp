@@ -13,9 +13,11 @@
 #include <optional>
 #include <set>
 
+#include "baseline.hpp"
 #include "commands.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/report/files/suite.hpp"
+#include "mrtsltp/report/page/suite_page.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "output_folder.hpp"
@@ -34,6 +36,8 @@ struct RunArguments {
   bool no_render = false;
   int jobs = 0;  // 0: the number of processors
   std::string shard;
+  std::string baseline;
+  std::vector<std::string> tolerances;
   bool worker = false;  // internal: one scenario of a suite, nothing on stdout
 };
 
@@ -86,6 +90,18 @@ void print_result(const report::ScenarioResult& r) {
     if (!t.passed) std::cout << "     " << t.name << ": " << t.detail << "\n";
   }
   if (!r.error.empty() && r.thresholds.empty()) std::cout << "     error: " << r.error << "\n";
+  for (const report::FigureComparison& f : r.baseline.figures) {
+    if (f.verdict == report::FigureComparison::Verdict::Same) continue;
+    std::cout << "     ";
+    if (f.verdict == report::FigureComparison::Verdict::Worse) {
+      std::cout << "worse than the baseline: " << f.figure << " " << f.value << " > " << f.allowed
+                << " allowed (baseline " << f.baseline << ")\n";
+    } else {
+      std::cout << "better than the baseline: " << f.figure << " " << f.value << " < " << f.baseline
+                << "\n";
+    }
+  }
+  if (r.baseline.missing) std::cout << "     not in the baseline\n";
   std::cout << std::flush;
 }
 
@@ -113,7 +129,8 @@ report::ScenarioResult collect(const std::string& output, const std::string& nam
   }
 }
 
-void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite) {
+void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite,
+               const std::optional<Baseline>& baseline) {
   std::vector<std::vector<std::string>> jobs;
   for (const SuiteEntry& e : suite) {
     std::vector<std::string> job = {"run", e.file, "-o", args.output + "/" + e.scenario.name,
@@ -126,6 +143,7 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite) {
   run_workers(jobs, args.jobs > 0 ? args.jobs : processor_count(),
               [&](std::size_t i, const WorkerEnd& end) {
                 results[i] = collect(args.output, suite[i].scenario.name, end);
+                if (baseline) baseline->compare(*results[i]);
                 // Exit 3 or a signal: a defect of ours, reported once the suite is complete.
                 if (end.signal != 0 || end.status > 2) ++defects;
                 print_result(*results[i]);
@@ -139,6 +157,7 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite) {
   }
   io::write_file_atomic(args.output + "/runs.json", report::runs_json(list));
   io::write_file_atomic(args.output + "/junit.xml", report::suite_junit_xml("mrtsltp", list));
+  report::write_suite_page(args.output + "/index.html", "Suite " + args.output, list);
   std::cout << list.size() - failed << " passed, " << failed << " failed\n";
   if (defects > 0)
     throw std::runtime_error(std::to_string(defects) +
@@ -152,7 +171,15 @@ void run(const RunArguments& args) {
   if (args.jobs < 0) throw UsageError("--jobs: " + std::to_string(args.jobs) + " is below 1");
   std::vector<SuiteEntry> suite = load_suite(args.inputs);
   const bool single = args.inputs.size() == 1 && suite.size() == 1 &&
-                      !std::filesystem::is_directory(args.inputs.front()) && args.shard.empty();
+                      !std::filesystem::is_directory(args.inputs.front()) && args.shard.empty() &&
+                      args.baseline.empty();
+  std::optional<Baseline> baseline;
+  if (!args.baseline.empty()) {
+    baseline.emplace(args.baseline);
+    for (const std::string& t : args.tolerances) baseline->set_tolerance(t);
+  } else if (!args.tolerances.empty()) {
+    throw UsageError("--tolerance: only with --baseline");
+  }
   if (single || args.worker) {
     prepare_output_folder(args.output, {});
     run_single(args, suite.front().scenario);
@@ -172,7 +199,7 @@ void run(const RunArguments& args) {
   std::vector<std::string> names;
   for (const SuiteEntry& e : suite) names.push_back(e.scenario.name);
   prepare_output_folder(args.output, names);
-  run_suite(args, suite);
+  run_suite(args, suite, baseline);
 }
 
 }  // namespace
@@ -195,6 +222,12 @@ void add_run_command(CLI::App& root) {
       "--shard", args->shard,
       "run only part I of N (1 <= I <= N) of the suite, by a hash of each name;\n"
       "without it, a Kubernetes Indexed Job or Slurm job array is used (docs/scale.md)");
+  cmd->add_option("--baseline", args->baseline,
+                  "compare each scenario's figures with the same-named run in this earlier\n"
+                  "suite output (its runs.json); worse by more than the tolerance fails");
+  cmd->add_option("--tolerance", args->tolerances,
+                  "FIGURE=RELATIVE[,FLOOR]: how much worse FIGURE may get than the baseline\n"
+                  "(default 0.1, with a floor per figure; docs/scale.md); repeatable");
   cmd->add_flag("--worker", args->worker, "internal: one scenario of a suite")->group("");
   cmd->callback([args] { run(*args); });
 }

@@ -16,7 +16,7 @@ namespace mrtsltp::app {
 
 bool is_sim_command(const char* name) {
   const std::string_view command(name);
-  return command == "run" || command == "check" || command == "report";
+  return command == "run" || command == "check" || command == "report" || command == "merge";
 }
 
 void add_sim_command_summaries(CLI::App& root) {
@@ -28,6 +28,9 @@ void add_sim_command_summaries(CLI::App& root) {
                       "(mrtsltp check --help)");
   root.add_subcommand("report",
                       "Re-render the report of a run from its files (mrtsltp report --help)");
+  root.add_subcommand("merge",
+                      "Merge suite outputs (shards) into one runs.json, junit.xml and page "
+                      "(mrtsltp merge --help)");
 }
 
 int hand_over_to_sim(char** argv) {

@@ -16,5 +16,6 @@ int main(int argc, char** argv) {
   mrtsltp::app::add_run_command(root);
   mrtsltp::app::add_check_command(root);
   mrtsltp::app::add_report_command(root);
+  mrtsltp::app::add_merge_command(root);
   return mrtsltp::app::run_command_line(root, argc, argv);
 }

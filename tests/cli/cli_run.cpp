@@ -32,16 +32,15 @@ bool file_exists(const std::string& path) { return std::filesystem::exists(path)
 
 std::string cli_path() { return MRTSLTP_CLI_PATH; }
 
-CliResult run_cli(const std::string& arguments, const std::string& input_file) {
-  return run_cli_with_environment("", arguments, input_file);
-}
+namespace {
 
-CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments,
-                                   const std::string& input_file) {
+// `prefix` goes before the executable in the shell command: variables, or a `cd DIR &&`.
+CliResult run_with_prefix(const std::string& prefix, const std::string& arguments,
+                          const std::string& input_file) {
   static int counter = 0;
   const std::string dir = temporary_directory("run" + std::to_string(counter++));
   const std::string out = dir + "/stdout", err = dir + "/stderr";
-  const std::string command = environment + " " + std::string(MRTSLTP_CLI_PATH) + " " + arguments +
+  const std::string command = prefix + " " + std::string(MRTSLTP_CLI_PATH) + " " + arguments +
                               " >" + out + " 2>" + err + " <" + input_file;
   const int raw = std::system(command.c_str());
   CliResult r;
@@ -50,6 +49,21 @@ CliResult run_cli_with_environment(const std::string& environment, const std::st
   r.err = read_file(err);
   std::filesystem::remove_all(dir);
   return r;
+}
+
+}  // namespace
+
+CliResult run_cli(const std::string& arguments, const std::string& input_file) {
+  return run_with_prefix("", arguments, input_file);
+}
+
+CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments,
+                                   const std::string& input_file) {
+  return run_with_prefix(environment, arguments, input_file);
+}
+
+CliResult run_cli_in(const std::string& directory, const std::string& arguments) {
+  return run_with_prefix("cd '" + directory + "' &&", arguments, "/dev/null");
 }
 
 }  // namespace mrtsltp::app::testing

@@ -16,6 +16,8 @@ CliResult run_cli(const std::string& arguments, const std::string& input_file = 
 // The same with `environment` ("NAME=VALUE ...", shell words) set for the command only.
 CliResult run_cli_with_environment(const std::string& environment, const std::string& arguments,
                                    const std::string& input_file = "/dev/null");
+// The same in the working directory `directory`.
+CliResult run_cli_in(const std::string& directory, const std::string& arguments);
 
 // The built executable.
 std::string cli_path();

@@ -11,24 +11,12 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "suite_files.hpp"
 
 namespace mrtsltp::app::testing {
 namespace {
 
 using nlohmann::json;
-
-// A short scenario: the paper's section 5.2 arc (about 0.7 s simulated), with `extra` YAML.
-std::string arc_scenario(const std::string& name, const std::string& extra = "") {
-  return "name: " + name + "\npath:\n  paper_case: 5.2-arc\n" + extra;
-}
-
-json read_json(const std::string& path) { return json::parse(read_file(path)); }
-
-std::vector<std::string> scenario_names(const json& runs) {
-  std::vector<std::string> names;
-  for (const json& r : runs) names.push_back(r.at("scenario").get<std::string>());
-  return names;
-}
 
 // The wall-clock parts of a summary differ from run to run, whatever the physics did.
 json without_wall_clock(json summary) {

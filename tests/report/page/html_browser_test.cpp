@@ -9,8 +9,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
+#include <vector>
 
 #include "mrtsltp/report/page/html_report.hpp"
+#include "mrtsltp/report/page/suite_page.hpp"
 #include "mrtsltp/report/render/contact_sheet.hpp"
 #include "mrtsltp/report/render/figure_plot.hpp"
 #include "mrtsltp/report/render/png_writer.hpp"
@@ -60,16 +63,11 @@ std::string run(const std::string& command) {
 }
 
 // Opens a copy of the page at `index` (in the same directory, so relative paths resolve alike)
-// with a probe that records after loading how many images decoded, their natural widths and the
-// passing threshold rows, and returns the DOM chromium dumps.
-std::string open_in_browser(const std::string& chromium, const std::string& index) {
+// with `probe` (a script) inserted at the end of its body, and returns the DOM chromium dumps.
+std::string open_with_probe(const std::string& chromium, const std::string& index,
+                            const std::string& probe) {
   std::ifstream in(index);
   std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string probe =
-      "<script>window.addEventListener('load',()=>{const im=[...document.images];"
-      "document.body.dataset.loaded=im.filter(i=>i.complete&&i.naturalWidth>0).length+'/'+"
-      "im.length;document.body.dataset.widths=im.map(i=>i.naturalWidth).join(',');"
-      "document.body.dataset.table=document.querySelectorAll('tr.pass').length;});</script>";
   html.insert(html.rfind("</body>"), probe);
   const std::string copy = (fs::path(index).parent_path() / "probe.html").string();
   std::ofstream(copy) << html;
@@ -80,6 +78,17 @@ std::string open_in_browser(const std::string& chromium, const std::string& inde
           copy + "' 2>/dev/null");
   fs::remove(copy);
   return dom;
+}
+
+// With a probe that records after loading how many images decoded, their natural widths and the
+// passing threshold rows.
+std::string open_in_browser(const std::string& chromium, const std::string& index) {
+  return open_with_probe(
+      chromium, index,
+      "<script>window.addEventListener('load',()=>{const im=[...document.images];"
+      "document.body.dataset.loaded=im.filter(i=>i.complete&&i.naturalWidth>0).length+'/'+"
+      "im.length;document.body.dataset.widths=im.map(i=>i.naturalWidth).join(',');"
+      "document.body.dataset.table=document.querySelectorAll('tr.pass').length;});</script>");
 }
 
 TEST(HtmlInBrowser, ReportRendersWithEveryImageLoaded) {
@@ -121,6 +130,40 @@ TEST(HtmlInBrowser, RunReportRendersWithEveryImageLoaded) {
       << "chromium did not render the page";
   EXPECT_THAT(dom, HasSubstr("data-loaded=\"19/19\""));  // 13 plots, 5 frames, contact sheet
   EXPECT_THAT(dom, HasSubstr("data-table=\"3\""));
+}
+
+// The suite's page: worst first as written, and sorted by a column on a click (the page's own
+// script), with no request outside the page.
+TEST(HtmlInBrowser, SuitePageSortsByAColumnOnAClick) {
+  REQUIRE_CHROMIUM(chromium);
+  test::ScratchDir dir;
+  std::vector<ScenarioResult> results;
+  for (const auto& [name, joint, passed] : std::vector<std::tuple<std::string, double, bool>>{
+           {"b-good", 2e-4, true}, {"a-bad", 3e-3, false}, {"c-close", 9e-4, true}}) {
+    ScenarioResult r;
+    r.scenario = name;
+    r.directory = name;
+    r.passed = passed;
+    r.end = "finished";
+    r.figures = {{"max_joint_error_rad.overall", joint}, {"duration_s", 1.0}};
+    r.thresholds = {{"max_joint_error_rad", joint, 1e-3, passed, ""}};
+    results.push_back(r);
+  }
+  const std::string index = dir.file("index.html");
+  write_suite_page(index, "Suite check", results);
+  const auto names =
+      "[...document.querySelectorAll('table.suite tbody tr')].map(r=>r.cells[2]"
+      ".dataset.v).join(',')";
+  const std::string dom = open_with_probe(
+      chromium, index,
+      std::string("<script>window.addEventListener('load',()=>{const b=document.body.dataset;"
+                  "b.initial=") +
+          names + ";const th=document.querySelectorAll('table.suite th');th[2].click();b.byname=" +
+          names + ";th[3].click();th[3].click();b.byjoint=" + names + ";});</script>");
+  ASSERT_THAT(dom, HasSubstr("<h1>Suite check</h1>")) << "chromium did not render the page";
+  EXPECT_THAT(dom, HasSubstr("data-initial=\"a-bad,c-close,b-good\""));  // worst first
+  EXPECT_THAT(dom, HasSubstr("data-byname=\"a-bad,b-good,c-close\""));
+  EXPECT_THAT(dom, HasSubstr("data-byjoint=\"a-bad,c-close,b-good\""));  // descending
 }
 
 }  // namespace
