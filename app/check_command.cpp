@@ -32,10 +32,13 @@ void check(const std::vector<std::string>& inputs) {
   std::vector<std::string> errors;
   for (const std::string& path : scenario_files(inputs)) {
     try {
-      const sim::Scenario scenario = sim::load_scenario(path);
-      sim::check_model(scenario);
-      const std::string input = describe_input(sim::joint_input(scenario));
-      std::cout << "ok: " << scenario.name << " (" << input << ")\n";
+      const std::size_t variants = sim::scenario_variant_count(path);  // a sweep: every one
+      for (std::size_t v = 0; v < variants; ++v) {
+        const sim::Scenario scenario = sim::load_scenario(path, v);
+        sim::check_model(scenario);
+        const std::string input = describe_input(sim::joint_input(scenario));
+        std::cout << "ok: " << scenario.name << " (" << input << ")\n";
+      }
     } catch (const sim::ScenarioError& e) {
       errors.push_back(e.what());
     }

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -38,29 +39,36 @@ struct RunArguments {
   std::string shard;
   std::string baseline;
   std::vector<std::string> tolerances;
-  bool worker = false;  // internal: one scenario of a suite, nothing on stdout
+  bool worker = false;      // internal: one scenario of a suite, nothing on stdout
+  std::size_t variant = 0;  // internal: with --worker, the sweep variant of the file
 };
 
 struct SuiteEntry {
   std::string file;
+  std::size_t variant = 0;  // of a sweep; 0 otherwise
   sim::Scenario scenario;
 };
 
 // Loads and checks every file before anything runs: bad input exits 2 without partial results.
-// Two scenarios of one name would write into one folder: refused, naming both files.
+// A sweep is expanded into its variants, each checked alike. Two scenarios of one name would
+// write into one folder: refused, naming both files.
 std::vector<SuiteEntry> load_suite(const std::vector<std::string>& inputs) {
   std::vector<SuiteEntry> suite;
+  std::map<std::string, std::string> files;  // name -> the file it came from
   for (const std::string& path : scenario_files(inputs)) {
     try {
-      SuiteEntry entry{path, sim::load_scenario(path)};
-      sim::check_model(entry.scenario);
-      sim::joint_input(entry.scenario);
-      for (const SuiteEntry& other : suite) {
-        if (other.scenario.name == entry.scenario.name)
+      const std::size_t variants = sim::scenario_variant_count(path);
+      for (std::size_t v = 0; v < variants; ++v) {
+        SuiteEntry entry{path, v, sim::load_scenario(path, v)};
+        sim::check_model(entry.scenario);
+        sim::joint_input(entry.scenario);
+        const auto [it, fresh] = files.emplace(entry.scenario.name, path);
+        if (!fresh)
           throw UsageError(path + ": name: '" + entry.scenario.name + "' is also the name of " +
-                           other.file + " (each scenario writes OUTDIR/NAME/)");
+                           (it->second == path ? "another variant of the sweep" : it->second) +
+                           " (each scenario writes OUTDIR/NAME/)");
+        suite.push_back(std::move(entry));
       }
-      suite.push_back(std::move(entry));
     } catch (const sim::ScenarioError& e) {
       throw UsageError(e.what());
     }
@@ -133,8 +141,13 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite,
                const std::optional<Baseline>& baseline) {
   std::vector<std::vector<std::string>> jobs;
   for (const SuiteEntry& e : suite) {
-    std::vector<std::string> job = {"run", e.file, "-o", args.output + "/" + e.scenario.name,
-                                    "--worker"};
+    std::vector<std::string> job = {"run",
+                                    e.file,
+                                    "-o",
+                                    args.output + "/" + e.scenario.name,
+                                    "--worker",
+                                    "--variant",
+                                    std::to_string(e.variant)};
     if (args.no_render) job.push_back("--no-render");
     jobs.push_back(job);
   }
@@ -169,6 +182,17 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite,
 
 void run(const RunArguments& args) {
   if (args.jobs < 0) throw UsageError("--jobs: " + std::to_string(args.jobs) + " is below 1");
+  if (args.worker) {  // one variant of one file, which the suite has checked already
+    sim::Scenario scenario;
+    try {
+      scenario = sim::load_scenario(args.inputs.at(0), args.variant);
+    } catch (const sim::ScenarioError& e) {
+      throw UsageError(e.what());
+    }
+    prepare_output_folder(args.output, {});
+    run_single(args, scenario);
+    return;
+  }
   std::vector<SuiteEntry> suite = load_suite(args.inputs);
   const bool single = args.inputs.size() == 1 && suite.size() == 1 &&
                       !std::filesystem::is_directory(args.inputs.front()) && args.shard.empty() &&
@@ -180,7 +204,7 @@ void run(const RunArguments& args) {
   } else if (!args.tolerances.empty()) {
     throw UsageError("--tolerance: only with --baseline");
   }
-  if (single || args.worker) {
+  if (single) {
     prepare_output_folder(args.output, {});
     run_single(args, suite.front().scenario);
     return;
@@ -229,6 +253,8 @@ void add_run_command(CLI::App& root) {
                   "FIGURE=RELATIVE[,FLOOR]: how much worse FIGURE may get than the baseline\n"
                   "(default 0.1, with a floor per figure; docs/scale.md); repeatable");
   cmd->add_flag("--worker", args->worker, "internal: one scenario of a suite")->group("");
+  cmd->add_option("--variant", args->variant, "internal: with --worker, the sweep variant")
+      ->group("");
   cmd->callback([args] { run(*args); });
 }
 

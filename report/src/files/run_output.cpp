@@ -140,6 +140,11 @@ std::string summary_json(const RunOutput& run) {
   s["scenario"] = run.scenario.name;
   s["scenario_file"] = run.scenario.file;
   s["description"] = run.scenario.description;
+  if (!run.scenario.sweep.empty()) {
+    json variant = json::object();
+    for (const auto& [key, value] : run.scenario.sweep) variant[key] = value;
+    s["variant"] = variant;
+  }
   s["model"] = run.scenario.model_file;
   s["passed"] = m.passed;
   s["end"] = sim::run_end_name(r.end);

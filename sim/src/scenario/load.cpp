@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sections.hpp"
+#include "sweep.hpp"
 #include "utf8.hpp"
 
 namespace mrtsltp::sim {
@@ -91,7 +92,14 @@ std::string read_model(const std::optional<Value>& value, const std::string& fil
 }  // namespace
 }  // namespace scenario_detail
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path) { return load_scenario(path, 0); }
+
+std::size_t scenario_variant_count(const std::string& path) {
+  using namespace scenario_detail;
+  return Sweep(&path, parse_document(path, read_text(path))).size();
+}
+
+Scenario load_scenario(const std::string& path, std::size_t variant) {
   using namespace scenario_detail;
   std::error_code error;
   const fs::path file = fs::absolute(path, error).lexically_normal();
@@ -103,6 +111,11 @@ Scenario load_scenario(const std::string& path) {
              std::string(file.string() == path ? "" : " (its absolute path)") + "; rename it");
   const std::string text = read_text(path);
   const YAML::Node document = parse_document(path, text);
+  const Sweep sweep(&path, document);
+  if (variant >= sweep.size())
+    throw std::invalid_argument(path + ": variant " + std::to_string(variant) + " of " +
+                                std::to_string(sweep.size()));
+  const std::vector<std::pair<std::string, std::string>> swept = sweep.apply(variant);
   const Map top =
       root_value(&path, document)
           .map({"name", "description", "model", "max_sim_time_s", "limits", "planner", "path",
@@ -111,6 +124,14 @@ Scenario load_scenario(const std::string& path) {
   const fs::path directory = file.parent_path();
   scenario.file = file.string();
   scenario.name = read_name(top.get("name"), path);
+  if (!swept.empty()) {
+    // The name plus the values; a long one (a name is at most 100 characters) plus the number.
+    const std::string named = scenario.name + sweep.name_suffix(variant);
+    scenario.name = named.size() <= 100
+                        ? named
+                        : scenario.name.substr(0, 80) + "-" + std::to_string(variant + 1);
+    scenario.sweep = swept;
+  }
   if (auto v = top.get("description")) scenario.description = v->text();
   scenario.model_file = read_model(top.get("model"), path, directory);
   scenario.model_origin =

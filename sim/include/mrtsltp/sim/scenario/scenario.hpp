@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mrtsltp/io/command_schedule.hpp"
@@ -147,11 +148,20 @@ struct Scenario {
   Thresholds thresholds;
   RenderConfig render;
   double max_sim_time_s = 60;  // the run is cut (and fails) if it has not ended by then
+  // A variant of a sweep: the swept keys (dotted) and this variant's values as YAML text.
+  std::vector<std::pair<std::string, std::string>> sweep;
 };
 
 // Reads and validates a scenario file. Throws ScenarioError for unknown keys, wrong types, values
 // out of range or inconsistent, missing files, malformed YAML (with its line and column).
 Scenario load_scenario(const std::string& path);
+
+// A file with `sweep:` (docs/scenarios.md) is a grid of variants: how many (1 without a sweep; a
+// bad sweep throws ScenarioError), and variant `index` (0-based, the last key varying fastest),
+// named NAME-KEY_VALUE..., its values in Scenario::sweep, validated like any scenario with errors
+// at the list element. load_scenario(path) is variant 0.
+std::size_t scenario_variant_count(const std::string& path);
+Scenario load_scenario(const std::string& path, std::size_t index);
 
 // The planner's input of a scenario: the joint positions and their times (feeds; none: unlimited
 // feed), from the path section (task-space pieces and paper cases through inverse kinematics).
