@@ -1,7 +1,11 @@
-// What the record holds around a fault: the controller's preset freezes when the fault is
-// detected (the controller sends no more), while the record goes on with what the drives were
-// commanded on their quick stop ramp, and the planned cycles end there.
+// What the record holds: one following error (the recorded command minus actual is the drive's
+// own 0x60F4), and around a fault: the controller's preset freezes when the fault is detected
+// (the controller sends no more), while the record goes on with what the drives were commanded
+// on their quick stop ramp, and the planned cycles end there.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
@@ -9,14 +13,19 @@
 namespace mrtsltp::sim {
 namespace {
 
-TEST(Recorder, AfterAFaultThePresetFreezesAndTheDrivesBrakingIsRecorded) {
+// The paper's fast line with joint 2 blocked at 0.2 s.
+RunRecord blocked_joint_run() {
   Scenario s;
   s.name = "test";
   s.model_file = std::string(MRTSLTP_SOURCE_DIR) + "/models/robot6.xml";
   s.limits = {Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
   s.planner.filter_taps = 50;
   s.faults.push_back({FaultInjection::Kind::BlockJoint, 0.2, 1, 0});
-  const RunRecord r = simulate(s, robot::paper_joint_path("5.2-line"));
+  return simulate(s, robot::paper_joint_path("5.2-line"));
+}
+
+TEST(Recorder, AfterAFaultThePresetFreezesAndTheDrivesBrakingIsRecorded) {
+  const RunRecord r = blocked_joint_run();
   ASSERT_EQ(r.end, RunEnd::Fault);
   ASSERT_FALSE(r.faults.empty());
   const std::size_t planned = r.planned_cycles;
@@ -34,6 +43,29 @@ TEST(Recorder, AfterAFaultThePresetFreezesAndTheDrivesBrakingIsRecorded) {
   EXPECT_NE(r.command[planned + 5](fastest), r.command[planned + 4](fastest));
   EXPECT_EQ(r.command.back()(fastest), r.command[r.t.size() - 2](fastest));
   EXPECT_TRUE(r.ended_at_rest);
+}
+
+// One following error: trajectory.csv's cmd - act is the drive's own 0x60F4 (drives.csv) on every
+// row where the drive controls its axis, through a fault and its quick stop too.
+TEST(Recorder, TheRecordedErrorIsTheDrivesFollowingError) {
+  const RunRecord r = blocked_joint_run();
+  ASSERT_EQ(r.end, RunEnd::Fault);
+  std::size_t compared = 0;
+  double largest = 0;
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    for (int j = 0; j < 6; ++j) {
+      // Operation enabled (0x27), Quick stop active (0x07) or Fault reaction active (0x0F): the
+      // drive commands its axis; in the other states it reports 0.
+      const int state = r.statusword[k][static_cast<std::size_t>(j)] & 0x6F;
+      if (state != 0x27 && state != 0x07 && state != 0x0F) continue;
+      ++compared;
+      const double recorded = r.command[k](j) - r.actual[k](j);
+      largest = std::max(largest, std::abs(recorded));
+      ASSERT_NEAR(r.following_error[k](j), recorded, 1e-12) << "row " << k << " joint " << j + 1;
+    }
+  }
+  EXPECT_GE(compared, 6 * r.planned_cycles) << "every axis on every planned row at least";
+  EXPECT_GT(largest, 1e-3) << "the blocked joint's error is compared too";
 }
 
 }  // namespace
