@@ -8,4 +8,6 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRTSLTP_SANITIZ
   -DMRTSLTP_BUILD_SIM=OFF -DMRTSLTP_BUILD_BENCHMARKS=OFF
 cmake --build build-sanitize -j2 --target planner_tests robot_tests io_tests alloc_tests cli_tests mrtsltp
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-sanitize --output-on-failure -j2
+# PlanMemory measures the process's peak resident set: under AddressSanitizer that is its shadow
+# memory and quarantine, not the planner's; the Release tests (scripts/test.sh) check it.
+ctest --test-dir build-sanitize --output-on-failure -j2 -E '^PlanMemory\.'
