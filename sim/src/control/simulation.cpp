@@ -1,5 +1,7 @@
 #include "mrtsltp/sim/control/simulation.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -46,6 +48,14 @@ void check_model(const Scenario& scenario) {
 
 namespace {
 
+// The calling thread's CPU time: on a machine shared with other work the loop's own cost, which
+// its wall time is not.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // The run itself, filling `record` cycle by cycle; throws where the run cannot go on.
 void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRecord& record) {
   const double period = scenario.planner.options.period;
@@ -66,6 +76,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
 
   Eigen::VectorXd preset(Bench::kAxes), previous_preset = input.positions.front();
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_s();
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * period;
     if (k == max_cycles) {
@@ -114,6 +125,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
   }
   record.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  record.cpu_s = thread_cpu_s() - cpu_start;
   record.events = controller.commands().responses();
   record.replans = controller.planner().replan_stats();
 }

@@ -63,6 +63,7 @@ struct RunRecord {
   RunEnd end = RunEnd::Timeout;
   double duration_s = 0;  // time at which the end was reached (at rest)
   double wall_s = 0;      // wall time of the cycle loop (no rendering)
+  double cpu_s = 0;       // CPU time of the calling thread in the cycle loop (benchmarks)
   planner::DurationStats replans;
   int round_trip_cycles = 0;  // the bus's output + input delay
   std::uint64_t lost_frames = 0;
