@@ -82,6 +82,8 @@ class RealtimePlanner::Impl {
   ScaledTransition::End advance_scaled(double local);
   // Re-plans the straight part being executed from the position and speed at a sample.
   void replan_straight_at(std::int64_t sample);
+  // True when no command can change the block from its local time on: see the definition.
+  bool forced_to_rest(double local) const;
   void command_issued();
   void command_answered(double time);
   // Throws std::invalid_argument when the segment to `position` cannot be planned exactly.
@@ -299,6 +301,21 @@ void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
   plan_block(speed * speed, offset);
 }
 
+// The block brakes at A_max,i to rest at the end of the window's last segment: no command can
+// change that (no cap lets it brake harder, and the window ends at rest, U_k = 0 in 2.4, whatever
+// the caps), so a re-plan would only recompute it, from the offset and the speed at the sample.
+// Correction (the soak, seed 1 012 224): that recomputation is not harmless. Near the end of the
+// braking the remaining length L - offset is a difference of distances, off by a fraction of an
+// ulp of L, while the speed is so low that 2 A_max,i times that error is comparable to v^2: the
+// re-planned block then reaches rest slightly early or late, or not at all (the forward step of 2.5
+// found a "deficit" and ended the segment at 2e-8 instead of at rest), and the next segment, from
+// rest in its own direction, broke A_max by 1.6e-6 relative at the next sample (k = 1, an
+// override 0.09 ms before a reversal). Kept as planned, the block ends exactly at rest.
+bool RealtimePlanner::Impl::forced_to_rest(double local) const {
+  return block_.state == BlockState::Straight && window_.window_size() == 1 &&
+         block_.straight.brakes_to_rest_from(local);
+}
+
 double RealtimePlanner::Impl::corner_cap() const {
   if (caps_.stop) return 0;
   return window_.count() > 1 ? std::min(speed_cap(window_.slot(0)), speed_cap(window_.slot(1)))
@@ -333,10 +350,14 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
     plan_block(0, offset);
   }
   // Re-plan the straight part being executed when more of the path became known than when it was
-  // planned (the window's end moved), or a command arrived.
-  if (b.on_straight() && b.clock.local_time(sample) < b.straight.duration() &&
-      (command_pending_ || window_.grew_since_short_plan())) {
-    replan_straight_at(sample);
+  // planned (the window's end moved), or a command arrived and can change it.
+  if (b.on_straight() && b.clock.local_time(sample) < b.straight.duration()) {
+    if (window_.grew_since_short_plan() ||
+        (command_pending_ && !forced_to_rest(b.clock.local_time(sample)))) {
+      replan_straight_at(sample);
+    } else if (command_pending_) {
+      command_answered(t);  // the motion is already what the command asks
+    }
   }
   while (b.moving()) {
     const double local = b.clock.local_time(sample);

@@ -98,4 +98,10 @@ double StraightProfile::speed_at(double t) const {
   return std::max(cruise_speed + last_rate * t, 0.0);
 }
 
+bool StraightProfile::brakes_to_rest_from(double t) const {
+  if (end_speed != 0) return false;
+  if (last_time > 0) return last_rate < 0 && t >= first_time + cruise_time;
+  return cruise_time == 0 && first_rate < 0;
+}
+
 }  // namespace mrtsltp::planner

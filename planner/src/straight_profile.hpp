@@ -29,6 +29,10 @@ struct StraightProfile {
   double distance_at(double t) const;
   // Generalized speed at time t (t clamped to [0, duration()]).
   double speed_at(double t) const;
+  // From time t to its end the profile brakes to rest in one phase. That phase's rate is A_max,i
+  // or, stretched by rounding, just above it: plan_straight brakes to rest only at -accel, or in
+  // single_phase when the length is too short for that (so its rate is at least accel).
+  bool brakes_to_rest_from(double t) const;
 };
 
 // The time-optimal profile over `length` from start_speed_sq to end_speed_sq under `accel` and

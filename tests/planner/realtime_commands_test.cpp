@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "command_case.hpp"
@@ -24,6 +25,59 @@ TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
     const std::string failure = testing::first_failure(testing::random_command_case(seed));
     ASSERT_EQ(failure, "") << "seed " << seed;
   }
+}
+
+TEST(RealtimeCommands, SoakSeed1012224CommandLateInBrakingToTheWindowEnd) {
+  // The soak's first defect: at k = 1 an override 0.09 ms before the end of a segment re-planned
+  // its braking from a remaining length a fraction of an ulp short of v^2 / (2 A); the forward step
+  // took that for a real deficit and ended the segment at 2e-8 instead of at rest, and the
+  // reversal after it started from rest: axis 1 exceeded A_max by 1.6e-6 relative at sample 495.
+  const testing::CommandCase c = testing::random_command_case(1'012'224);
+  ASSERT_EQ(c.options.lookahead, 1);
+  EXPECT_EQ(testing::first_failure(c), "");
+}
+
+TEST(RealtimeCommands, CommandsInTheLastPeriodsOfBrakingToRestKeepEveryInvariant) {
+  // The class of the case above: with k = 1 every segment ends at rest (the window's end), and a
+  // command in the last periods of braking re-plans from a speed so low that a rounding error in
+  // the remaining length is, squared, comparable to it. Random polylines of 1 to 6 axes (reversals,
+  // general turns, tiny segments); each re-issues the override (a factor of 1 re-plans without
+  // changing the timing) 0 to 3 periods and a random fraction of one before every rest of the run
+  // without commands, and the run must keep every invariant.
+  std::uniform_real_distribution<double> u(0, 1);
+  int late_commands = 0;
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    std::mt19937_64 rng(seed);
+    const int n = 1 + static_cast<int>(seed % 6);
+    const AxisLimits limits{Eigen::VectorXd::Constant(n, 1 + 3 * u(rng)),
+                            Eigen::VectorXd::Constant(n, 5 + 40 * u(rng))};
+    PlannerOptions options;
+    options.lookahead = 1;
+    std::vector<Eigen::VectorXd> points{Eigen::VectorXd::Zero(n)};
+    for (int i = 0; i < 10; ++i) {
+      const double kind = u(rng);
+      Eigen::VectorXd step = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng) - 0.5; });
+      if (kind < 0.3 && points.size() > 1)
+        points.push_back(points[points.size() - 2]);  // reversal
+      else
+        points.push_back(points.back() + (kind < 0.4 ? 1e-3 : 1.0) * step);
+    }
+    const double period = options.period;
+    const auto free_run = testing::run_planner(limits, options, points);
+    const std::vector<double> v = speeds(free_run.samples, period);
+    std::vector<Command> commands;
+    const double slow = limits.max_acceleration.minCoeff() * period;
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+      if (!(v[k] <= v[k - 1] && v[k] < v[k + 1] && v[k] < slow)) continue;  // a rest near k T
+      const double back = std::floor(4 * u(rng)) + u(rng);
+      commands.push_back({Command::Override, (static_cast<double>(k) - back) * period, 1.0});
+    }
+    late_commands += static_cast<int>(commands.size());
+    const auto run = testing::run_planner(limits, options, points, {}, 5'000'000, commands);
+    const auto result = check_run(limits, options, points, run);
+    ASSERT_TRUE(result.failures.empty()) << "seed " << seed << ": " << result.failures.front();
+  }
+  EXPECT_GT(late_commands, 1500) << "most segments must get a late command";
 }
 
 TEST(RealtimeCommands, StopBeforeTheFirstMotionHoldsTheFirstPosition) {
