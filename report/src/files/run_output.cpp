@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mrtsltp/io/atomic_file.hpp"
+#include "xml_text.hpp"
 
 namespace mrtsltp::report {
 
@@ -94,20 +95,6 @@ std::string input_csv(const planner::Waypoints& input) {
     for (Eigen::Index j = 0; j < input.positions[i].size(); ++j)
       out += ',', number(out, input.positions[i][j]);
     out += '\n';
-  }
-  return out;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
   }
   return out;
 }

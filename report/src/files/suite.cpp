@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mrtsltp/io/atomic_file.hpp"
+#include "xml_text.hpp"
 
 namespace mrtsltp::report {
 
@@ -45,21 +46,6 @@ json parse_file(const std::string& path) {
   } catch (const json::exception& e) {
     throw SuiteError(path + ": not valid JSON: " + e.what());
   }
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\n': out += "&#10;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 std::string shortest(double v) {
