@@ -314,8 +314,8 @@ const Eigen::VectorXd* PositionStream::next(double& feed) {
   // repeated point (merged by the planner) has none.
   feed = std::numeric_limits<double>::infinity();
   if (reader_.has_times()) {
-    const double length = (current_.position - previous_.position).norm();
-    if (length > 0) feed = length / (current_.time - previous_.time);
+    feed = planner::feed_from_times((current_.position - previous_.position).norm(), previous_.time,
+                                    current_.time);
   } else if (reader_.has_feeds()) {
     feed = previous_.feed;
   }

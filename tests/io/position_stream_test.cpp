@@ -2,6 +2,7 @@
 // the same positions, feeds and lines as the whole table, and the same errors.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -82,6 +83,31 @@ TEST(PositionStream, ErrorsAreTheTablesWithTheirLines) {
     EXPECT_FALSE(whole_error.empty()) << text;
     EXPECT_EQ(stream_error, whole_error) << text;
   }
+}
+
+// Found by the position CSV fuzzer (tests/fuzz): times at both ends of the double range, whose
+// difference overflows, gave the feed NaN (an infinite length over an infinite duration) or 0 (a
+// finite one), which the planner refused as "feed velocity must be > 0, got -nan". Every feed
+// of a segment of positive length is now > 0 and not NaN, the stream's equal to the table's.
+TEST(PositionStream, FeedsFromExtremeTimesArePositive) {
+  for (const char* text : {"t,q1\n-1e308,-1e308\n1e308,1e308\n", "t,q1\n-1e308,0\n1e308,1\n",
+                           "t,q1\n0,0\n1.7e308,1e-9\n", "t,q1\n-1.7e308,0\n1.7e308,1e300\n"}) {
+    std::istringstream whole_in(text), stream_in(text);
+    const PositionTable table = read_position_table(whole_in, "in.csv");
+    const double expected = planner::feed_of_segment_ending_at(table.waypoints, 1);
+    EXPECT_GT(expected, 0) << text;
+    PositionReader reader(stream_in, "in.csv");
+    PositionStream stream(reader);
+    double feed = 0;
+    ASSERT_NE(stream.next(feed), nullptr);
+    EXPECT_EQ(feed, expected) << text;
+  }
+  // The exact values where they are representable: 1 / 2e308 at half scale, 2e308 / 2e308.
+  EXPECT_DOUBLE_EQ(planner::feed_from_times(1, -1e308, 1e308), 0.5e-308);
+  EXPECT_DOUBLE_EQ(planner::feed_from_times(2e300, -1e300, 1e300), 1);
+  EXPECT_EQ(planner::feed_from_times(1e-300, 0, 1e300), std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(planner::feed_from_times(0, 0, 1), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(planner::feed_from_times(3, 1, 2), 3);  // the ordinary case, unchanged
 }
 
 }  // namespace

@@ -24,4 +24,11 @@ struct Waypoints {
 // which the planner merges) has no feed: infinity.
 double feed_of_segment_ending_at(const Waypoints& waypoints, std::size_t i);
 
+// The feed L / (t_to - t_from) of a segment of length `length` (>= 0) between times t_from <
+// t_to; infinity for a repeated point (length 0). Never 0 or NaN for finite times: a difference
+// of times that overflows (t_from = -1e308, t_to = 1e308) is taken at half scale, and a feed that
+// underflows to 0 is the smallest positive double, which the planner then refuses as below the
+// speeds it can represent rather than as "not > 0".
+double feed_from_times(double length, double t_from, double t_to);
+
 }  // namespace mrtsltp::planner
