@@ -20,9 +20,21 @@ option(MRTSLTP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MRTSLTP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(MRTSLTP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRTSLTP_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
+option(MRTSLTP_FUZZ "Build the libFuzzer targets (tests/fuzz) with clang, ASan and UBSan" OFF)
 
 if(MRTSLTP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The fuzz build (docs/fuzzing.md, scripts/fuzz.sh): every object instrumented for libFuzzer's
+# coverage and checked by AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, which
+# aborts on its first report so that the fuzzer counts it as a crash. Clang only.
+if(MRTSLTP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MRTSLTP_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -65,6 +77,9 @@ if(MRTSLTP_BUILD_TESTS)
 endif()
 if(MRTSLTP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(MRTSLTP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The package: the planner's public headers and static library, its CMake config with exported

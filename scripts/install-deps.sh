@@ -13,6 +13,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   chromium
   clang-format-14
+  clang-14 libclang-rt-14-dev  # the fuzz targets: clang++-14, libFuzzer and the sanitizers' runtimes
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
