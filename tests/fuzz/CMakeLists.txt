@@ -9,3 +9,12 @@ endfunction()
 # (a) the position CSV reader
 mrtsltp_fuzzer(position_csv_fuzzer position_csv_fuzzer.cpp)
 target_link_libraries(position_csv_fuzzer PRIVATE mrtsltp::io mrtsltp::planner)
+
+# (c) `mrtsltp plan`: its option definitions, checks and exit statuses (app/plan_command.cpp and
+# app/exit_status.cpp, compiled in), then planning the small polyline the bytes give
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
+mrtsltp_fuzzer(plan_fuzzer plan_fuzzer.cpp ${PROJECT_SOURCE_DIR}/app/plan_command.cpp)
+target_include_directories(plan_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(plan_fuzzer PRIVATE mrtsltp_cli mrtsltp::planner mrtsltp::io
+                      nlohmann_json::nlohmann_json)
