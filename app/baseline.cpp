@@ -11,11 +11,13 @@ namespace mrtsltp::app {
 
 namespace {
 
-// Figures that are not the quality of a run: wall-clock times (they vary with the machine's load)
-// and counts that are settings or bookkeeping rather than outcomes.
+// Figures that are not the quality of a run: wall-clock times (they vary with the machine's load),
+// counts that are settings or bookkeeping rather than outcomes, and how much of its velocity and
+// acceleration limits the preset uses (more is not worse: a faster run uses more; the duration
+// says whether it got slower).
 const std::set<std::string> kNotCompared = {
-    "wall_s",          "realtime_factor",      "planner.plan_us_median", "planner.plan_us_max",
-    "planner.replans", "bus.round_trip_cycles"};
+    "wall_s",          "realtime_factor",       "planner.plan_us_median", "planner.plan_us_max",
+    "planner.replans", "bus.round_trip_cycles", "max_vel_ratio",          "max_acc_ratio"};
 
 // The absolute floors (docs/scale.md): about 1 % of the tightest thresholds of the bundled
 // scenarios (1 mrad, 0.06 mm), and two control cycles for a duration (a run's end is found in

@@ -45,8 +45,9 @@ void prepare_output_folder(const std::string& folder, const std::vector<std::str
   for (const std::string& sub : subfolders) {
     const std::string path = folder + "/" + sub;
     if (fs::exists(path, error) && !fs::is_directory(path, error))
-      refuse(where, folder,
-             "'" + sub + "' in it is a file, where the run of scenario " + sub + " goes");
+      refuse(
+          where, folder,
+          "'" + sub + "' in it is a file, where the folder of scenario or sweep " + sub + " goes");
   }
 }
 

@@ -2,7 +2,8 @@
 // docs/scale.md): runs scenarios end to end (controller, EtherCAT drives, MuJoCo physics), each
 // writing summary.json, trajectory.csv, input.csv, drives.csv, junit.xml and its report. A suite
 // (a folder, several files) runs each scenario in a worker process of this executable and writes
-// runs.json and one junit.xml for the whole suite. Exit 1 when a threshold fails.
+// runs.json, one junit.xml for the whole suite, each sweep's report and the suite's page. Exit 1
+// when a threshold fails.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/report/files/suite.hpp"
 #include "mrtsltp/report/page/suite_page.hpp"
+#include "mrtsltp/report/page/sweep_report.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "output_folder.hpp"
@@ -51,10 +53,12 @@ struct SuiteEntry {
 
 // Loads and checks every file before anything runs: bad input exits 2 without partial results.
 // A sweep is expanded into its variants, each checked alike. Two scenarios of one name would
-// write into one folder: refused, naming both files.
+// write into one folder, and so would a scenario named as a sweep (its report goes to
+// OUTDIR/NAME/): refused, naming both files.
 std::vector<SuiteEntry> load_suite(const std::vector<std::string>& inputs) {
   std::vector<SuiteEntry> suite;
-  std::map<std::string, std::string> files;  // name -> the file it came from
+  std::map<std::string, std::string> files;   // name -> the file it came from
+  std::map<std::string, std::string> sweeps;  // sweep name -> its file
   for (const std::string& path : scenario_files(inputs)) {
     try {
       const std::size_t variants = sim::scenario_variant_count(path);
@@ -67,11 +71,18 @@ std::vector<SuiteEntry> load_suite(const std::vector<std::string>& inputs) {
           throw UsageError(path + ": name: '" + entry.scenario.name + "' is also the name of " +
                            (it->second == path ? "another variant of the sweep" : it->second) +
                            " (each scenario writes OUTDIR/NAME/)");
+        if (!entry.scenario.sweep_name.empty()) sweeps.emplace(entry.scenario.sweep_name, path);
         suite.push_back(std::move(entry));
       }
     } catch (const sim::ScenarioError& e) {
       throw UsageError(e.what());
     }
+  }
+  for (const auto& [name, path] : sweeps) {
+    const auto it = files.find(name);
+    if (it != files.end())
+      throw UsageError(it->second + ": name: '" + name + "' is also the name of the sweep in " +
+                       path + " (its report goes to OUTDIR/" + name + "/)");
   }
   return suite;
 }
@@ -170,11 +181,22 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite,
   }
   io::write_file_atomic(args.output + "/runs.json", report::runs_json(list));
   io::write_file_atomic(args.output + "/junit.xml", report::suite_junit_xml("mrtsltp", list));
+  // A sweep report that cannot be rendered is a defect of ours (exit 3), said once the suite's
+  // other files are written.
+  std::string sweep_error;
+  if (!args.no_render) {
+    try {
+      report::write_sweep_reports(args.output, list);
+    } catch (const std::exception& e) {
+      sweep_error = std::string("sweep reports: ") + e.what();
+    }
+  }
   report::write_suite_page(args.output + "/index.html", "Suite " + args.output, list);
   std::cout << list.size() - failed << " passed, " << failed << " failed\n";
   if (defects > 0)
     throw std::runtime_error(std::to_string(defects) +
                              " scenario runs ended with an internal error or a signal");
+  if (!sweep_error.empty()) throw std::runtime_error(sweep_error);
   if (failed > 0)
     throw CheckFailed(std::to_string(failed) + " of " + std::to_string(list.size()) +
                       " scenarios failed");
@@ -220,8 +242,11 @@ void run(const RunArguments& args) {
               << "): " << part.size() << " of " << suite.size() << " scenarios\n";
     suite = std::move(part);
   }
-  std::vector<std::string> names;
-  for (const SuiteEntry& e : suite) names.push_back(e.scenario.name);
+  std::vector<std::string> names;  // the folders the suite writes: runs and sweep reports
+  for (const SuiteEntry& e : suite) {
+    names.push_back(e.scenario.name);
+    if (!e.scenario.sweep_name.empty()) names.push_back(e.scenario.sweep_name);
+  }
   prepare_output_folder(args.output, names);
   run_suite(args, suite, baseline);
 }

@@ -131,6 +131,7 @@ std::string summary_json(const RunOutput& run) {
     json variant = json::object();
     for (const auto& [key, value] : run.scenario.sweep) variant[key] = value;
     s["variant"] = variant;
+    s["sweep"] = run.scenario.sweep_name;
   }
   s["model"] = run.scenario.model_file;
   s["passed"] = m.passed;

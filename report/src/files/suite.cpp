@@ -1,5 +1,6 @@
 #include "mrtsltp/report/files/suite.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -31,6 +32,12 @@ void collect_figures(const json& object, const std::string& prefix,
       collect_figures(*it, key, figures);
     } else if (it->is_number()) {
       figures[key] = it->get<double>();
+    } else if (prefix.empty() && it->is_array() && !it->empty() &&
+               std::all_of(it->begin(), it->end(), [](const json& v) { return v.is_number(); })) {
+      // Per-axis lists (max_torque_ratio, ...): the largest entry, what their thresholds check.
+      double largest = -std::numeric_limits<double>::infinity();
+      for (const json& v : *it) largest = std::max(largest, v.get<double>());
+      figures[key] = largest;
     }
   }
 }
@@ -100,6 +107,7 @@ ScenarioResult read_scenario_result(const std::string& run_dir, const std::strin
   if (s.contains("variant") && s["variant"].is_object()) {
     for (auto it = s["variant"].begin(); it != s["variant"].end(); ++it)
       r.variant.emplace_back(it.key(), it->is_string() ? it->get<std::string>() : it->dump());
+    r.sweep = s.value("sweep", std::string());
   }
   collect_figures(s, "", r.figures);
   if (s.contains("thresholds") && s["thresholds"].is_array()) {
@@ -138,6 +146,7 @@ std::string runs_json(const std::vector<ScenarioResult>& results) {
       ordered_json v = ordered_json::object();
       for (const auto& [key, value] : r.variant) v[key] = value;
       e["variant"] = v;
+      e["sweep"] = r.sweep;
     }
     ordered_json figures = ordered_json::object();
     for (const auto& [key, value] : r.figures) figures[key] = finite_or_null(value);
@@ -189,6 +198,7 @@ std::vector<ScenarioResult> read_runs_json(const std::string& path) {
       if (e.contains("variant")) {
         for (auto it = e["variant"].begin(); it != e["variant"].end(); ++it)
           r.variant.emplace_back(it.key(), it->get<std::string>());
+        r.sweep = e.value("sweep", std::string());
       }
       if (e.contains("figures")) {
         for (auto it = e["figures"].begin(); it != e["figures"].end(); ++it)

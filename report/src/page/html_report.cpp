@@ -123,8 +123,10 @@ void write_html_report(const std::string& path, const HtmlReport& report) {
        << "<title>" << html_escape(report.title) << "</title>\n<style>" << kStyle << "</style>\n"
        << "</head>\n<body>\n<h1>" << html_escape(report.title) << "</h1>\n"
        << "<p><span class=\"verdict " << (verdict ? "pass" : "fail") << "\">"
-       << (verdict ? "PASS" : "FAIL") << "</span> " << passed << " of " << report.thresholds.size()
-       << " thresholds passed</p>\n";
+       << (verdict ? "PASS" : "FAIL") << "</span>";
+  if (!report.thresholds.empty())  // a page without thresholds (a sweep's) has its own verdict
+    html << " " << passed << " of " << report.thresholds.size() << " thresholds passed";
+  html << "</p>\n";
   if (!report.facts.empty()) {
     html << "<dl class=\"facts\">\n";
     for (const auto& [key, value] : report.facts) {

@@ -9,6 +9,7 @@
 
 #include "html_text.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
+#include "mrtsltp/report/page/sweep_report.hpp"
 
 namespace mrtsltp::report {
 
@@ -115,6 +116,28 @@ std::string notes(const ScenarioResult& r) {
   return out;
 }
 
+// The suite's sweeps, each linked to its report (DIR/NAME/index.html) when it is there (not with
+// --no-render).
+std::string sweeps_list(const fs::path& dir, const std::vector<ScenarioResult>& results) {
+  const std::vector<SweepVariants> sweeps = sweeps_in(results);
+  if (sweeps.empty()) return "";
+  std::string html = "<h2>Sweeps</h2>\n<ul class=\"sweeps\">\n";
+  for (const SweepVariants& s : sweeps) {
+    std::string keys;
+    for (const std::string& k : s.keys) keys += (keys.empty() ? "" : ", ") + k;
+    const std::string what =
+        ": " + std::to_string(s.variants.size()) + " variants of " + html_escape(keys);
+    if (fs::exists(dir / s.name / "index.html")) {
+      html += "<li><a href=\"" + html_escape(html_url_path(s.name + "/index.html")) + "\">" +
+              html_escape(s.name) + "</a>" + what + "</li>\n";
+    } else {
+      html +=
+          "<li>" + html_escape(s.name) + what + " (no report: written without rendering)</li>\n";
+    }
+  }
+  return html + "</ul>\n";
+}
+
 }  // namespace
 
 std::vector<std::size_t> worst_first(const std::vector<ScenarioResult>& results) {
@@ -161,7 +184,9 @@ void write_suite_page(const std::string& path, const std::string& title,
        << " s in all</dd>\n<dt>simulation wall time</dt><dd>" << format("%.3f", wall)
        << " s in all (without rendering and start-up)</dd>\n";
   if (better > 0) html << "<dt>better than the baseline</dt><dd>" << better << " figures</dd>\n";
-  html << "</dl>\n<table class=\"suite\">\n<thead><tr><th>#</th><th>status</th><th>scenario</th>"
+  html << "</dl>\n"
+       << sweeps_list(dir, results)
+       << "<table class=\"suite\">\n<thead><tr><th>#</th><th>status</th><th>scenario</th>"
        << "<th>joint error [mrad]</th><th>tool error [mm]</th><th>duration [s]</th>"
        << "<th>real-time factor</th><th>end</th><th>what failed, what changed</th>"
        << "<th>report</th></tr></thead>\n<tbody>\n";

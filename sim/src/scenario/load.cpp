@@ -126,6 +126,7 @@ Scenario load_scenario(const std::string& path, std::size_t variant) {
   scenario.name = read_name(top.get("name"), path);
   if (!swept.empty()) {
     // The name plus the values; a long one (a name is at most 100 characters) plus the number.
+    scenario.sweep_name = scenario.name;
     const std::string named = scenario.name + sweep.name_suffix(variant);
     scenario.name = named.size() <= 100
                         ? named

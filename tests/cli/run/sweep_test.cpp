@@ -2,6 +2,7 @@
 // scenario (workers, shards) and checked with errors at the list element (docs/scenarios.md).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 
 #include "cli_run.hpp"
@@ -43,6 +44,126 @@ TEST(Sweep, TheGridGivesOneNamedResultPerPointWithItsValues) {
   EXPECT_NE(check.out.find("ok: arc-filter_taps_40-max_acceleration_rad_s2_20 ("),
             std::string::npos)
       << check.out;
+}
+
+// The sweep names in the entries of runs.json, and the sweep report: every figure some variant has
+// against each swept key (docs/scale.md lists the figures), linked from the suite's page.
+std::set<std::string> files_in(const std::string& dir) {
+  std::set<std::string> names;
+  if (!std::filesystem::exists(dir)) return names;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.insert(e.path().filename().string());
+  return names;
+}
+
+const std::vector<std::string> kSweepFigures = {"max_joint_error_rad.overall",
+                                                "max_controller_frame_joint_error_rad.overall",
+                                                "max_cartesian_error_mm",
+                                                "max_controller_frame_cartesian_error_mm",
+                                                "max_load_side_cartesian_error_mm",
+                                                "max_preset_contour_error_mm",
+                                                "max_contour_error_mm",
+                                                "duration_s",
+                                                "residual_vibration_mm",
+                                                "settling_time_s",
+                                                "max_torque_ratio"};
+
+// The plots a report of these runs must hold: each figure that some run has, against each key.
+std::set<std::string> expected_plots(const nlohmann::json& runs,
+                                     const std::vector<std::string>& keys) {
+  std::set<std::string> plots;
+  for (const std::string& f : kSweepFigures) {
+    bool some = false;
+    for (const nlohmann::json& run : runs)
+      some = some || (run.at("figures").contains(f) && run.at("figures").at(f).is_number());
+    for (std::size_t k = 0; some && k < keys.size(); ++k)
+      plots.insert(f + "-vs-" + keys[k] + ".png");
+  }
+  return plots;
+}
+
+const std::string kSmallGrid =
+    "render:\n  enabled: false\n"  // the runs' own reports: not what is tested here
+    "sweep:\n"
+    "  planner.filter_taps: [0, 40]\n"
+    "  limits.max_acceleration_rad_s2: [20, 30]\n";
+const std::vector<std::string> kSmallGridKeys = {"planner.filter_taps",
+                                                 "limits.max_acceleration_rad_s2"};
+
+TEST(Sweep, ItsReportPlotsEveryFigureAgainstEveryParameterAndTheSuitePageLinksIt) {
+  const std::string dir = temporary_directory("sweep-report");
+  const std::string in = scenario_folder(dir, "in", {{"arc", kSmallGrid}, {"line", ""}});
+  const CliResult r = run_cli("run " + in + " -o " + dir + "/out -j 2");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  nlohmann::json runs = read_json(dir + "/out/runs.json");
+  ASSERT_EQ(runs.size(), 5u);  // 4 grid points and the plain scenario
+  nlohmann::json variants = nlohmann::json::array();
+  for (const nlohmann::json& run : runs) {
+    if (run.at("scenario") == "line") {
+      EXPECT_FALSE(run.contains("sweep"));
+    } else {
+      EXPECT_EQ(run.at("sweep"), "arc");
+      variants.push_back(run);
+    }
+  }
+  ASSERT_EQ(variants.size(), 4u);
+  const std::set<std::string> plots = expected_plots(variants, kSmallGridKeys);
+  EXPECT_GE(plots.size(), 2u * 8);  // the errors, the duration and the torque ratio at least
+  EXPECT_EQ(files_in(dir + "/out/arc/plots"), plots);
+  const std::string page = read_file(dir + "/out/arc/index.html");
+  for (const nlohmann::json& v : variants)
+    EXPECT_NE(page.find("<td>" + v.at("scenario").get<std::string>() + "</td>"), std::string::npos);
+  EXPECT_NE(read_file(dir + "/out/index.html").find("<a href=\"arc/index.html\">arc</a>"),
+            std::string::npos);
+
+  // Without rendering: no report, the page says so.
+  const CliResult plain = run_cli("run " + in + " -o " + dir + "/plain --no-render");
+  EXPECT_EQ(plain.status, 0) << plain.err;
+  EXPECT_FALSE(file_exists(dir + "/plain/arc"));
+  EXPECT_NE(read_file(dir + "/plain/index.html").find("(no report: written without rendering)"),
+            std::string::npos);
+}
+
+// Shards each report their part of the sweep; their merge reports all of it.
+TEST(Sweep, AMergeOfShardsReportsTheWholeSweep) {
+  const std::string dir = temporary_directory("sweep-merge");
+  const std::string in = scenario_folder(dir, "in", {{"arc", kSmallGrid}});
+  for (int i = 1; i <= 2; ++i) {
+    const std::string out = dir + "/s" + std::to_string(i);
+    const CliResult r =
+        run_cli("run " + in + " -o " + out + " --no-render --shard " + std::to_string(i) + "/2");
+    EXPECT_EQ(r.status, 0) << r.err;
+  }
+  const CliResult m = run_cli("merge " + dir + "/all " + dir + "/s1 " + dir + "/s2");
+  EXPECT_EQ(m.status, 0) << m.out << m.err;
+  const nlohmann::json runs = read_json(dir + "/all/runs.json");
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(files_in(dir + "/all/arc/plots"), expected_plots(runs, kSmallGridKeys));
+  const std::string page = read_file(dir + "/all/arc/index.html");
+  EXPECT_NE(page.find("4 (4 passed)"), std::string::npos) << page;
+  for (const nlohmann::json& run : runs) {  // each row names the run's folder in its shard
+    const std::string directory = run.at("directory").get<std::string>();
+    EXPECT_NE(page.find("<td>../" + directory + "</td>"), std::string::npos) << directory;
+  }
+  const CliResult none = run_cli("merge " + dir + "/none " + dir + "/s1 --no-render");
+  EXPECT_EQ(none.status, 0) << none.err;
+  EXPECT_FALSE(file_exists(dir + "/none/arc"));
+}
+
+// A scenario named as a sweep would write where the sweep's report goes.
+TEST(Sweep, AScenarioNamedAsASweepIsRefused) {
+  const std::string dir = temporary_directory("sweep-name");
+  const std::string in = scenario_folder(dir, "in", {{"arc", kSmallGrid}});
+  write_file(in + "/other.yaml", arc_scenario("arc"));
+  const CliResult r = run_cli("run " + in + " -o " + dir + "/out --no-render");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("mrtsltp: error: " + in +
+                       "/other.yaml: name: 'arc' is also the name of "
+                       "the sweep in " +
+                       in + "/arc.yaml (its report goes to OUTDIR/arc/)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(file_exists(dir + "/out"));
 }
 
 TEST(Sweep, ShardsSplitTheVariants) {

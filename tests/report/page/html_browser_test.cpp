@@ -14,11 +14,13 @@
 
 #include "mrtsltp/report/page/html_report.hpp"
 #include "mrtsltp/report/page/suite_page.hpp"
+#include "mrtsltp/report/page/sweep_report.hpp"
 #include "mrtsltp/report/render/contact_sheet.hpp"
 #include "mrtsltp/report/render/figure_plot.hpp"
 #include "mrtsltp/report/render/png_writer.hpp"
 #include "rendered_run.hpp"
 #include "report_test_support.hpp"
+#include "synthetic_sweep.hpp"
 
 namespace mrtsltp::report {
 namespace {
@@ -164,6 +166,26 @@ TEST(HtmlInBrowser, SuitePageSortsByAColumnOnAClick) {
   EXPECT_THAT(dom, HasSubstr("data-initial=\"a-bad,c-close,b-good\""));  // worst first
   EXPECT_THAT(dom, HasSubstr("data-byname=\"a-bad,b-good,c-close\""));
   EXPECT_THAT(dom, HasSubstr("data-byjoint=\"a-bad,c-close,b-good\""));  // descending
+}
+
+// A sweep's report, as a suite run writes it, and the suite's page linking it.
+TEST(HtmlInBrowser, SweepReportRendersWithEveryImageLoaded) {
+  REQUIRE_CHROMIUM(chromium);
+  test::ScratchDir dir;
+  const std::vector<ScenarioResult> results = test::sweep_results();
+  write_sweep_reports(dir.path().string(), results);
+  const std::size_t plots = 2 * (sweep_figures().size() - 1);  // no residual vibration
+  const std::string dom = open_in_browser(chromium, dir.file("arc/index.html"));
+  ASSERT_THAT(dom, HasSubstr("<h1>Sweep arc</h1>")) << "chromium did not render the page";
+  EXPECT_THAT(dom, HasSubstr("data-loaded=\"" + std::to_string(plots) + "/" +
+                             std::to_string(plots) + "\""));
+  write_suite_page(dir.file("index.html"), "Suite with a sweep", results);
+  const std::string suite = open_with_probe(
+      chromium, dir.file("index.html"),
+      "<script>window.addEventListener('load',()=>{document.body.dataset.sweeps="
+      "[...document.querySelectorAll('ul.sweeps a')].map(a=>a.getAttribute('href')).join(',');"
+      "});</script>");
+  EXPECT_THAT(suite, HasSubstr("data-sweeps=\"arc/index.html\""));
 }
 
 }  // namespace

@@ -48,8 +48,10 @@ struct ScenarioResult {
   bool passed = false;
   std::string end;    // summary.json's "end"; "error" when the run wrote no summary
   std::string error;  // why the run stopped with an error, empty otherwise
-  // Sweep variants: the swept keys and the values of this grid point, as YAML text.
+  // Sweep variants: the swept keys and the values of this grid point, as YAML text, and the name
+  // of the sweep (the file's scenario name) they belong to; both empty for a plain scenario.
   std::vector<std::pair<std::string, std::string>> variant;
+  std::string sweep;
   std::map<std::string, double> figures;  // every number of summary.json by dotted key
   std::vector<ThresholdOutcome> thresholds;
   BaselineResult baseline;
@@ -62,7 +64,9 @@ double figure(const ScenarioResult& result, const std::string& key);
 
 // Reads RUN_DIR/summary.json into a result named as runs.json will list it. Every number outside
 // arrays becomes a figure under its dotted key ("max_joint_error_rad.overall", "bus.lost_frames"),
-// except the scenario's settings (limits, render) and the lists (thresholds, events, faults).
+// and a list of numbers at the top level its largest entry under its key ("max_torque_ratio", as
+// the threshold of that name takes it), except the scenario's settings (limits, render) and the
+// lists that are not figures (thresholds, events, faults).
 ScenarioResult read_scenario_result(const std::string& run_dir, const std::string& directory);
 
 // A summary.json for a run that ended before writing its own (its worker crashed or was killed):

@@ -148,8 +148,10 @@ struct Scenario {
   Thresholds thresholds;
   RenderConfig render;
   double max_sim_time_s = 60;  // the run is cut (and fails) if it has not ended by then
-  // A variant of a sweep: the swept keys (dotted) and this variant's values as YAML text.
+  // A variant of a sweep: the swept keys (dotted) and this variant's values as YAML text, and the
+  // sweep's name (the file's `name`, which `name` extends by the values).
   std::vector<std::pair<std::string, std::string>> sweep;
+  std::string sweep_name;
 };
 
 // Reads and validates a scenario file. Throws ScenarioError for unknown keys, wrong types, values
