@@ -25,7 +25,7 @@ if(MRTSLTP_BUILD_SIM)
 
   add_executable(mrtsltp-sim sim_main.cpp run_command.cpp run_scenario.cpp output_folder.cpp
                  workers.cpp shard.cpp check_command.cpp report_command.cpp merge_command.cpp
-                 baseline.cpp)
+                 baseline.cpp interruption.cpp)
   target_link_libraries(mrtsltp-sim PRIVATE mrtsltp_cli mrtsltp::report mrtsltp::sim
                         mrtsltp::scenario nlohmann_json::nlohmann_json)
   add_dependencies(mrtsltp mrtsltp-sim)  # `mrtsltp run` needs its sibling

@@ -164,27 +164,42 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite,
   }
   std::vector<std::optional<report::ScenarioResult>> results(suite.size());
   int defects = 0;
-  run_workers(jobs, args.jobs > 0 ? args.jobs : processor_count(),
-              [&](std::size_t i, const WorkerEnd& end) {
-                results[i] = collect(args.output, suite[i].scenario.name, end);
-                if (baseline) baseline->compare(*results[i]);
-                // Exit 3 or a signal: a defect of ours, reported once the suite is complete.
-                if (end.signal != 0 || end.status > 2) ++defects;
-                print_result(*results[i]);
-                return !results[i]->ok();
-              });
+  // From here a SIGINT, SIGTERM or SIGHUP stops the suite: passed on to the workers, and the
+  // suite's files written for what ran before this process ends by the signal.
+  Interruption interruption;
+  const int interrupted = run_workers(
+      jobs, args.jobs > 0 ? args.jobs : processor_count(),
+      [&](std::size_t i, const WorkerEnd& end) {
+        results[i] = collect(args.output, suite[i].scenario.name, end);
+        if (baseline) baseline->compare(*results[i]);
+        // Exit 3 or a signal that was not the interruption: a defect of ours, reported once the
+        // suite is complete.
+        if ((end.signal != 0 && end.signal != interruption.signal()) || end.status > 2) ++defects;
+        print_result(*results[i]);
+        return !results[i]->ok();
+      },
+      interruption);
   std::vector<report::ScenarioResult> list;
-  int failed = 0;
-  for (auto& r : results) {
-    failed += !r->ok();
-    list.push_back(std::move(*r));
+  int failed = 0, not_run = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!results[i]) {  // never started: the suite was interrupted first
+      const std::string directory = args.output + "/" + suite[i].scenario.name;
+      std::filesystem::create_directories(directory);
+      report::write_error_summary(
+          directory, suite[i].scenario.name,
+          "not run: the suite was interrupted by " + WorkerEnd{0, interrupted}.describe());
+      results[i] = report::read_scenario_result(directory, suite[i].scenario.name);
+      ++not_run;
+    }
+    failed += !results[i]->ok();
+    list.push_back(std::move(*results[i]));
   }
   io::write_file_atomic(args.output + "/runs.json", report::runs_json(list));
   io::write_file_atomic(args.output + "/junit.xml", report::suite_junit_xml("mrtsltp", list));
   // A sweep report that cannot be rendered is a defect of ours (exit 3), said once the suite's
   // other files are written.
   std::string sweep_error;
-  if (!args.no_render) {
+  if (!args.no_render && interrupted == 0) {
     try {
       report::write_sweep_reports(args.output, list);
     } catch (const std::exception& e) {
@@ -192,7 +207,12 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite,
     }
   }
   report::write_suite_page(args.output + "/index.html", "Suite " + args.output, list);
-  std::cout << list.size() - failed << " passed, " << failed << " failed\n";
+  std::cout << list.size() - failed << " passed, " << failed << " failed\n" << std::flush;
+  if (interrupted != 0) {
+    std::cerr << "mrtsltp: interrupted by " << WorkerEnd{0, interrupted}.describe() << ": "
+              << not_run << " of " << list.size() << " scenarios not run\n";
+    interruption.end_process_if_interrupted();
+  }
   if (defects > 0)
     throw std::runtime_error(std::to_string(defects) +
                              " scenario runs ended with an internal error or a signal");
@@ -203,6 +223,9 @@ void run_suite(const RunArguments& args, const std::vector<SuiteEntry>& suite,
 }
 
 void run(const RunArguments& args) {
+  // A signal removes the temporary file of any output being written (docs/run-output.md,
+  // "Interrupted runs"); a suite's parent takes the signals itself while its workers run.
+  io::remove_temporaries_on_signal();
   if (args.jobs < 0) throw UsageError("--jobs: " + std::to_string(args.jobs) + " is below 1");
   if (args.worker) {  // one variant of one file, which the suite has checked already
     sim::Scenario scenario;

@@ -1,5 +1,7 @@
 #include "run_scenario.hpp"
 
+#include <csignal>
+
 #include "mrtsltp/report/files/run_output.hpp"
 #include "mrtsltp/report/page/run_report.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
@@ -8,6 +10,25 @@
 namespace mrtsltp::app {
 
 namespace {
+
+// SIGINT, SIGTERM and SIGHUP held back while the record is written, so that a run interrupted
+// then still ends with its whole record (a few milliseconds later) rather than part of it: the
+// record is all of its files or none (docs/run-output.md, "Interrupted runs").
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&held, s);
+    ::sigprocmask(SIG_BLOCK, &held, &before_);
+  }
+  ~SignalsHeld() { ::sigprocmask(SIG_SETMASK, &before_, nullptr); }  // a held one arrives now
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t before_;
+};
 
 // Six instants evenly over the run, or the scenario's own.
 std::vector<double> frame_times(const sim::Scenario& scenario, double duration) {
@@ -24,8 +45,11 @@ ScenarioRunStatus run_scenario(const sim::Scenario& scenario, const std::string&
   const planner::Waypoints input = sim::joint_input(scenario);
   const sim::RunRecord record = sim::simulate(scenario, input);
   const sim::RunMetrics metrics = sim::evaluate(scenario, record);
-  report::write_run_output(
-      directory, {scenario, input, record, metrics, frame_times(scenario, record.duration_s)});
+  {
+    const SignalsHeld held;
+    report::write_run_output(
+        directory, {scenario, input, record, metrics, frame_times(scenario, record.duration_s)});
+  }
   ScenarioRunStatus status;
   status.passed = metrics.passed;
   if (record.end == sim::RunEnd::Error && record.error_is_defect) status.defect = record.error;

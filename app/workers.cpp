@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -23,7 +24,8 @@ std::string own_executable() {
   return std::string(path, static_cast<std::size_t>(n));
 }
 
-pid_t start(const std::string& executable, const std::vector<std::string>& arguments) {
+pid_t start(const std::string& executable, const std::vector<std::string>& arguments,
+            const sigset_t& child_mask) {
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(executable.c_str()));
   for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
@@ -32,6 +34,7 @@ pid_t start(const std::string& executable, const std::vector<std::string>& argum
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    ::sigprocmask(SIG_SETMASK, &child_mask, nullptr);  // the parent's blocking is not the child's
     const int null = ::open("/dev/null", O_RDWR);
     if (null >= 0) {
       ::dup2(null, STDIN_FILENO);
@@ -86,23 +89,34 @@ int processor_count() {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-void run_workers(const std::vector<std::vector<std::string>>& jobs, int parallel,
-                 const std::function<bool(std::size_t, const WorkerEnd&)>& on_end) {
+int run_workers(const std::vector<std::vector<std::string>>& jobs, int parallel,
+                const std::function<bool(std::size_t, const WorkerEnd&)>& on_end,
+                const Interruption& interruption) {
   const std::string executable = own_executable();
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0, failed = 0;
+  bool passed_on = false;  // the interruption, to the workers running
   Progress progress(jobs.size());
   progress.update(0, 0);
-  while (done < jobs.size()) {
-    while (next < jobs.size() && running.size() < static_cast<std::size_t>(parallel)) {
-      running[start(executable, jobs[next])] = next;
+  for (;;) {
+    const int signal = interruption.signal();
+    while (signal == 0 && next < jobs.size() &&
+           running.size() < static_cast<std::size_t>(parallel)) {
+      running[start(executable, jobs[next], interruption.original_mask())] = next;
       ++next;
     }
+    if (signal != 0 && !passed_on) {
+      for (const auto& [pid, job] : running) ::kill(pid, signal);
+      passed_on = true;
+    }
+    if (running.empty()) break;
     int raw = 0;
-    const pid_t pid = ::waitpid(-1, &raw, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
+    const pid_t pid = ::waitpid(-1, &raw, WNOHANG);
+    if (pid < 0 && errno != EINTR)
       throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    if (pid <= 0) {  // none has ended yet: wait for a child's end or a signal
+      interruption.wait();
+      continue;
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;  // not one of ours
@@ -120,6 +134,7 @@ void run_workers(const std::vector<std::vector<std::string>>& jobs, int parallel
     progress.update(done, failed);
   }
   progress.clear();
+  return interruption.signal();
 }
 
 }  // namespace mrtsltp::app
