@@ -13,7 +13,7 @@ if [ $# -lt 1 ] || ! [[ "$1" =~ ^[0-9]+$ ]] || [ "$1" -lt 1 ]; then
 fi
 seconds=$1
 shift
-all_targets=(position_csv_fuzzer plan_fuzzer)
+all_targets=(position_csv_fuzzer scenario_fuzzer plan_fuzzer)
 targets=("${@:-${all_targets[@]}}")
 # Per input: a timeout far above any input's normal cost (milliseconds), and a memory limit.
 timeout_s=${MRTSLTP_FUZZ_TIMEOUT:-10}

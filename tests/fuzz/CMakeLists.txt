@@ -18,3 +18,9 @@ mrtsltp_fuzzer(plan_fuzzer plan_fuzzer.cpp ${PROJECT_SOURCE_DIR}/app/plan_comman
 target_include_directories(plan_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(plan_fuzzer PRIVATE mrtsltp_cli mrtsltp::planner mrtsltp::io
                       nlohmann_json::nlohmann_json)
+
+# (b) the scenario loader: YAML text to a scenario and its joint input, or a clean error
+if(TARGET mrtsltp_scenario)
+  mrtsltp_fuzzer(scenario_fuzzer scenario_fuzzer.cpp)
+  target_link_libraries(scenario_fuzzer PRIVATE mrtsltp::scenario mrtsltp::io)
+endif()

@@ -1,0 +1,21 @@
+# Section 5.2 of the paper: the arc path at 0.8 m/s, rough-interpolated every 2 ms, converted by
+# inverse kinematics, tracked by the six simulated EtherCAT drives.
+description: |
+  Section 5.2, arc through [98.09, 55.47, -537.7], [161.6, 3.531, -407.3], [245.8, 17.6, -270.1]
+  mm at 0.8 m/s with the paper's fixed orientation, 2 ms rough interpolation, look-ahead 100.
+# The twin of paper-5.2-arc.yaml on the loaded arm: reducers, friction, the 5 kg payload. The drive frame
+# errors are the drives' lag as on the bench (the loops carry the load); the arm after the reducers
+# is what differs.
+plant:
+  preset: loaded
+path:
+  paper_case: 5.2-arc
+planner:
+  lookahead: 100
+  filter_taps: 50
+thresholds:
+  max_joint_error_rad: 0.0048     # 1.5 x V_max (1 - k_vff) / Kp: the cruise lag at 4 rad/s, +50 %
+  max_cartesian_error_mm: 0.96   # 1.5 x 800 mm/s x 0.8 ms: the lag at the tool speed, +50 %
+  max_vel_ratio: 1.0
+  max_acc_ratio: 1.0
+  max_duration_s: 1.0
