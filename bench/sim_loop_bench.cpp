@@ -2,15 +2,21 @@
 // loops, MuJoCo physics, recording; no rendering) against MuJoCo's own stepping of the same model
 // at the same rate (issue 12 item 8: >= 60x real time at the default 2 kHz, the harness adding at
 // most 25 % to plain mj_step). The argument is the drives' inner rate, which is the physics rate.
-// realtime_factor is simulated seconds per second of CPU time (the machine is shared): for the
-// loop, the CPU time of its cycles (RunRecord::cpu_s; loading the model and starting the bus are
-// not the loop), for mj_step the benchmark's own CPU time.
+// Both report CPU time (the calling thread's: the machine is shared) per simulated second, so that
+// their Time columns compare directly and realtime_factor = 1 s / Time: for the loop the CPU time
+// of its cycles (RunRecord::cpu_s; loading the model and starting the bus are not the loop), for
+// MuJoCo that of the mj_step calls. With --benchmark_repetitions=N the _min row is the repetition
+// least disturbed by the other work on the machine.
 // Run: build/bin/sim_bench --benchmark_filter='Loop|MujocoStep'
 #include <benchmark/benchmark.h>
 
 #include <mujoco/mujoco.h>
+#include <time.h>
 
+#include <algorithm>
+#include <array>
 #include <string>
+#include <vector>
 
 #include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
@@ -19,6 +25,18 @@
 namespace {
 
 using namespace mrtsltp;
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Iterations per second of the (manual) time: simulated seconds per CPU second.
+void realtime_factor(benchmark::State& state) {
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
 
 sim::Scenario paper_line_scenario(sim::PlantPreset preset, double loop_rate_hz) {
   sim::Scenario scenario;
@@ -33,16 +51,14 @@ sim::Scenario paper_line_scenario(sim::PlantPreset preset, double loop_rate_hz) 
 void simulated_loop(benchmark::State& state, sim::PlantPreset preset) {
   const sim::Scenario scenario = paper_line_scenario(preset, static_cast<double>(state.range(0)));
   const planner::Waypoints input = robot::paper_joint_path("5.2-line");
-  double simulated = 0, cpu = 0;
   for (auto _ : state) {
     const sim::RunRecord r = sim::simulate(scenario, input);
     if (r.end != sim::RunEnd::Finished) state.SkipWithError("the run did not finish");
-    simulated += static_cast<double>(r.t.size()) * scenario.planner.options.period;
-    cpu += r.cpu_s;
-    state.SetIterationTime(r.cpu_s);
+    const double simulated = static_cast<double>(r.t.size()) * scenario.planner.options.period;
+    state.SetIterationTime(r.cpu_s / simulated);
     benchmark::DoNotOptimize(r.actual.data());
   }
-  state.counters["realtime_factor"] = simulated / cpu;
+  realtime_factor(state);
 }
 
 void BM_SimulatedLoopPaperLine(benchmark::State& state) {
@@ -52,31 +68,59 @@ void BM_SimulatedLoopPaperLineBench(benchmark::State& state) {
   simulated_loop(state, sim::PlantPreset::PaperBench);
 }
 
-// MuJoCo alone: the same model with the same plant, timestep and integrator, the arm held at the
-// 5.2 line's start by constant motor torques (on the loaded arm its gravity through the reducers;
-// the bench's bare rotors carry none); mj_step only,
-// one simulated second per iteration. Without contacts and away from the joint limits a step
-// costs the same whether the arm moves or not.
+// MuJoCo alone: the same model with the same plant, timestep and integrator, making the same
+// motion: a run of the loop is recorded first, then mj_step is driven from the 5.2 line's start by
+// the torques the drives applied, per cycle, plus a stiff PD (20 Hz on each drive's inertia) on the
+// recorded motor positions so that the arm stays on the run's path (the friction constraints' and
+// solver's work depends on the motion). Its few operations per joint and step are counted as
+// MuJoCo's: the harness's overhead is, if anything, understated.
 void mujoco_step(benchmark::State& state, sim::PlantPreset preset) {
   const sim::Scenario scenario = paper_line_scenario(preset, static_cast<double>(state.range(0)));
+  const planner::Waypoints input = robot::paper_joint_path("5.2-line");
+  const sim::RunRecord run = sim::simulate(scenario, input);
   const int substeps = static_cast<int>(state.range(0) / 1000);
   sim::Robot robot(scenario.model_file, scenario.plant, substeps);
-  robot.set_joint_positions(robot::Vector6d(robot::paper_joint_path("5.2-line").positions.front()));
+  robot.set_joint_positions(robot::Vector6d(input.positions.front()));
   mjModel* m = mj_copyModel(nullptr, robot.model());
-  mjData* d = mj_copyData(nullptr, m, robot.data());
-  for (int i = 0; i < sim::Robot::kJoints && scenario.plant.loaded(); ++i) {
+  mjData* start = mj_copyData(nullptr, m, robot.data());
+  mjData* d = mj_makeData(m);
+  std::array<int, sim::Robot::kJoints> qpos{}, dof{}, actuator{};
+  std::array<double, sim::Robot::kJoints> kp{}, kd{};
+  for (int i = 0; i < sim::Robot::kJoints; ++i) {
     const std::string n = std::to_string(i + 1);
-    const int link = mj_name2id(m, mjOBJ_JOINT, ("j" + n).c_str());
-    d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, ("act" + n).c_str())] = d->qfrc_bias[m->jnt_dofadr[link]];
+    const int motor = mj_name2id(m, mjOBJ_JOINT, ("m" + n).c_str());
+    const auto a = static_cast<std::size_t>(i);
+    qpos[a] = m->jnt_qposadr[motor];
+    dof[a] = m->jnt_dofadr[motor];
+    actuator[a] = mj_name2id(m, mjOBJ_ACTUATOR, ("act" + n).c_str());
+    const double w = 2 * 3.14159265358979323846 * 20.0;
+    kp[a] = robot.drive_inertia(i) * w * w;
+    kd[a] = robot.drive_inertia(i) * 2 * w;
   }
-  const int steps = 1000 * substeps;
+  const double period = scenario.planner.options.period;
+  const std::size_t cycles = run.t.size() - 1;
   for (auto _ : state) {
-    for (int s = 0; s < steps; ++s) mj_step(m, d);
+    mj_copyData(d, m, start);
+    const double begin = thread_cpu_s();
+    for (std::size_t k = 0; k < cycles; ++k) {
+      for (int s = 0; s < substeps; ++s) {
+        for (std::size_t i = 0; i < sim::Robot::kJoints; ++i) {
+          const auto j = static_cast<Eigen::Index>(i);
+          const double v = (run.actual[k + 1](j) - run.actual[k](j)) / period;
+          d->ctrl[actuator[i]] = run.torque[k](j) +
+                                 kp[i] * (run.actual[k + 1](j) - d->qpos[qpos[i]]) +
+                                 kd[i] * (v - d->qvel[dof[i]]);
+        }
+        mj_step(m, d);
+      }
+    }
+    const double cpu = thread_cpu_s() - begin;
+    state.SetIterationTime(cpu / (static_cast<double>(cycles) * period));
     benchmark::DoNotOptimize(d->qpos[0]);
   }
-  state.counters["realtime_factor"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  realtime_factor(state);
   mj_deleteData(d);
+  mj_deleteData(start);
   mj_deleteModel(m);
 }
 
@@ -85,20 +129,37 @@ void BM_MujocoStepBench(benchmark::State& state) {
   mujoco_step(state, sim::PlantPreset::PaperBench);
 }
 
-// Manual time: the loop's CPU time (RunRecord::cpu_s).
+// On a shared machine the least time of the repetitions is the one least disturbed
+// (--benchmark_repetitions=N shows it as _min).
+double least(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
 BENCHMARK(BM_SimulatedLoopPaperLine)
     ->Arg(2000)
     ->Arg(4000)
     ->Arg(8000)
     ->UseManualTime()
+    ->ComputeStatistics("min", least)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MujocoStep)->Arg(2000)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MujocoStep)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Arg(8000)
+    ->UseManualTime()
+    ->ComputeStatistics("min", least)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimulatedLoopPaperLineBench)
     ->Arg(2000)
     ->Arg(4000)
     ->Arg(8000)
     ->UseManualTime()
+    ->ComputeStatistics("min", least)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MujocoStepBench)->Arg(2000)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MujocoStepBench)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Arg(8000)
+    ->UseManualTime()
+    ->ComputeStatistics("min", least)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
