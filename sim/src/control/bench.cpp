@@ -146,7 +146,6 @@ void Bench::step_physics() {
     for (MujocoAxis& axis : axes_) axis.servo_step();
     robot_.substep();
   }
-  robot_.finish_cycle();
 }
 
 bool Bench::exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset,

@@ -39,7 +39,8 @@ class Bench {
   bool exchange(const Eigen::VectorXd& preset, const Eigen::VectorXd& previous_preset,
                 double period);
   // One 1 ms cycle of physics: per substep, each drive's servo loops on its encoder, then one
-  // MuJoCo step; then the kinematics of the final state. Throws PhysicsDiverged.
+  // MuJoCo step. Only joint positions and velocities are read from it (no kinematics of the final
+  // state: nothing in the loop reads a body's or site's pose). Throws PhysicsDiverged.
   void step_physics();
 
   Robot& robot() { return robot_; }

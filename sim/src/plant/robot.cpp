@@ -241,11 +241,9 @@ void Robot::substep() {
   }
 }
 
-void Robot::finish_cycle() { mj_kinematics(model_.get(), data_.get()); }
-
 void Robot::step() {
   for (int i = 0; i < substeps_; ++i) substep();
-  finish_cycle();
+  mj_kinematics(model_.get(), data_.get());
 }
 
 Eigen::Vector3d Robot::tcp_position_mm() const {

@@ -93,10 +93,9 @@ class Robot {
   // One physics step of kControlPeriod / substeps. Throws PhysicsDiverged if MuJoCo warns of an
   // unstable state (bad accelerations, velocities or positions). Allocation-free.
   void substep();
-  // After the last substep of a cycle: the kinematics at the final state, so that tcp_* describe
-  // the state the cycle ended in.
-  void finish_cycle();
-  // substeps() calls of substep(), then finish_cycle(): one cycle with the torques held.
+  // substeps() calls of substep(), then the kinematics of the final state, so that tcp_* describe
+  // the state the cycle ended in: one cycle with the torques held. (The harness reads joint
+  // positions only and skips that: each mj_step computes the kinematics of its own start.)
   void step();
 
   // The tool-centre site "tcp" in the world (= DH base) frame, millimetres, link side.
