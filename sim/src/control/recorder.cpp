@@ -24,9 +24,14 @@ FaultKind drive_fault_kind(std::uint16_t code) {
 }  // namespace
 
 Recorder::Recorder(RunRecord& record, std::size_t max_cycles, Bench& bench) : record_(record) {
-  for (auto* v :
-       {&record_.preset, &record_.command, &record_.actual, &record_.load, &record_.torque})
-    v->reserve(std::min<std::size_t>(max_cycles, 100000));
+  // Every column at once, so that appending a row copies nothing (up to 100 s of cycles).
+  const std::size_t rows = std::min<std::size_t>(max_cycles, 100000);
+  record_.t.reserve(rows);
+  for (auto* v : {&record_.preset, &record_.command, &record_.actual, &record_.load,
+                  &record_.torque, &record_.following_error})
+    v->reserve(rows);
+  record_.statusword.reserve(rows);
+  record_.error_code.reserve(rows);
   for (int i = 0; i < Bench::kAxes; ++i)
     record_.torque_limit(i) = bench.master().drive(i).parameters().max_torque_nm;
 }
