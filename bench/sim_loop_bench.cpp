@@ -7,7 +7,7 @@
 // of its cycles (RunRecord::cpu_s; loading the model and starting the bus are not the loop), for
 // MuJoCo that of the mj_step calls. With --benchmark_repetitions=N the _min row is the repetition
 // least disturbed by the other work on the machine.
-// Run: build/bin/sim_bench --benchmark_filter='Loop|MujocoStep'
+// Run: build/bin/sim_bench --benchmark_filter='Loop|MujocoStep|Overhead'
 #include <benchmark/benchmark.h>
 
 #include <mujoco/mujoco.h>
@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -69,64 +70,118 @@ void BM_SimulatedLoopPaperLineBench(benchmark::State& state) {
 }
 
 // MuJoCo alone: the same model with the same plant, timestep and integrator, making the same
-// motion: a run of the loop is recorded first, then mj_step is driven from the 5.2 line's start by
-// the torques the drives applied, per cycle, plus a stiff PD (20 Hz on each drive's inertia) on the
+// motion: mj_step is driven from the 5.2 line's start by the torques the drives applied in a
+// recorded run of the loop, per cycle, plus a stiff PD (20 Hz on each drive's inertia) on the
 // recorded motor positions so that the arm stays on the run's path (the friction constraints' and
 // solver's work depends on the motion). Its few operations per joint and step are counted as
 // MuJoCo's: the harness's overhead is, if anything, understated.
+class MujocoReplay {
+ public:
+  MujocoReplay(const sim::Scenario& scenario, const planner::Waypoints& input,
+               const sim::RunRecord& run)
+      : run_(run),
+        substeps_(static_cast<int>(std::lround(scenario.drive.servo.loop_rate_hz / 1000))),
+        period_(scenario.planner.options.period) {
+    sim::Robot robot(scenario.model_file, scenario.plant, substeps_);
+    robot.set_joint_positions(robot::Vector6d(input.positions.front()));
+    m_ = mj_copyModel(nullptr, robot.model());
+    start_ = mj_copyData(nullptr, m_, robot.data());
+    d_ = mj_makeData(m_);
+    for (int i = 0; i < sim::Robot::kJoints; ++i) {
+      const std::string n = std::to_string(i + 1);
+      const int motor = mj_name2id(m_, mjOBJ_JOINT, ("m" + n).c_str());
+      const auto a = static_cast<std::size_t>(i);
+      qpos_[a] = m_->jnt_qposadr[motor];
+      dof_[a] = m_->jnt_dofadr[motor];
+      actuator_[a] = mj_name2id(m_, mjOBJ_ACTUATOR, ("act" + n).c_str());
+      const double w = 2 * 3.14159265358979323846 * 20.0;
+      kp_[a] = robot.drive_inertia(i) * w * w;
+      kd_[a] = robot.drive_inertia(i) * 2 * w;
+    }
+  }
+  MujocoReplay(const MujocoReplay&) = delete;
+  MujocoReplay& operator=(const MujocoReplay&) = delete;
+  ~MujocoReplay() {
+    mj_deleteData(d_);
+    mj_deleteData(start_);
+    mj_deleteModel(m_);
+  }
+
+  // The CPU time of the mj_step calls per simulated second.
+  double cpu_s_per_simulated_s() {
+    mj_copyData(d_, m_, start_);
+    const std::size_t cycles = run_.t.size() - 1;
+    const double begin = thread_cpu_s();
+    for (std::size_t k = 0; k < cycles; ++k) {
+      for (int s = 0; s < substeps_; ++s) {
+        for (std::size_t i = 0; i < sim::Robot::kJoints; ++i) {
+          const auto j = static_cast<Eigen::Index>(i);
+          const double target = run_.actual[k + 1](j);
+          const double v = (target - run_.actual[k](j)) / period_;
+          d_->ctrl[actuator_[i]] = run_.torque[k](j) + kp_[i] * (target - d_->qpos[qpos_[i]]) +
+                                   kd_[i] * (v - d_->qvel[dof_[i]]);
+        }
+        mj_step(m_, d_);
+      }
+    }
+    const double cpu = thread_cpu_s() - begin;
+    benchmark::DoNotOptimize(d_->qpos[0]);
+    return cpu / (static_cast<double>(cycles) * period_);
+  }
+
+ private:
+  const sim::RunRecord& run_;
+  int substeps_;
+  double period_;
+  mjModel* m_ = nullptr;
+  mjData* start_ = nullptr;
+  mjData* d_ = nullptr;
+  std::array<int, sim::Robot::kJoints> qpos_{}, dof_{}, actuator_{};
+  std::array<double, sim::Robot::kJoints> kp_{}, kd_{};
+};
+
 void mujoco_step(benchmark::State& state, sim::PlantPreset preset) {
   const sim::Scenario scenario = paper_line_scenario(preset, static_cast<double>(state.range(0)));
   const planner::Waypoints input = robot::paper_joint_path("5.2-line");
   const sim::RunRecord run = sim::simulate(scenario, input);
-  const int substeps = static_cast<int>(state.range(0) / 1000);
-  sim::Robot robot(scenario.model_file, scenario.plant, substeps);
-  robot.set_joint_positions(robot::Vector6d(input.positions.front()));
-  mjModel* m = mj_copyModel(nullptr, robot.model());
-  mjData* start = mj_copyData(nullptr, m, robot.data());
-  mjData* d = mj_makeData(m);
-  std::array<int, sim::Robot::kJoints> qpos{}, dof{}, actuator{};
-  std::array<double, sim::Robot::kJoints> kp{}, kd{};
-  for (int i = 0; i < sim::Robot::kJoints; ++i) {
-    const std::string n = std::to_string(i + 1);
-    const int motor = mj_name2id(m, mjOBJ_JOINT, ("m" + n).c_str());
-    const auto a = static_cast<std::size_t>(i);
-    qpos[a] = m->jnt_qposadr[motor];
-    dof[a] = m->jnt_dofadr[motor];
-    actuator[a] = mj_name2id(m, mjOBJ_ACTUATOR, ("act" + n).c_str());
-    const double w = 2 * 3.14159265358979323846 * 20.0;
-    kp[a] = robot.drive_inertia(i) * w * w;
-    kd[a] = robot.drive_inertia(i) * 2 * w;
-  }
-  const double period = scenario.planner.options.period;
-  const std::size_t cycles = run.t.size() - 1;
-  for (auto _ : state) {
-    mj_copyData(d, m, start);
-    const double begin = thread_cpu_s();
-    for (std::size_t k = 0; k < cycles; ++k) {
-      for (int s = 0; s < substeps; ++s) {
-        for (std::size_t i = 0; i < sim::Robot::kJoints; ++i) {
-          const auto j = static_cast<Eigen::Index>(i);
-          const double v = (run.actual[k + 1](j) - run.actual[k](j)) / period;
-          d->ctrl[actuator[i]] = run.torque[k](j) +
-                                 kp[i] * (run.actual[k + 1](j) - d->qpos[qpos[i]]) +
-                                 kd[i] * (v - d->qvel[dof[i]]);
-        }
-        mj_step(m, d);
-      }
-    }
-    const double cpu = thread_cpu_s() - begin;
-    state.SetIterationTime(cpu / (static_cast<double>(cycles) * period));
-    benchmark::DoNotOptimize(d->qpos[0]);
-  }
+  MujocoReplay replay(scenario, input, run);
+  for (auto _ : state) state.SetIterationTime(replay.cpu_s_per_simulated_s());
   realtime_factor(state);
-  mj_deleteData(d);
-  mj_deleteData(start);
-  mj_deleteModel(m);
 }
 
 void BM_MujocoStep(benchmark::State& state) { mujoco_step(state, sim::PlantPreset::Loaded); }
 void BM_MujocoStepBench(benchmark::State& state) {
   mujoco_step(state, sim::PlantPreset::PaperBench);
+}
+
+// The two in turn, each iteration a run of the loop and MuJoCo's replay of it, so that both see
+// the same load of the machine: harness_overhead_pct = 100 (loop / mj_step - 1) over all
+// iterations (issue 12's goal: at most 25), with each one's real-time factor. Time: the loop's.
+void harness_overhead(benchmark::State& state, sim::PlantPreset preset) {
+  const sim::Scenario scenario = paper_line_scenario(preset, static_cast<double>(state.range(0)));
+  const planner::Waypoints input = robot::paper_joint_path("5.2-line");
+  const sim::RunRecord first = sim::simulate(scenario, input);
+  MujocoReplay replay(scenario, input, first);
+  double loop = 0, mujoco = 0;
+  for (auto _ : state) {
+    const sim::RunRecord r = sim::simulate(scenario, input);
+    const double simulated = static_cast<double>(r.t.size()) * scenario.planner.options.period;
+    const double l = r.cpu_s / simulated, m = replay.cpu_s_per_simulated_s();
+    loop += l;
+    mujoco += m;
+    state.SetIterationTime(l);
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["harness_overhead_pct"] = 100 * (loop / mujoco - 1);
+  state.counters["loop_x"] = n / loop;
+  state.counters["mj_step_x"] = n / mujoco;
+}
+
+void BM_HarnessOverhead(benchmark::State& state) {
+  harness_overhead(state, sim::PlantPreset::Loaded);
+}
+void BM_HarnessOverheadBench(benchmark::State& state) {
+  harness_overhead(state, sim::PlantPreset::PaperBench);
 }
 
 // On a shared machine the least time of the repetitions is the one least disturbed
@@ -160,6 +215,19 @@ BENCHMARK(BM_MujocoStepBench)
     ->Arg(8000)
     ->UseManualTime()
     ->ComputeStatistics("min", least)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_HarnessOverhead)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Arg(8000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HarnessOverheadBench)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Arg(8000)
+    ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
