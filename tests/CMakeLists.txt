@@ -68,6 +68,8 @@ if(MRTSLTP_BUILD_SIM)
   mrtsltp_add_test_suite(ethercat_tests DIRS sim/ethercat LIBS mrtsltp::ethercat)
   mrtsltp_add_test_suite(scenario_tests DIRS sim/scenario LIBS mrtsltp::scenario)
   mrtsltp_add_test_suite(sim_tests DIRS sim/plant sim/control sim/metrics LIBS mrtsltp::sim)
+  # The Recorder's own rules (whole cycles), through its private header.
+  target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src/control)
   mrtsltp_add_test_suite(report_tests DIRS report/render report/page report/files
                          LIBS mrtsltp::report)
   # `mrtsltp run` and the suite commands, run as a user runs them.

@@ -88,4 +88,21 @@ bool Recorder::finish_row(double t, const Eigen::VectorXd& preset, Bench& bench)
   return at_rest;
 }
 
+void Recorder::keep_whole_cycles(RunRecord& record) {
+  const std::size_t whole =
+      std::min({record.t.size(), record.preset.size(), record.command.size(), record.actual.size(),
+                record.load.size(), record.torque.size(), record.statusword.size(),
+                record.error_code.size(), record.following_error.size()});
+  record.t.resize(whole);
+  record.preset.resize(whole);
+  record.command.resize(whole);
+  record.actual.resize(whole);
+  record.load.resize(whole);
+  record.torque.resize(whole);
+  record.statusword.resize(whole);
+  record.error_code.resize(whole);
+  record.following_error.resize(whole);
+  record.planned_cycles = std::min(record.planned_cycles, whole);
+}
+
 }  // namespace mrtsltp::sim

@@ -32,6 +32,10 @@ class Recorder {
   void underrun(double t) { record_.faults.push_back({t, -1, 0, FaultKind::Underrun}); }
   // MuJoCo's instability warning at t: the physics is no longer valid, the run ends there.
   void diverged(double t) { record_.faults.push_back({t, -1, 0, FaultKind::PhysicsDiverged}); }
+  // After a run cut short by an exception: finish_row appends a cycle's columns one by one, so
+  // should one of them have thrown, only the cycles every column has are kept (and the planned
+  // cycles among them).
+  static void keep_whole_cycles(RunRecord& record);
 
  private:
   RunRecord& record_;

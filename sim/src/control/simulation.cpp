@@ -2,7 +2,6 @@
 
 #include <time.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -138,22 +137,7 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
   try {
     run_cycles(scenario, input, record);
   } catch (const std::exception& e) {
-    // The Recorder appends a cycle's row in one place after the cycle; should that have been cut
-    // short, only the cycles every column has are kept.
-    const std::size_t whole = std::min(
-        {record.t.size(), record.preset.size(), record.command.size(), record.actual.size(),
-         record.load.size(), record.torque.size(), record.statusword.size(),
-         record.error_code.size(), record.following_error.size()});
-    record.t.resize(whole);
-    record.preset.resize(whole);
-    record.command.resize(whole);
-    record.actual.resize(whole);
-    record.load.resize(whole);
-    record.torque.resize(whole);
-    record.statusword.resize(whole);
-    record.error_code.resize(whole);
-    record.following_error.resize(whole);
-    record.planned_cycles = std::min(record.planned_cycles, whole);
+    Recorder::keep_whole_cycles(record);
     record.end = RunEnd::Error;
     record.error = e.what();
     record.error_is_defect = dynamic_cast<const std::runtime_error*>(&e) == nullptr;

@@ -1,7 +1,7 @@
-// What the record holds: one following error (the recorded command minus actual is the drive's
-// own 0x60F4), and around a fault: the controller's preset freezes when the fault is detected
-// (the controller sends no more), while the record goes on with what the drives were commanded
-// on their quick stop ramp, and the planned cycles end there.
+// What the record holds: whole cycles only, one following error (the recorded command minus actual
+// is the drive's own 0x60F4), and around a fault: the controller's preset freezes when the fault is
+// detected (the controller sends no more), while the record goes on with what the drives were
+// commanded on their quick stop ramp, and the planned cycles end there.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 
 #include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
+#include "recorder.hpp"
 
 namespace mrtsltp::sim {
 namespace {
@@ -66,6 +67,46 @@ TEST(Recorder, TheRecordedErrorIsTheDrivesFollowingError) {
   }
   EXPECT_GE(compared, 6 * r.planned_cycles) << "every axis on every planned row at least";
   EXPECT_GT(largest, 1e-3) << "the blocked joint's error is compared too";
+}
+
+// A run cut short while finish_row appended a cycle (its first `cut` columns have the row, the
+// others not): only the whole cycles are kept, unchanged, with the planned cycles among them.
+TEST(Recorder, ARunCutShortInsideARowKeepsItsWholeCycles) {
+  constexpr std::size_t kColumns = 9, kWhole = 7;
+  for (std::size_t cut = 0; cut <= kColumns; ++cut) {
+    for (const std::size_t planned : {std::size_t{3}, kWhole, kWhole + 1}) {
+      RunRecord r;
+      for (std::size_t k = 0; k < kWhole + 1; ++k) {
+        const auto row = static_cast<double>(k);
+        // The order of finish_row's appends.
+        const bool all = k < kWhole;
+        std::size_t column = 0;
+        const auto has = [&] { return all || column++ < cut; };
+        if (has()) r.t.push_back(row * 1e-3);
+        if (has()) r.preset.push_back(robot::Vector6d::Constant(row));
+        if (has()) r.command.push_back(robot::Vector6d::Constant(row + 0.1));
+        if (has()) r.actual.push_back(robot::Vector6d::Constant(row + 0.2));
+        if (has()) r.load.push_back(robot::Vector6d::Constant(row + 0.3));
+        if (has()) r.torque.push_back(robot::Vector6d::Constant(row + 0.4));
+        if (has()) r.statusword.push_back({});
+        if (has()) r.error_code.push_back({});
+        if (has()) r.following_error.push_back(robot::Vector6d::Constant(row + 0.5));
+      }
+      r.planned_cycles = planned;
+      Recorder::keep_whole_cycles(r);
+      const std::size_t whole = cut == kColumns ? kWhole + 1 : kWhole;
+      SCOPED_TRACE("cut after column " + std::to_string(cut));
+      for (const std::size_t n :
+           {r.t.size(), r.preset.size(), r.command.size(), r.actual.size(), r.load.size(),
+            r.torque.size(), r.statusword.size(), r.error_code.size(), r.following_error.size()})
+        EXPECT_EQ(n, whole);
+      EXPECT_EQ(r.planned_cycles, std::min(planned, whole));
+      for (std::size_t k = 0; k < whole; ++k) {
+        EXPECT_EQ(r.t[k], static_cast<double>(k) * 1e-3);
+        EXPECT_EQ(r.following_error[k](0), static_cast<double>(k) + 0.5);
+      }
+    }
+  }
 }
 
 }  // namespace
