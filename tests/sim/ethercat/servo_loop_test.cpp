@@ -207,6 +207,27 @@ TEST(ServoLoop, TorqueFeedforwardCutsTheErrorOfAnAcceleration) {
   EXPECT_LT(run(true), 0.75 * run(false));
 }
 
+TEST(ServoLoop, TheTorqueOffsetIsAddedToTheTorqueWithinTheOneSaturation) {
+  // 0x60B2 (CycleDemand::torque_offset_nm, the drive's use_torque_offset) on a held axis at its
+  // target: no position or velocity error and no acceleration, so the loop's torque is the offset
+  // alone, from the first step; the current loop then brings the motor torque to it. Beyond the
+  // limit the one saturation clips it and the flag says so.
+  std::mt19937 rng(60);
+  std::uniform_real_distribution<double> fraction(-1.5, 1.5);
+  const double limit = 40.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double offset = fraction(rng) * limit;
+    Rig rig(ServoGains{}, 0.5, limit);
+    rig.plant.blocked = true;
+    rig.cycle(0.0, 0.0, offset);
+    const double expected = std::clamp(offset, -limit, limit);
+    ASSERT_DOUBLE_EQ(rig.loop.torque_demand_nm(), expected) << "offset " << offset;
+    EXPECT_EQ(rig.loop.at_torque_limit(), std::abs(offset) >= limit) << "offset " << offset;
+    for (int c = 0; c < 20; ++c) rig.cycle(0.0, 0.0, offset);
+    EXPECT_NEAR(rig.loop.torque_nm(), expected, 1e-9 * limit) << "offset " << offset;
+  }
+}
+
 TEST(ServoLoop, RejectsGainsThatCannotWork) {
   const auto make = [](const ServoGains& g) { ServoLoop(g, kCycle, 1.0, kCountsPerRad); };
   ServoGains g;
