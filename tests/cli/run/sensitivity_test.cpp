@@ -8,9 +8,11 @@
 // asserts the direction, not today's digits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 
@@ -141,6 +143,57 @@ TEST(Sensitivity, DurationGrowsWithALowerFeed) {
 TEST(Sensitivity, ARunCutShortDoesNotEndAtRest) {
   // must_end_at_rest is checked by default.
   expect_says_no("must_end_at_rest", kFastLine, kFastLine + "max_sim_time_s: 0.5\n");
+}
+
+// A figure of summary.json: a number, the overall value of a per-axis one, or the largest of a
+// list per axis (max_torque_ratio).
+double figure(const Outcome& o, const std::string& key) {
+  const nlohmann::json& f = o.summary.at(key);
+  if (f.is_object()) return f.at("overall").get<double>();
+  if (!f.is_array()) return f.get<double>();
+  double largest = 0;
+  for (const nlohmann::json& x : f) largest = std::max(largest, x.get<double>());
+  return largest;
+}
+
+// `variant` moves every figure in `larger` above the base's: the comparison, not a threshold, is
+// what is asserted. The base passes; the variant's exit status is `variant_status`.
+void expect_larger(const std::string& name, const std::string& base, const std::string& variant,
+                   int variant_status, const std::vector<std::string>& larger) {
+  SCOPED_TRACE(name);
+  const Outcome b = run(name + "-base", base), v = run(name + "-variant", variant);
+  ASSERT_EQ(b.status, 0) << b.out;
+  ASSERT_EQ(v.status, variant_status) << v.out;
+  for (const std::string& key : larger)
+    EXPECT_GT(figure(v, key), figure(b, key))
+        << key << ": " << figure(v, key) << " against " << figure(b, key) << " by default";
+}
+
+TEST(Sensitivity, AHeavierPayloadGivesLargerErrors) {
+  // 20 kg at the tool against the loaded preset's 5 kg, through the same reducers and drives.
+  const std::string heavy = "plant: {payload_kg: 20}\nmax_sim_time_s: 3\n";
+  // With the drives' loops at 4 kHz both are stable: more torque for the same motion, and the
+  // links deflect more from the line under the larger gravity and inertia (the contour error).
+  const std::string fast_loops = "drive: {loop_rate_hz: 4000}\n";
+  expect_larger("payload-4khz", kFastLine + fast_loops, kFastLine + fast_loops + heavy, 0,
+                {"max_torque_ratio", "max_contour_error_mm"});
+  // At the default 2 kHz the drive of axis 3, its velocity gain set for the total inertia (rotor
+  // and a link 12 times heavier), drives its bare rotor far beyond what a 2 kHz loop can hold
+  // above the reducer's resonance: it chatters at its torque limit and the arm never comes to rest
+  // (docs/simulation.md). The harness says no: the run fails, every error grows.
+  expect_larger("payload", kFastLine, kFastLine + heavy, 1,
+                {"max_torque_ratio", "max_joint_error_rad", "max_load_side_cartesian_error_mm",
+                 "max_contour_error_mm"});
+}
+
+TEST(Sensitivity, ALowerVelocityFeedforwardGivesLargerErrors) {
+  // k_vff 0.6 against 0.9: the position loop must make up (1 - k_vff) v of the velocity demand,
+  // a lag of (1 - k_vff) v / Kp, four times the default's, in every frame.
+  expect_larger("feedforward", kFastLine, kFastLine + "drive: {velocity_feedforward_gain: 0.6}\n",
+                0,
+                {"max_joint_error_rad", "max_cartesian_error_mm",
+                 "max_controller_frame_joint_error_rad", "max_controller_frame_cartesian_error_mm",
+                 "max_load_side_cartesian_error_mm", "max_contour_error_mm"});
 }
 
 // The fault scenario (scenarios/fault-following-error.yaml): its thresholds can fail too.
