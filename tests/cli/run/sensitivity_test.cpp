@@ -5,7 +5,8 @@
 // velocity feedforward, a longer bus delay, a longer S-filter, limits beyond the arm's torque, a
 // slower feed, a run cut short), and each limit lies well between the two (at least 1.3 times
 // either figure, mostly 2 or more; the torque's limit is the drives' own), so that the test
-// asserts the direction, not today's digits.
+// asserts the direction, not today's digits. Where the issue asks for a direction rather than a
+// threshold (a heavier payload, a lower velocity feedforward), two runs are compared.
 #include <gtest/gtest.h>
 
 #include <algorithm>
