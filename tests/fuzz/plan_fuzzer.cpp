@@ -15,8 +15,9 @@
 //   io::kMaxMessageLine bytes after the prefix (standard output may hold the rows written before
 //   the error: it is streamed);
 // - exit 0: the output is the trajectory, "t,q1..qN" then one row per period from t = 0; the first
-//   row is the first point exactly; no sample-to-sample step of axis j exceeds V_max^j T (within
-//   rounding); without a stop command the last two rows are the last point.
+//   row is the first point exactly; no sample-to-sample step of axis j exceeds V_max^j T and no
+//   change of step A_max^j T^2 (within rounding); without a stop command the last two rows are
+//   the last point.
 #include <fcntl.h>
 #include <fuzzer/FuzzedDataProvider.h>
 #include <sys/mman.h>
@@ -31,6 +32,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,7 +65,7 @@ struct Case {
   int axes = 1;
   std::vector<Eigen::VectorXd> points;
   std::string csv;
-  Eigen::VectorXd vmax;
+  Eigen::VectorXd vmax, amax;
   double period = 0.001;
   bool stops = false;  // a stop may be among the arguments: the end is where it stopped
   std::vector<std::string> args;
@@ -115,13 +117,15 @@ bool reserved(const std::string& token) {
 
 void make_arguments(FuzzedDataProvider& bytes, Case& c) {
   c.vmax.resize(c.axes);
+  c.amax.resize(c.axes);
   std::string vmax, amax;
   const bool per_axis = bytes.ConsumeBool();
   for (int j = 0; j < c.axes; ++j) {
     c.vmax[j] = (1 + bytes.ConsumeIntegral<std::uint8_t>()) * 0.05;
-    const double a = (1 + bytes.ConsumeIntegral<std::uint8_t>()) * 0.5;
+    const double a = c.amax[j] = (1 + bytes.ConsumeIntegral<std::uint8_t>()) * 0.5;
     if (!per_axis) {
       c.vmax.setConstant(c.vmax[0]);
+      c.amax.setConstant(a);
       vmax = number_text(c.vmax[0]), amax = number_text(a);
       break;
     }
@@ -303,18 +307,28 @@ void check_trajectory(const Case& c, const Outcome& o) {
       violated("the first sample is not the first point", c.args);
   }
   if (rows[0][0] != 0) violated("the first sample is not at t = 0", c.args);
+  // Rounding allowance of the finite differences, as the planner's tests' checker has it
+  // (tests/planner/trajectory_check.cpp): 1e-9 of the limit and a few ulps of the largest
+  // coordinate.
+  double scale = 1;
+  for (const Eigen::VectorXd& p : c.points) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  const double position_rounding = 8 * std::numeric_limits<double>::epsilon() * scale;
+  const double T = c.period;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     if (!(rows[i][0] > rows[i - 1][0])) violated("times do not increase", c.args);
     for (int j = 0; j < c.axes; ++j) {
       const double step = std::abs(rows[i][j + 1] - rows[i - 1][j + 1]);
-      // Rounding: the positions' own (a few ulps of their magnitude) and 1e-9 of the bound.
-      const double magnitude =
-          std::max({1.0, std::abs(rows[i][j + 1]), std::abs(rows[i - 1][j + 1])});
-      const double bound = c.vmax[j] * c.period * (1 + 1e-9) + 16 * 2.2e-16 * magnitude;
-      if (!(step <= bound)) {
+      if (!(step <= c.vmax[j] * T * (1 + 1e-9) + position_rounding)) {
         violated("axis " + std::to_string(j + 1) + " steps " + number_text(step) + " at sample " +
-                     std::to_string(i) +
-                     ", more than V_max T = " + number_text(c.vmax[j] * c.period),
+                     std::to_string(i) + ", more than V_max T = " + number_text(c.vmax[j] * T),
+                 c.args);
+      }
+      if (i < 2) continue;
+      const double change = std::abs(rows[i][j + 1] - 2 * rows[i - 1][j + 1] + rows[i - 2][j + 1]);
+      if (!(change <= c.amax[j] * T * T * (1 + 1e-9) + 4 * position_rounding)) {
+        violated("axis " + std::to_string(j + 1) + " changes its step by " + number_text(change) +
+                     " at sample " + std::to_string(i - 1) +
+                     ", more than A_max T^2 = " + number_text(c.amax[j] * T * T),
                  c.args);
       }
     }
