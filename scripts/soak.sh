@@ -18,6 +18,9 @@ if [ ! -f build/CMakeCache.txt ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMRTSLTP_WERROR="${MRTSLTP_WERROR:-OFF}"
 fi
 cmake --build build -j2 --target planner_soak
+# glibc's allocator hands freed memory back to the system after every case and page-faults it in
+# again for the next: keeping it halves the soak's CPU time (docs/architecture.md, "The soak").
+export MALLOC_TOP_PAD_=67108864 MALLOC_TRIM_THRESHOLD_=268435456
 jobs=$(nproc)
 [ "$jobs" -le "$cases" ] || jobs=$cases
 per=$(( (cases + jobs - 1) / jobs ))

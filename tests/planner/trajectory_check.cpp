@@ -11,9 +11,10 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
+// Allocation-free (b - a stays an expression): the soak calls this for every sample.
 double distance_to_segment(const Eigen::VectorXd& p, const Eigen::VectorXd& a,
                            const Eigen::VectorXd& b, double* parameter) {
-  const Eigen::VectorXd ab = b - a;
+  const auto ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   if (parameter) *parameter = t;
   return (p - (a + t * ab)).norm();
@@ -52,8 +53,9 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
   for (const auto& p : poly) scale = std::max(scale, p.cwiseAbs().maxCoeff());
   const double T = in.period;
   const double pos_round = 8 * kEps * scale;
+  Eigen::VectorXd v(q.front().size()), a(q.front().size());  // reused: no allocation per sample
   for (std::size_t k = 0; k + 1 < q.size(); ++k) {
-    const Eigen::VectorXd v = (q[k + 1] - q[k]) / T;
+    v.noalias() = (q[k + 1] - q[k]) / T;
     for (Eigen::Index j = 0; j < v.size(); ++j) {
       const double ratio = std::abs(v[j]) / in.max_velocity[j];
       r.max_velocity_ratio = std::max(r.max_velocity_ratio, ratio);
@@ -65,7 +67,7 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
       }
     }
     if (k == 0) continue;
-    const Eigen::VectorXd a = (q[k + 1] - 2 * q[k] + q[k - 1]) / (T * T);
+    a.noalias() = (q[k + 1] - 2 * q[k] + q[k - 1]) / (T * T);
     for (Eigen::Index j = 0; j < a.size(); ++j) {
       const double ratio = std::abs(a[j]) / in.max_acceleration[j];
       r.max_acceleration_ratio = std::max(r.max_acceleration_ratio, ratio);
