@@ -1,6 +1,7 @@
 // `mrtsltp check SCENARIO.yaml|DIR...` (docs/cli.md): validates scenario files without running
-// them: schema, ranges, files, and reachability (the path is interpolated and inverted as `run`
-// would). Prints one `ok:` line per good file; exit 2 if any is not.
+// them: schema, ranges, files, reachability (the path is interpolated and inverted as `run`
+// would) and the robot model. Prints one `ok:` line per good file; exit 2 if any is not.
+// Both executables carry it, with their own way of checking a model (commands.hpp).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -9,7 +10,6 @@
 
 #include "commands.hpp"
 #include "exit_status.hpp"
-#include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "scenario_files.hpp"
 
@@ -28,22 +28,24 @@ std::string describe_input(const planner::Waypoints& input) {
   return out.str();
 }
 
-void check(const std::vector<std::string>& inputs) {
-  std::vector<std::string> errors;
+// Checks every file; prints nothing and returns false as soon as a model cannot be checked here.
+bool check(const std::vector<std::string>& inputs, const ModelCheck& check_model) {
+  std::vector<std::string> good, errors;
   for (const std::string& path : scenario_files(inputs)) {
     try {
       const std::size_t variants = sim::scenario_variant_count(path);  // a sweep: every one
       for (std::size_t v = 0; v < variants; ++v) {
         const sim::Scenario scenario = sim::load_scenario(path, v);
-        sim::check_model(scenario);
+        if (!check_model(scenario)) return false;
         const std::string input = describe_input(sim::joint_input(scenario));
-        std::cout << "ok: " << scenario.name << " (" << input << ")\n";
+        good.push_back("ok: " + scenario.name + " (" + input + ")\n");
       }
     } catch (const sim::ScenarioError& e) {
       errors.push_back(e.what());
     }
   }
-  if (errors.empty()) return;
+  for (const std::string& line : good) std::cout << line;
+  if (errors.empty()) return true;
   // Every bad file gets its one line, in main()'s format for the last one, which it prints.
   for (std::size_t i = 0; i + 1 < errors.size(); ++i) print_error(errors[i]);
   throw UsageError(errors.back());
@@ -51,15 +53,18 @@ void check(const std::vector<std::string>& inputs) {
 
 }  // namespace
 
-void add_check_command(CLI::App& root) {
+void add_check_command(CLI::App& root, ModelCheck check_model, bool& needs_simulation) {
   auto inputs = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = root.add_subcommand(
       "check",
-      "Validate scenario files without running them: keys, types, ranges, referenced files and\n"
-      "reachability of the path (docs/scenarios.md). A folder checks every *.yaml in it.\n"
-      "Prints 'ok: NAME (N positions, D s of input)' per good file; exit 2 if any is bad.");
+      "Validate scenario files without running them: keys, types, ranges, referenced files,\n"
+      "reachability of the path and the robot model (docs/scenarios.md). A folder checks every\n"
+      "*.yaml in it. Prints 'ok: NAME (N positions, D s of input)' per good file; exit 2 if any\n"
+      "is bad.");
   cmd->add_option("scenarios", *inputs, "scenario files or folders of them")->required();
-  cmd->callback([inputs] { check(*inputs); });
+  cmd->callback([inputs, check_model, &needs_simulation] {
+    needs_simulation = !check(*inputs, check_model);
+  });
 }
 
 }  // namespace mrtsltp::app

@@ -5,11 +5,16 @@
 // The exit-status contract is in docs/cli.md ("Exit status and errors").
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
 namespace CLI {
 class App;
+}
+
+namespace mrtsltp::sim {
+struct Scenario;
 }
 
 namespace mrtsltp::app {
@@ -27,7 +32,12 @@ void add_kinematics_commands(CLI::App& root);  // fk, ik (app/kinematics_command
 void add_path_command(CLI::App& root);         // the paper's cases as planner input
 // With the simulation (MRTSLTP_WITH_SIM):
 void add_run_command(CLI::App& root);
-void add_check_command(CLI::App& root);
+// `check` checks a scenario's robot model with `check_model`, which throws sim::ScenarioError for
+// a model `run` cannot use, and returns false when it cannot check that model in this executable:
+// then `check` prints nothing and sets `needs_simulation` (the light mrtsltp hands the command
+// line over to mrtsltp-sim, which loads the model with MuJoCo).
+using ModelCheck = std::function<bool(const sim::Scenario&)>;
+void add_check_command(CLI::App& root, ModelCheck check_model, bool& needs_simulation);
 void add_report_command(CLI::App& root);  // re-render a run's report (app/report_command.cpp)
 void add_merge_command(CLI::App& root);   // suite outputs (shards) as one (app/merge_command.cpp)
 

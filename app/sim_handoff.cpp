@@ -16,16 +16,13 @@ namespace mrtsltp::app {
 
 bool is_sim_command(const char* name) {
   const std::string_view command(name);
-  return command == "run" || command == "check" || command == "report" || command == "merge";
+  return command == "run" || command == "report" || command == "merge";
 }
 
 void add_sim_command_summaries(CLI::App& root) {
   root.add_subcommand("run",
                       "Run scenarios end to end (planner, controller, EtherCAT drives, MuJoCo) and "
                       "write their results and reports (mrtsltp run --help)");
-  root.add_subcommand("check",
-                      "Validate scenario files without running them, the robot model included "
-                      "(mrtsltp check --help)");
   root.add_subcommand("report",
                       "Re-render the report of a run from its files (mrtsltp report --help)");
   root.add_subcommand("merge",

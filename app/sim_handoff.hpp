@@ -1,8 +1,8 @@
-// `mrtsltp run`, `check` and `report` are carried out by the sibling executable `mrtsltp-sim`
+// `mrtsltp run`, `report` and `merge` are carried out by the sibling executable `mrtsltp-sim`
 // (app/sim_main.cpp), so that `mrtsltp`'s other commands start without loading MuJoCo, OSMesa and
-// LLVM (docs/architecture.md, "Two executables"); `check` is among them because it loads the
-// scenario's robot model with MuJoCo (sim::check_model). `mrtsltp` lists them in its help and
-// hands their whole command line over, unchanged.
+// LLVM (docs/architecture.md, "Two executables"). `check` runs in `mrtsltp` and is handed over
+// only for a scenario whose model is not the bundled robot (app/main.cpp). `mrtsltp` lists them
+// in its help and hands their whole command line over, unchanged.
 #pragma once
 
 namespace CLI {
@@ -14,7 +14,7 @@ namespace mrtsltp::app {
 // True for the commands mrtsltp-sim carries out.
 bool is_sim_command(const char* name);
 
-// Registers `run`, `check` and `report` on the light `mrtsltp` for its --help; they are never
+// Registers `run`, `report` and `merge` on the light `mrtsltp` for its --help; they are never
 // parsed there.
 void add_sim_command_summaries(CLI::App& root);
 

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Start-up of `mrtsltp` measured from outside (README, "Performance"): wall time and peak memory
-# of `mrtsltp plan --help`, of a 1000-point plan and of `mrtsltp run --help` (handed over to
-# mrtsltp-sim), the best of N runs. The time is from Python's spawn to the child's exit (an upper
-# bound: it includes the spawn); the memory is the maximum resident set size as /usr/bin/time
-# (Debian package `time`) reports it, since a child spawned by Python inherits Python's peak in
-# its own. hyperfine, when installed, times `plan --help` too. Not part of CI: timings on a shared
+# of `mrtsltp plan --help`, of a 1000-point plan, of `mrtsltp check` on a bundled scenario and of
+# `mrtsltp run --help` (handed over to mrtsltp-sim), the best of N runs. The time is from Python's
+# spawn to the child's exit (an upper bound: it includes the spawn); the memory is the maximum
+# resident set size as /usr/bin/time (Debian package `time`) reports it, since a child spawned
+# by Python inherits Python's peak in its own. hyperfine, when installed, times `plan --help` too. Not part of CI: timings on a shared
 # machine vary.
 # Usage: scripts/bench-startup.sh [BUILD_DIR] [N]
 set -euo pipefail
@@ -39,6 +39,8 @@ measure("mrtsltp plan --help", [binary, "plan", "--help"])
 measure("mrtsltp plan, 1000 points", [binary, "plan", f"{work}/in.csv", "-o", f"{work}/out.csv",
                                       "--vmax", "2", "--amax", "20"])
 if os.path.exists(os.path.join(os.path.dirname(binary), "mrtsltp-sim")):
+    measure("mrtsltp check scenarios/paper-5.2-line.yaml (the bundled model, no MuJoCo)",
+            [binary, "check", "scenarios/paper-5.2-line.yaml"])
     measure("mrtsltp run --help (mrtsltp-sim)", [binary, "run", "--help"])
 PY
 if command -v hyperfine >/dev/null; then

@@ -16,6 +16,14 @@ target_link_libraries(mrtsltp_scenario PUBLIC mrtsltp::ethercat mrtsltp::robot m
                       PRIVATE yaml-cpp)
 # The robot model a scenario outside the repository gets by default.
 target_compile_definitions(mrtsltp_scenario PUBLIC MRTSLTP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# Its bytes, compiled in (src/scenario/bundled_model.cpp): the light `check` recognises it without
+# MuJoCo. Re-configured when the model changes.
+set(MRTSLTP_BUNDLED_MODEL ${PROJECT_SOURCE_DIR}/models/robot6.xml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MRTSLTP_BUNDLED_MODEL})
+file(READ ${MRTSLTP_BUNDLED_MODEL} MRTSLTP_BUNDLED_MODEL_TEXT)
+configure_file(src/scenario/bundled_model_text.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/bundled_model_text.hpp @ONLY)
+target_include_directories(mrtsltp_scenario PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # Debian's mujocoTargets.cmake names /usr/include/libqhull_r as an include directory; libqhull-dev
 # provides it (scripts/install-deps.sh installs it), see docs/mujoco-osmesa.md.

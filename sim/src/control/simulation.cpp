@@ -12,6 +12,7 @@
 #include "fault_injector.hpp"
 #include "mrtsltp/sim/control/controller.hpp"
 #include "mrtsltp/sim/plant/robot.hpp"
+#include "mrtsltp/sim/scenario/bundled_model.hpp"
 #include "recorder.hpp"
 
 namespace mrtsltp::sim {
@@ -28,21 +29,15 @@ const char* run_end_name(RunEnd end) {
 }
 
 void check_model(const Scenario& scenario) {
+  OffscreenSize buffer;
   try {
     // Loading with the scenario's plant checks every joint, rotor, motor actuator and reducer.
     const Robot robot(scenario.model_file, scenario.plant, 1);
-    const mjVisual& vis = robot.model()->vis;
-    const RenderConfig& render = scenario.render;
-    if (render.enabled &&
-        (vis.global.offwidth < render.width || vis.global.offheight < render.height))
-      throw ModelError("the offscreen buffer " + std::to_string(vis.global.offwidth) + "x" +
-                       std::to_string(vis.global.offheight) + " is smaller than the frames' " +
-                       std::to_string(render.width) + "x" + std::to_string(render.height) +
-                       " (render.width, render.height); raise <visual><global offwidth " +
-                       "offheight/> in the model");
+    buffer = {robot.model()->vis.global.offwidth, robot.model()->vis.global.offheight};
   } catch (const ModelError& e) {
     throw ScenarioError(scenario.model_origin + ": " + e.what());
   }
+  check_offscreen_buffer(scenario, buffer);
 }
 
 namespace {

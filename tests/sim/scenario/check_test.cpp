@@ -71,5 +71,41 @@ TEST_F(ScenarioCheckCommand, AFolderChecksEveryScenarioInNameOrder) {
                        ":2:28: events[0].resume: resume at 1 s without an earlier stop\n");
 }
 
+TEST_F(ScenarioCheckCommand, TheBundledModelIsCheckedWithoutTheSimulation) {
+  // `mrtsltp` alone, without the mrtsltp-sim beside it: the bundled robot's scenarios are checked
+  // in full; a scenario with another model is handed over to mrtsltp-sim (here: missing, exit 3
+  // naming it), before anything is printed.
+  const std::string alone = root() + "/alone";
+  std::filesystem::create_directories(alone);
+  std::filesystem::copy_file(MRTSLTP_CLI_PATH, alone + "/mrtsltp");
+  const auto light_check = [&](const std::string& file) {
+    const std::string out = root() + "/out.txt", err = root() + "/err.txt";
+    const int raw =
+        std::system((alone + "/mrtsltp check '" + file + "' > " + out + " 2> " + err).c_str());
+    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  };
+  const std::string arc = write("arc.yaml", "name: paper-arc\npath: {paper_case: 4.3-arc}\n");
+  Result r = light_check(arc);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "ok: paper-arc (202 positions, 0.402 s of input)\n");
+  const std::string wide =
+      write("wide.yaml", "path: {paper_case: 4.3-arc}\nrender: {width: 2000}\n");
+  r = light_check(wide);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "mrtsltp: error: " + wide +
+                       ": model: the offscreen buffer 1280x720 is smaller than the frames' "
+                       "2000x720 (render.width, render.height); raise <visual><global offwidth "
+                       "offheight/> in the model\n");
+
+  std::ofstream(root() + "/models/robot6.xml", std::ios::app) << "<!-- changed -->\n";
+  r = light_check(arc);
+  EXPECT_EQ(r.status, 3);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("cannot start " + alone + "/mrtsltp-sim for `check`"), std::string::npos)
+      << r.err;
+  // The whole tool checks that model with MuJoCo (a comment changes nothing).
+  EXPECT_EQ(check(arc).status, 0);
+}
+
 }  // namespace
 }  // namespace mrtsltp::sim
