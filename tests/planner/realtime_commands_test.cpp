@@ -37,6 +37,11 @@ TEST(RealtimeCommands, SoakSeed1012224CommandLateInBrakingToTheWindowEnd) {
   EXPECT_EQ(testing::first_failure(c), "");
 }
 
+TEST(RealtimeCommands, SoakSeed1019604AFilteredReversalInsideTheZoneOfTheCornerBefore) {
+  // The checker's walk, not the planner: see TrajectoryCheck.AReversalCutInsideTheZone...
+  EXPECT_EQ(testing::first_failure(testing::random_command_case(1'019'604)), "");
+}
+
 TEST(RealtimeCommands, CommandsInTheLastPeriodsOfBrakingToRestKeepEveryInvariant) {
   // The class of the case above: with k = 1 every segment ends at rest (the window's end), and a
   // command in the last periods of braking re-plans from a speed so low that a rounding error in

@@ -103,51 +103,88 @@ CheckResult check_trajectory(const CheckInput& in, const std::vector<Eigen::Vect
   // segment s, 2s + 1 the corner after it), never going back. A sample fits segment s when it lies
   // on it, moving forwards along it; it fits corner i when it is within L_s,max (plus the filter's
   // allowance) of the corner point and within the corner's deviation bound of its two segments.
+  // A sample may fit several states (a corner's zone covers the ends of its segments; in one axis
+  // a reversal retraces them). The fast walk takes the first state each sample fits; when that
+  // fails, the full walk keeps every assignment still possible, as hypotheses {state, furthest
+  // parameter reached on its segment}, and the trajectory passes while one remains. (The first
+  // fit alone failed soak seed 1 019 604: an S-filter turned back from a reversal inside the zone
+  // of the corner before it, and the walk, still in that corner, could not skip the segment
+  // between.) Of two hypotheses in one state, the lower parameter allows all the other does: one
+  // per state is kept.
   const double tol = 1e-9 * scale;
   const int states = 2 * segments - 1;
   const double reach = in.max_velocity.norm() * T * 1.01 + 2 * in.extra_deviation + tol;
-  int cur = 0;
-  double last_param = 0;
-  for (std::size_t k = 0; k < q.size(); ++k) {
-    bool placed = false;
-    // Candidates: the current state and the later ones whose skipped segments one period's travel
-    // (at most ||V_max|| T) can cover; tiny segments may hold no sample.
-    double skipped = 0;
-    for (int state = cur; state < states && !placed; ++state) {
-      const int s = state / 2;
-      if (state % 2 == 0 && s >= cur / 2 + 2) skipped += (poly[s] - poly[s - 1]).norm();
-      if (skipped > reach) break;
-      if (state % 2 == 0) {
-        double param = 0;
-        const double length = (poly[s + 1] - poly[s]).norm();
-        const double d = distance_to_segment(q[k], poly[s], poly[s + 1], &param);
-        if (d > tol + in.extra_deviation) continue;
-        // Staying on a segment: forwards along it (the path may retrace a segment after a reversal;
-        // then the sample belongs to a later one).
-        if (state == cur && param * length + tol < last_param * length) continue;
-        if (state == cur && k > 0 && (q[k] - q[k - 1]).dot(poly[s + 1] - poly[s]) < -tol * length)
-          continue;
-        if (state != cur) last_param = 0;
-        last_param = std::max(last_param, param);
-        r.worst_deviation_excess = std::max(r.worst_deviation_excess, d - in.extra_deviation);
-      } else {
-        if ((q[k] - poly[s + 1]).norm() > zone[s] + in.extra_deviation + tol) continue;
-        const double d = std::min(distance_to_segment(q[k], poly[s], poly[s + 1], nullptr),
-                                  distance_to_segment(q[k], poly[s + 1], poly[s + 2], nullptr));
-        if (d > corner_bound[s] + tol) continue;
-        r.worst_deviation_excess = std::max(r.worst_deviation_excess, d - corner_bound[s]);
+  struct Hypothesis {
+    int state;
+    double last_param;
+  };
+  // Returns "" when the walk gets through, or what stopped it; the worst excess into `worst`.
+  auto walk = [&](bool every_assignment, double& worst) -> std::string {
+    std::vector<Hypothesis> live{{0, 0.0}}, next;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      next.clear();
+      double excess = std::numeric_limits<double>::infinity();  // of the best fit of this sample
+      for (const Hypothesis& h : live) {
+        const int cur = h.state;
+        // Candidates: the current state and the later ones whose skipped segments one period's
+        // travel (at most ||V_max|| T) can cover; tiny segments may hold no sample.
+        double skipped = 0;
+        for (int state = cur; state < states; ++state) {
+          const int s = state / 2;
+          if (state % 2 == 0 && s >= cur / 2 + 2) skipped += (poly[s] - poly[s - 1]).norm();
+          if (skipped > reach) break;
+          double param = 0;
+          if (state % 2 == 0) {
+            const double length = (poly[s + 1] - poly[s]).norm();
+            const double d = distance_to_segment(q[k], poly[s], poly[s + 1], &param);
+            if (d > tol + in.extra_deviation) continue;
+            // Staying on a segment: forwards along it (the path may retrace a segment after a
+            // reversal; then the sample belongs to a later one).
+            if (state == cur && param * length + tol < h.last_param * length) continue;
+            if (state == cur && k > 0 &&
+                (q[k] - q[k - 1]).dot(poly[s + 1] - poly[s]) < -tol * length)
+              continue;
+            if (state == cur) param = std::max(param, h.last_param);
+            excess = std::min(excess, d - in.extra_deviation);
+          } else {
+            if ((q[k] - poly[s + 1]).norm() > zone[s] + in.extra_deviation + tol) continue;
+            const double d = std::min(distance_to_segment(q[k], poly[s], poly[s + 1], nullptr),
+                                      distance_to_segment(q[k], poly[s + 1], poly[s + 2], nullptr));
+            if (d > corner_bound[s] + tol) continue;
+            excess = std::min(excess, d - corner_bound[s]);
+          }
+          auto same = std::find_if(next.begin(), next.end(),
+                                   [state](const Hypothesis& n) { return n.state == state; });
+          if (same == next.end())
+            next.push_back({state, param});
+          else
+            same->last_param = std::min(same->last_param, param);
+          if (!every_assignment) break;
+        }
+        if (!every_assignment && !next.empty()) break;
       }
-      cur = state;
-      placed = true;
+      if (next.empty()) {
+        const int cur = live.front().state;  // the earliest state the walk could still be in
+        std::ostringstream s;
+        s << "sample " << k << " is off the path or moves backwards after "
+          << (cur % 2 ? "corner " : "segment ") << cur / 2;
+        return s.str();
+      }
+      worst = std::max(worst, excess);
+      std::sort(next.begin(), next.end(),
+                [](const Hypothesis& a, const Hypothesis& b) { return a.state < b.state; });
+      live.swap(next);
     }
-    if (!placed) {
-      std::ostringstream s;
-      s << "sample " << k << " is off the path or moves backwards after "
-        << (cur % 2 ? "corner " : "segment ") << cur / 2;
-      fail(s.str());
-      break;
-    }
+    return "";
+  };
+  double worst = -1e300;
+  std::string stopped = walk(false, worst);
+  if (!stopped.empty()) {
+    worst = -1e300;
+    stopped = walk(true, worst);
   }
+  r.worst_deviation_excess = worst;
+  if (!stopped.empty()) fail(stopped);
   // Reaching the end is the exact-last-sample check above: segments shorter than one period's
   // travel may hold no sample of their own, so the walk need not visit the last state.
   return r;
