@@ -1,9 +1,15 @@
 // How far the planner's durations are from time-optimal, as a reported figure: over a corpus of
 // random sharp 6-axis polylines, the paper's cases (joint paths of robot/path.hpp) and dense
-// curves, the planned duration against the phase-plane optimum of the path the trajectory actually
-// followed (tests/planner/time_optimal.hpp, the tests' own reference: same limits, same corner
-// deviations). Counters: median and max of the ratio, per family and over all. Run:
-// build/bin/optimality_bench (README.md, "Performance").
+// curves, the planned duration against the phase-plane optimum (tests/planner/time_optimal.hpp,
+// the tests' own reference, same limits) of
+//   - ratio_*: the exact path the trajectory followed, each corner's transition as the planner
+//     traced it (same corner deviation at every corner);
+//   - at_max_dev_*: the same polyline with every corner's transition as wide as the largest
+//     corner deviation of the run allows (as a time-optimal path follower given that deviation
+//     would blend every corner; the planner's constant-speed transitions are narrower at the
+//     corners it takes slowly).
+// Counters: median and max per family. Run: build/bin/optimality_bench (README.md,
+// "Performance").
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -23,24 +29,21 @@ using namespace mrtsltp::planner;
 const AxisLimits kPaperLimits{Eigen::VectorXd::Constant(6, 4.0),
                               Eigen::VectorXd::Constant(6, 30.0)};
 
-// Planned duration / time-optimal duration on the same path.
-double ratio(const Waypoints& path, const AxisLimits& limits) {
-  PlannerOptions options;
-  RealtimePlanner planner(limits, options, path.positions.front());
-  WaypointSource source(path);
-  std::vector<Eigen::VectorXd> samples;
-  Eigen::VectorXd q(limits.axes());
-  do {
-    fill_window(planner, source);
-    const PlannerStatus status = planner.next_sample(q);
-    samples.push_back(q);
-    if (status == PlannerStatus::Finished) break;
-  } while (true);
-  std::size_t end = samples.size() - 1;
-  while (end > 0 && samples[end - 1] == samples.back()) --end;
-  const double planned = static_cast<double>(end) * options.period;
-  return planned / mrtsltp::planner::testing::time_optimal_duration(samples, limits.max_velocity,
-                                                                    limits.max_acceleration, 1e-4);
+using mrtsltp::planner::testing::time_optimal_duration;
+
+struct Ratios {
+  double same_path;      // planned / time-optimal on the path the planner followed
+  double max_deviation;  // planned / time-optimal with every corner as wide as its largest one
+};
+
+Ratios ratios(const Waypoints& path, const AxisLimits& limits) {
+  const auto run = mrtsltp::planner::testing::plan_and_trace(limits, {}, path.positions);
+  const double deviation = mrtsltp::planner::testing::max_corner_deviation(run.path);
+  const auto& v = limits.max_velocity;
+  const auto& a = limits.max_acceleration;
+  return {run.duration / time_optimal_duration(run.path, v, a, 1e-4),
+          run.duration / time_optimal_duration(
+                             mrtsltp::planner::testing::widened(run.path, deviation), v, a, 1e-4)};
 }
 
 std::vector<Waypoints> sharp_polylines(int count) {
@@ -84,15 +87,23 @@ std::vector<Waypoints> paper_cases() {
 }
 
 void report(benchmark::State& state, const std::vector<Waypoints>& paths) {
-  std::vector<double> ratios;
+  std::vector<double> same, wide;
   for (auto _ : state) {
-    ratios.clear();
-    for (const Waypoints& path : paths) ratios.push_back(ratio(path, kPaperLimits));
+    same.clear();
+    wide.clear();
+    for (const Waypoints& path : paths) {
+      const Ratios r = ratios(path, kPaperLimits);
+      same.push_back(r.same_path);
+      wide.push_back(r.max_deviation);
+    }
   }
-  std::sort(ratios.begin(), ratios.end());
-  state.counters["paths"] = static_cast<double>(ratios.size());
-  state.counters["ratio_median"] = ratios[ratios.size() / 2];
-  state.counters["ratio_max"] = ratios.back();
+  std::sort(same.begin(), same.end());
+  std::sort(wide.begin(), wide.end());
+  state.counters["paths"] = static_cast<double>(same.size());
+  state.counters["ratio_median"] = same[same.size() / 2];
+  state.counters["ratio_max"] = same.back();
+  state.counters["at_max_dev_median"] = wide[wide.size() / 2];
+  state.counters["at_max_dev_max"] = wide.back();
 }
 
 void BM_TimeOptimalitySharpPolylines(benchmark::State& state) {

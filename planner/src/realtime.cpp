@@ -104,6 +104,7 @@ class RealtimePlanner::Impl {
   std::int64_t sample_index_ = 0;
   int end_samples_ = 0;
   DurationStats replan_stats_;
+  TransitionObserver* observer_ = nullptr;
 };
 
 namespace {
@@ -365,8 +366,13 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
       end_block_at_rest();
       continue;
     }
-    if (b.state == BlockState::Straight && local >= b.straight.duration())
+    if (b.state == BlockState::Straight && local >= b.straight.duration()) {
       b.state = BlockState::Transition;
+      if (observer_ != nullptr && window_.count() > 1) {
+        const double leg = transition_radius(window_.slot(0).end_corner, b.corner_speed);
+        observer_->transition_begun({window_.segments_completed(), leg, leg});
+      }
+    }
     const double transition_end = b.straight.duration() + b.transition_time;
     if (b.state == BlockState::Transition && command_pending_ && b.corner_speed > 0 &&
         corner_cap() < b.corner_speed && local < transition_end) {
@@ -455,5 +461,8 @@ std::int64_t RealtimePlanner::segments_completed() const {
 }
 int RealtimePlanner::window_peak() const { return impl_->window_.peak_count(); }
 const DurationStats& RealtimePlanner::replan_stats() const { return impl_->replan_stats_; }
+void RealtimePlanner::set_transition_observer(TransitionObserver* observer) {
+  impl_->observer_ = observer;
+}
 
 }  // namespace mrtsltp::planner

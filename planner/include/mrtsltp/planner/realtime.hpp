@@ -79,6 +79,25 @@ void validate(const PlannerOptions& options);
 bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b);
 
+// A transition as the planner begins it (tests and analysis: e.g. rebuilding the geometric path
+// the samples follow, tests/planner/time_optimal.hpp). Its path is the quadratic curve with control
+// points q_c - leg_in R_i, q_c, q_c + leg_out R_{i+1} around the corner point q_c (transition.hpp);
+// both legs are 0 where the planner passes the corner at rest or the segments are collinear.
+struct TransitionTrace {
+  std::int64_t segment = 0;  // the segment whose end corner it is, counted from 0 (repeats merged)
+  double leg_in = 0;         // along the incoming segment, before the corner point
+  double leg_out = 0;        // along the outgoing segment, after it
+};
+
+class TransitionObserver {
+ public:
+  // Called from next_sample() (noexcept): must not throw.
+  virtual void transition_begun(const TransitionTrace& trace) = 0;
+
+ protected:
+  ~TransitionObserver() = default;
+};
+
 enum class PlannerStatus {
   Working,   // moving, or at rest at the end before the final sample
   Starved,   // at rest at the last known position, waiting for more positions
@@ -138,6 +157,8 @@ class RealtimePlanner {
   // The most segments the window held at once (with an adaptive window: the look-ahead it used).
   int window_peak() const;
   const DurationStats& replan_stats() const;
+  // Tells `observer` (not owned; nullptr: none, the default) of every transition as it begins.
+  void set_transition_observer(TransitionObserver* observer);
 
  private:
   // The window, the block being executed and the commands (realtime.cpp), allocated once by the
