@@ -34,6 +34,7 @@ struct PlanArguments {
   std::string input, output;
   std::string vmax, amax;
   std::string lookahead = "auto";
+  std::string blend = planner::blend_name(planner::Blend::Paper);
   double period = 0.001;
   int filter_taps = 0;
   std::string max_jerk;  // chooses filter_taps from a jerk limit
@@ -115,6 +116,11 @@ int parse_lookahead(const std::string& text) {
   return k;
 }
 
+planner::Blend parse_blend(const std::string& text) {
+  if (const auto blend = planner::blend_named(text)) return *blend;
+  throw UsageError("--blend: expected paper, got " + io::quoted(text));
+}
+
 // "V" or "V1,V2,...,VN" -> one value per axis.
 // `speed_like`: a speed limit, refused below what the planner can represent.
 Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& text, int axes,
@@ -184,6 +190,7 @@ void run_plan(const PlanArguments& args) {
                              parse_per_axis("--amax", args.amax, axes)};
   planner::PlannerOptions options;
   options.lookahead = parse_lookahead(args.lookahead);
+  options.blend = parse_blend(args.blend);
   options.period = args.period;
   options.corner_tolerance = args.corner_tolerance;
   options.measure_replan_time = true;
@@ -276,6 +283,7 @@ void run_plan(const PlanArguments& args) {
     } else {
       summary["lookahead"] = options.lookahead;
     }
+    summary["blend"] = planner::blend_name(options.blend);
     summary["window_peak"] = planner->window_peak();
     summary["period_s"] = options.period;
     summary["filter_taps"] = filter_taps;
@@ -317,6 +325,10 @@ void add_plan_command(CLI::App& root) {
   cmd->add_option("--lookahead", args->lookahead,
                   "look-ahead window k, segments (1..1048576), or auto: as far as the plan\n"
                   "depends on it (the braking distance), at most 8192 segments")
+      ->capture_default_str();
+  cmd->add_option("--blend", args->blend,
+                  "the transition at each corner: paper, the paper's parabola at constant speed\n"
+                  "(the only one so far)")
       ->capture_default_str();
   add_number_option(*cmd, "--period", args->period, kPeriodRange, "interpolation period T, s");
   add_integer_option(*cmd, "--filter-taps", args->filter_taps, kFilterTapsRange,

@@ -38,6 +38,18 @@ void validate(const PlannerOptions& options) {
   }
 }
 
+const char* blend_name(Blend blend) {
+  switch (blend) {
+    case Blend::Paper: return "paper";
+  }
+  return "?";
+}
+
+std::optional<Blend> blend_named(const std::string& name) {
+  if (name == blend_name(Blend::Paper)) return Blend::Paper;
+  return std::nullopt;
+}
+
 bool is_repeated_point(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b) {
   const double scale = 1 + std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());

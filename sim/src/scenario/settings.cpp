@@ -63,8 +63,9 @@ planner::AxisLimits read_limits(const std::optional<Value>& section) {
 
 PlannerConfig read_planner(const std::optional<Value>& section) {
   PlannerConfig config;
-  const auto map = section_map(section, {"lookahead", "interpolation_period_s", "planning_period_s",
-                                         "buffer_samples", "filter_taps", "corner_tolerance_rad"});
+  const auto map =
+      section_map(section, {"lookahead", "blend", "interpolation_period_s", "planning_period_s",
+                            "buffer_samples", "filter_taps", "corner_tolerance_rad"});
   if (!map) return config;
   // The planner's options, each checked by the planner's validate() as it is read (the others
   // are valid by then, so the message is about this one).
@@ -77,6 +78,8 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
       options.lookahead = static_cast<int>(v->integer(1, planner::kMaxLookahead));
     }
   }
+  if (auto v = map->get("blend"))
+    options.blend = *planner::blend_named(v->choice({planner::blend_name(planner::Blend::Paper)}));
   if (auto v = map->get("interpolation_period_s")) {
     options.period = v->number();
     check_with_library(*v, [&] { planner::validate(options); });

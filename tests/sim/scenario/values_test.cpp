@@ -28,6 +28,7 @@ TEST_F(ScenarioValues, AMinimalFileGetsTheDocumentedDefaults) {
   const PlannerConfig planner;
   EXPECT_EQ(s.planner.options.lookahead, planner.options.lookahead);
   EXPECT_EQ(s.planner.options.lookahead, planner::kAdaptiveLookahead);  // docs/scenarios.md: auto
+  EXPECT_EQ(s.planner.options.blend, planner::Blend::Paper);            // docs/scenarios.md: paper
   EXPECT_EQ(s.planner.options.period, planner.options.period);
   EXPECT_EQ(s.planner.planning_period_s, planner.planning_period_s);
   EXPECT_EQ(s.planner.buffer_samples, planner.buffer_samples);
@@ -74,6 +75,9 @@ TEST_F(ScenarioValues, LookaheadAutoIsTheAdaptiveWindow) {
   const std::string automatic =
       write("auto2.yaml", "planner: {lookahead: auto}\npath: {paper_case: 4.3-arc}\n");
   EXPECT_EQ(load_scenario(automatic).planner.options.lookahead, planner::kAdaptiveLookahead);
+  const std::string paper =
+      write("paper.yaml", "planner: {blend: paper}\npath: {paper_case: 4.3-arc}\n");
+  EXPECT_EQ(load_scenario(paper).planner.options.blend, planner::Blend::Paper);
 }
 
 TEST_F(ScenarioValues, EverySectionOverridden) {

@@ -43,6 +43,8 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "mrtsltp/planner/duration_stats.hpp"
 #include "mrtsltp/planner/limits.hpp"
@@ -53,6 +55,17 @@ namespace mrtsltp::planner {
 inline constexpr int kAdaptiveLookahead = 0;
 // The largest fixed k and the largest cap of an adaptive window.
 inline constexpr int kMaxLookahead = 1 << 20;
+
+// The transition at each corner (docs/planner.md).
+enum class Blend {
+  // The paper's parabola at constant speed v_t (sections 2.2-2.3, planner/src/transition.hpp);
+  // the only blend so far: a blend that changes speed within the transition is designed in
+  // docs/planner.md, not implemented. Naming it pins a plan to it when the default changes.
+  Paper,
+};
+// The name of the command line and the scenarios ("paper"), and back (nullopt: no such blend).
+const char* blend_name(Blend blend);
+std::optional<Blend> blend_named(const std::string& name);
 
 struct PlannerOptions {
   // k: the look-ahead window in segments, the one being executed included (>= 1), or
@@ -65,6 +78,7 @@ struct PlannerOptions {
   // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
   // paper's bound L_s <= min(L_i, L_{i+1}) / 2 applies.
   double corner_tolerance = std::numeric_limits<double>::infinity();
+  Blend blend = Blend::Paper;
   bool measure_replan_time = false;  // record the wall time of every window re-plan
   // Stop each reverse pass where it reproduces the previous window's bounds (exact, much faster);
   // false runs the full pass every time, which the tests use to check that both agree bit for bit.
