@@ -86,8 +86,8 @@ Axis axis_of(const std::string& key, const std::vector<const ScenarioResult*>& v
 }
 
 // The figure against `key`: one series per combination of the other keys' values, its points in
-// the order of x; points without a value (null in summary.json) left out. Empty when no variant
-// has a value.
+// the order of x; points without a value (null in summary.json) left out, and a series of fewer
+// than two points. Empty when no line is left.
 std::vector<Series> series_against(const SweepFigure& shown, const std::string& key,
                                    const std::vector<std::string>& keys,
                                    const std::vector<const ScenarioResult*>& variants,
@@ -107,7 +107,8 @@ std::vector<Series> series_against(const SweepFigure& shown, const std::string& 
   std::vector<Series> series;
   for (const std::string& others : order) {
     auto& points = lines[others];
-    if (points.empty()) continue;
+    // mjvFigure draws lines: a lone point would not show (the table holds its value).
+    if (points.size() < 2) continue;
     std::sort(points.begin(), points.end());
     Series s{others.empty() ? shown.label : others, palette_color(series.size()), {}, {}};
     for (const auto& [x, y] : points) s.x.push_back(x), s.y.push_back(y);
@@ -178,6 +179,10 @@ void write_sweep_report(OffscreenContext& context, const std::string& directory,
   page.facts.emplace_back("variants",
                           std::to_string(variants.size()) + " (" + std::to_string(ok) + " passed)");
   for (const std::string& key : sweep.keys) {
+    if (axes[key].values.size() < 2) {
+      page.facts.emplace_back(key, axes[key].values.front() + " (one value: not plotted against)");
+      continue;
+    }
     std::string values;
     for (const std::string& value : axes[key].values)
       values += (values.empty() ? "" : ", ") + value;
@@ -200,12 +205,13 @@ void write_sweep_report(OffscreenContext& context, const std::string& directory,
   for (const SweepFigure& f : sweep_figures()) {
     ReportSection section{f.label, {}};
     for (const std::string& key : sweep.keys) {
+      if (axes[key].values.size() < 2) continue;  // nothing varies along it
       PlotSpec spec;
       spec.title = "against " + key;
       spec.x_label = axes[key].label;
       spec.y_label = f.label;
       spec.series = series_against(f, key, sweep.keys, variants, axes[key]);
-      if (spec.series.empty()) break;  // no variant has this figure: no plot against any key
+      if (spec.series.empty()) continue;
       const std::string image = "plots/" + plot_names.at(f.key + "\n" + key);
       write_plot(context, spec, (fs::path(directory) / image).string(), kPlotWidth, kPlotHeight);
       section.images.push_back({image, f.label + " against " + key});
@@ -216,7 +222,8 @@ void write_sweep_report(OffscreenContext& context, const std::string& directory,
       page.sections.push_back(std::move(section));
     }
   }
-  if (!without.empty()) page.facts.emplace_back("not plotted (no variant has a value)", without);
+  if (!without.empty())
+    page.facts.emplace_back("not plotted (no line of two variants with a value)", without);
 
   ReportTable table{"Every variant", {"variant"}, {}};
   for (const std::string& key : sweep.keys) table.columns.push_back(key);

@@ -26,6 +26,9 @@ std::set<std::string> files_in(const fs::path& dir) {
   return names;
 }
 
+// Below the title, left of any legend: what a line across the plot must cross.
+test::Region left_third(const Image& plot) { return {0, 60, plot.width / 3, plot.height}; }
+
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -73,8 +76,8 @@ TEST(SweepReport, APlotPerFigureAndParameterWithALinePerValueOfTheOther) {
            {"duration_s-vs-planner.filter_taps.png", test::kSweepAccelerations.size()},
            {"duration_s-vs-limits.max_acceleration_rad_s2.png", test::kSweepTaps.size()}}) {
     const Image plot = test::read_png((report / "plots" / file).string());
-    for (std::size_t i = 0; i < lines; ++i)
-      EXPECT_GT(test::count_near(plot, palette_color(i), test::whole(plot), 12), 30)
+    for (std::size_t i = 0; i < lines; ++i)  // in the left third, where no legend is: the line
+      EXPECT_GT(test::count_near(plot, palette_color(i), left_third(plot), 12), 30)
           << file << " line " << i;
     EXPECT_EQ(test::count_near(plot, palette_color(lines), test::whole(plot), 12), 0) << file;
   }
@@ -93,7 +96,9 @@ TEST(SweepReport, APlotPerFigureAndParameterWithALinePerValueOfTheOther) {
   EXPECT_THAT(html, ::testing::Not(HasSubstr("<td>line</td>")));  // not a variant
 }
 
-// Values that are not numbers are plotted against their place; a key with one value is a point.
+// Values that are not numbers are plotted against their place; a key with one value, along which
+// nothing varies, is not plotted against (its lines would be single points, which mjvFigure does
+// not show), nor is a line of one variant drawn.
 TEST(SweepReport, ParametersThatAreNotNumbersOrHaveOneValue) {
   test::ScratchDir dir;
   std::vector<ScenarioResult> results;
@@ -106,12 +111,17 @@ TEST(SweepReport, ParametersThatAreNotNumbersOrHaveOneValue) {
     results.push_back(r);
   }
   results[1].figures["duration_s"] = 2.0;
+  results[0].figures.erase("settling_time_s");  // one variant left: no line
   write_sweep_reports(dir.path().string(), results);
   const fs::path plots = dir.path() / "case" / "plots";
   EXPECT_TRUE(fs::exists(plots / "duration_s-vs-path.paper_case.png"));
-  EXPECT_TRUE(fs::exists(plots / "duration_s-vs-bus.seed.png"));
-  const Image plot = test::read_png((plots / "duration_s-vs-bus.seed.png").string());
-  EXPECT_GT(test::count_near(plot, palette_color(1), test::whole(plot), 12), 0);  // two cases
+  EXPECT_FALSE(fs::exists(plots / "duration_s-vs-bus.seed.png"));
+  EXPECT_FALSE(fs::exists(plots / "settling_time_s-vs-path.paper_case.png"));
+  const Image plot = test::read_png((plots / "duration_s-vs-path.paper_case.png").string());
+  EXPECT_GT(test::count_near(plot, palette_color(0), left_third(plot), 12), 30);
+  EXPECT_EQ(test::count_near(plot, palette_color(1), test::whole(plot), 12), 0);  // one line
+  EXPECT_THAT(read_text(dir.path() / "case" / "index.html"),
+              HasSubstr("7 (one value: not plotted against)"));
 }
 
 TEST(SweepReport, NoSweepNoReport) {

@@ -33,13 +33,13 @@ struct SweepFigure {
 };
 const std::vector<SweepFigure>& sweep_figures();
 
-// Writes DIRECTORY/index.html and DIRECTORY/plots/FIGURE-vs-KEY.png for each figure some variant
-// has a value of and each swept key (characters a file name should not hold as '_'), each file
-// atomically. `suite_directory` is the
-// folder the results' directories are relative to (that of runs.json). A parameter whose values
-// are all numbers is plotted against them; otherwise against their place in order of appearance,
-// the x label saying which value each place is. Throws std::runtime_error when a plot cannot be
-// rendered or a file written.
+// Writes DIRECTORY/index.html and DIRECTORY/plots/FIGURE-vs-KEY.png for each figure and swept key
+// with at least one line of two variants that have a value (characters a file name should not
+// hold as '_'; a key with one value is not plotted against), each file atomically.
+// `suite_directory` is the folder the results' directories are relative to (that of runs.json). A
+// parameter whose values are all numbers is plotted against them; otherwise against their place in
+// order of appearance, the x label saying which value each place is. Throws std::runtime_error when
+// a plot cannot be rendered or a file written.
 void write_sweep_report(OffscreenContext& context, const std::string& directory,
                         const std::string& suite_directory, const SweepVariants& sweep,
                         const std::vector<ScenarioResult>& results);
