@@ -44,9 +44,17 @@ double forward_bound(const WindowSegment& segment, double start_speed_sq, double
   const double beta = 1 - two_a * segment.end_radius_per_speed_sq;
   double y = std::min(end_bound, (start_speed_sq + d) / alpha);  // (acc)
   if (beta < 0) y = std::min(y, (d - start_speed_sq) / -beta);   // (dec) as an upper bound
-  // (dec) as a lower bound: above y only after a command lowered the caps (beyond rounding).
-  const double lowest = beta > 0 ? (start_speed_sq - d) / beta : 0.0;
+  // (dec) as a lower bound, x <= beta y + D: y >= (x - D) / beta, binding only when x > D, i.e.
+  // after a command lowered the caps (beyond rounding).
+  // Correction (plan_fuzzer, tests/fuzz/corpus/plan/finding-*): the rounding test is on the excess
+  // x - D, not on the quotient. A reverse pass that chose x to brake exactly over this segment
+  // leaves x - D at rounding level, and where 2 A c_end is 1 within rounding (beta ~ 0, e.g.
+  // per-axis limits that make A_i and A_p match the corner) the quotient is an arbitrary speed
+  // (1/64 in the finding): the end speed then exceeded the corner's geometric cap, its blend ate
+  // more than the segment and the samples jumped (311 rad/s^2 against A_max = 4).
   const double rounding = 1e-12 * (start_speed_sq + d);
+  const double excess = start_speed_sq - d;
+  const double lowest = beta > 0 && excess > rounding ? excess / beta : 0.0;
   return std::max(lowest > y + rounding ? lowest : y, 0.0);
 }
 

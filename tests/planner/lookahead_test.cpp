@@ -93,6 +93,27 @@ TEST(ForwardStep, TakesTheLargestReachableEndSpeed) {
   }
 }
 
+TEST(ForwardStep, StartAtTheReverseBoundOfANinetyDegreeLikeCornerKeepsTheEndCap) {
+  // The plan_fuzzer's finding: the reverse pass chose the start so that the segment brakes
+  // exactly over its length (x = D up to rounding), and the end corner had 2 A c within rounding
+  // of 1 (beta ~ 0). The lower bound (x - D) / beta was then a quotient of two rounding errors, an
+  // arbitrary end speed far above the corner's cap. The end must stay within its bound.
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 20000; ++trial) {
+    WindowSegment s = random_segment(rng);
+    const double beta = (u(rng) - 0.5) * 1e-12;
+    s.end_radius_per_speed_sq = (1 - beta) / (2 * s.accel);
+    const double start_radius = s.length * 0.5 * u(rng);
+    const double end_bound = 20 * u(rng);
+    WindowSegment rest = s;
+    rest.length -= start_radius;
+    const double x = reverse_bound(rest, 0.0, 1e300, end_bound);
+    const double y = forward_bound(s, x, start_radius, end_bound);
+    ASSERT_LE(y, end_bound * (1 + 1e-12)) << "trial " << trial << ", 1 - 2 A c = " << beta;
+  }
+}
+
 TEST(PlanWindow, EverySegmentOfThePlanIsExecutableAndEndsAtRest) {
   std::mt19937_64 rng(13);
   std::uniform_real_distribution<double> u(0, 1);

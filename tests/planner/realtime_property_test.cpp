@@ -320,5 +320,44 @@ TEST(RealtimePlannerEnd, EndsExactlyAtTheLastPositionEvenWhenItRepeatsThePreviou
   EXPECT_EQ(run.samples[run.samples.size() - 2], near_end);
 }
 
+TEST(RealtimeProperty, PlanFuzzerFindingPerAxisLimitsShortSharpSegments) {
+  // The plan_fuzzer's finding (its input: tests/fuzz/corpus/plan/finding-acceleration-per-axis):
+  // widely different per-axis limits and 16 points within 0.0013 rad. With k = 2 the reverse pass
+  // let segment 9 brake exactly over its length into a corner where 1 - 2 A c is rounding, and the
+  // forward step's lower bound (x - D) / beta made the corner speed 1/64 instead of at most its
+  // cap 0.0029: axis 3 jumped by 311 rad/s^2 against A_max = 4 (lookahead.cpp, forward_bound).
+  const AxisLimits limits{Eigen::Vector4d(12.8, 1.55, 1.65, 0.05),
+                          Eigen::Vector4d(128, 128, 4, 58.5)};
+  const double rows[][4] = {{0.00126, 0.00126, 0.00126, 0.00126},
+                            {0.00127, -0.00125, 0.00127, 0.00127},
+                            {0.00127, 0.00127, 0.00127, 0.00127},
+                            {0.00127, 0.00127, -0.0006500000000000001, 0.00127},
+                            {0.00127, 0.00127, 0.00127, 0.00127},
+                            {0.00127, 0.00127, 0.00127, 0.00127},
+                            {-0.00107, -0.0012000000000000001, 0.00027, -0.0012000000000000001},
+                            {0.001, 0.001, -0.0008200000000000001, -0.0012000000000000001},
+                            {0.001, 0.00127, 0.00127, 0.00127},
+                            {0.00127, 0.00127, 0.00127, 0.00127},
+                            {-0.00013000000000000002, -0.00027, -2e-04, -0.00016},
+                            {-0.00031, -0.00013000000000000002, -0.0008300000000000001, -8e-05},
+                            {-0.00019, -0.0008300000000000001, -0.0008300000000000001, 0.00127},
+                            {0.00127, 0.00127, 0.00127, 0.00127},
+                            {-0.0006500000000000001, 0.00127, 0.00127, 0.00127},
+                            {0.00127, 0.00127, 0.00127, 0.00127}};
+  std::vector<Eigen::VectorXd> points;
+  for (const auto& row : rows) points.push_back(Eigen::Vector4d(row[0], row[1], row[2], row[3]));
+  for (const int k : {1, 2, 3, 8, kAdaptiveLookahead}) {
+    for (const double period : {0.001, 0.002}) {
+      PlannerOptions options;
+      options.lookahead = k;
+      options.period = period;
+      const auto run = run_planner(limits, options, points);
+      const auto result = testing::check_run(limits, options, points, run);
+      ASSERT_TRUE(result.failures.empty())
+          << "k " << k << ", T " << period << ": " << result.failures.front();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mrtsltp::planner
