@@ -8,7 +8,11 @@
 //     corner deviation of the run allows (as a time-optimal path follower given that deviation
 //     would blend every corner; the planner's constant-speed transitions are narrower at the
 //     corners it takes slowly).
-// Counters: median and max per family. Run: build/bin/optimality_bench (README.md,
+// Counters: median and max per family, and deviation_max_mrad: the largest corner deviation of
+// any of its runs (the widened optimum of that run uses its own). The families run at the default
+// options (no corner tolerance: the paper's L_s <= L_i / 2 alone bounds each corner);
+// .../CornerTolerance/MRAD plans the same with PlannerOptions::corner_tolerance = MRAD / 1000 rad,
+// as a user bounding the path's deviation would. Run: build/bin/optimality_bench (README.md,
 // "Performance").
 #include <benchmark/benchmark.h>
 
@@ -34,16 +38,18 @@ using mrtsltp::planner::testing::time_optimal_duration;
 struct Ratios {
   double same_path;      // planned / time-optimal on the path the planner followed
   double max_deviation;  // planned / time-optimal with every corner as wide as its largest one
+  double deviation;      // that largest corner deviation, rad
 };
 
-Ratios ratios(const Waypoints& path, const AxisLimits& limits) {
-  const auto run = mrtsltp::planner::testing::plan_and_trace(limits, {}, path.positions);
+Ratios ratios(const Waypoints& path, const AxisLimits& limits, const PlannerOptions& options) {
+  const auto run = mrtsltp::planner::testing::plan_and_trace(limits, options, path.positions);
   const double deviation = mrtsltp::planner::testing::max_corner_deviation(run.path);
   const auto& v = limits.max_velocity;
   const auto& a = limits.max_acceleration;
   return {run.duration / time_optimal_duration(run.path, v, a, 1e-4),
           run.duration / time_optimal_duration(
-                             mrtsltp::planner::testing::widened(run.path, deviation), v, a, 1e-4)};
+                             mrtsltp::planner::testing::widened(run.path, deviation), v, a, 1e-4),
+          deviation};
 }
 
 std::vector<Waypoints> sharp_polylines(int count) {
@@ -86,15 +92,18 @@ std::vector<Waypoints> paper_cases() {
   return paths;
 }
 
-void report(benchmark::State& state, const std::vector<Waypoints>& paths) {
+void report(benchmark::State& state, const std::vector<Waypoints>& paths,
+            const PlannerOptions& options = {}) {
   std::vector<double> same, wide;
+  double largest_deviation = 0;
   for (auto _ : state) {
     same.clear();
     wide.clear();
     for (const Waypoints& path : paths) {
-      const Ratios r = ratios(path, kPaperLimits);
+      const Ratios r = ratios(path, kPaperLimits, options);
       same.push_back(r.same_path);
       wide.push_back(r.max_deviation);
+      largest_deviation = std::max(largest_deviation, r.deviation);
     }
   }
   std::sort(same.begin(), same.end());
@@ -104,15 +113,28 @@ void report(benchmark::State& state, const std::vector<Waypoints>& paths) {
   state.counters["ratio_max"] = same.back();
   state.counters["at_max_dev_median"] = wide[wide.size() / 2];
   state.counters["at_max_dev_max"] = wide.back();
+  state.counters["deviation_max_mrad"] = 1000 * largest_deviation;
 }
 
 void BM_TimeOptimalitySharpPolylines(benchmark::State& state) {
   report(state, sharp_polylines(20));
 }
 void BM_TimeOptimalityPaperCases(benchmark::State& state) { report(state, paper_cases()); }
+void BM_TimeOptimalitySharpPolylinesCornerTolerance(benchmark::State& state) {
+  PlannerOptions options;
+  options.corner_tolerance = static_cast<double>(state.range(0)) / 1000;
+  report(state, sharp_polylines(20), options);
+}
 void BM_TimeOptimalityDenseCurves(benchmark::State& state) { report(state, dense_curves()); }
 BENCHMARK(BM_TimeOptimalitySharpPolylines)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_TimeOptimalityPaperCases)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_TimeOptimalityDenseCurves)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_TimeOptimalitySharpPolylinesCornerTolerance)
+    ->ArgName("CornerTolerance")
+    ->Arg(10)
+    ->Arg(30)
+    ->Arg(100)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
