@@ -11,8 +11,8 @@
 
 int main(int argc, char** argv) {
   CLI::App root{
-      "mrtsltp run|check|report: the simulation harness of the MSLTP/MRTSLTP planner (see mrtsltp "
-      "--help)."};
+      "mrtsltp run|check|report|merge: the simulation harness of the MSLTP/MRTSLTP planner (see "
+      "mrtsltp --help)."};
   root.name("mrtsltp");
   root.require_subcommand(1);
   mrtsltp::app::add_run_command(root);
