@@ -44,14 +44,19 @@ double forward_bound(const WindowSegment& segment, double start_speed_sq, double
   const double beta = 1 - two_a * segment.end_radius_per_speed_sq;
   double y = std::min(end_bound, (start_speed_sq + d) / alpha);  // (acc)
   if (beta < 0) y = std::min(y, (d - start_speed_sq) / -beta);   // (dec) as an upper bound
-  // (dec) as a lower bound, x <= beta y + D: y >= (x - D) / beta, binding only when x > D, i.e.
-  // after a command lowered the caps (beyond rounding).
+  // (dec), the deceleration condition of eq. 14-16, as a lower bound: x <= beta y + D gives
+  // y >= (x - D) / beta, binding only when x > D, i.e. after a command lowered the caps (beyond
+  // rounding); otherwise case 1 of 2.5 holds ("reverse velocity planning already ensures that v_s
+  // can slow down to v_t").
   // Correction (plan_fuzzer, tests/fuzz/corpus/plan/finding-*): the rounding test is on the excess
   // x - D, not on the quotient. A reverse pass that chose x to brake exactly over this segment
   // leaves x - D at rounding level, and where 2 A c_end is 1 within rounding (beta ~ 0, e.g.
   // per-axis limits that make A_i and A_p match the corner) the quotient is an arbitrary speed
   // (1/64 in the finding): the end speed then exceeded the corner's geometric cap, its blend ate
   // more than the segment and the samples jumped (311 rad/s^2 against A_max = 4).
+  // The allowance is relative to the motion left, x + D. An excess of absolute rounding (a
+  // fraction of an ulp of the segment's length, from a re-plan at an offset late in braking to
+  // rest) exceeds it at low speed: realtime.cpp does not make that re-plan (forced_to_rest).
   const double rounding = 1e-12 * (start_speed_sq + d);
   const double excess = start_speed_sq - d;
   const double lowest = beta > 0 && excess > rounding ? excess / beta : 0.0;

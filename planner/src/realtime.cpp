@@ -317,13 +317,18 @@ void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
 // The block brakes at A_max,i to rest at the end of the window's last segment: no command can
 // change that (no cap lets it brake harder, and the window ends at rest, U_k = 0 in 2.4, whatever
 // the caps), so a re-plan would only recompute it, from the offset and the speed at the sample.
-// Correction (the soak, seed 1 012 224): that recomputation is not harmless. Near the end of the
-// braking the remaining length L - offset is a difference of distances, off by a fraction of an
-// ulp of L, while the speed is so low that 2 A_max,i times that error is comparable to v^2: the
-// re-planned block then reaches rest slightly early or late, or not at all (the forward step of 2.5
-// found a "deficit" and ended the segment at 2e-8 instead of at rest), and the next segment, from
-// rest in its own direction, broke A_max by 1.6e-6 relative at the next sample (k = 1, an
-// override 0.09 ms before a reversal). Kept as planned, the block ends exactly at rest.
+// Correction (the soak, seed 1 012 224): that recomputation is not harmless. Case 1 of 2.5 takes
+// as given that v_s can slow down to v_t (v_s^2 <= v_t^2 + 2 A L_c), but the remaining length
+// L - offset is a difference of distances along the segment, off by a fraction of an ulp of L
+// however slow the block has become. There (k = 1, an override 0.09 ms before a reversal, L =
+// 0.188) 2 A (L - offset) fell short of v^2 = 3.6e-6 by 3.7e-16, L - offset by 0.31 ulp of L;
+// forward_bound's (dec) lower bound kept that excess as the end speed^2, the segment ended at
+// 1.9e-8 instead of at rest, and the reversal after it flipped the velocity within one period:
+// A_max was broken by 1.6e-6 relative. Still needed after forward_bound's own correction (the
+// plan_fuzzer finding): that one drops an excess within 1e-12 (v^2 + 2 A (L - offset)), a rounding
+// relative to the motion left, 7.2e-18 here, 51 times below this excess. Without this case the
+// seed's test and RealtimeCommands.CommandsInTheLastPeriodsOfBrakingToRest... fail. Kept as
+// planned, the block ends exactly at rest.
 bool RealtimePlanner::Impl::forced_to_rest(double local) const {
   return block_.state == BlockState::Straight && window_.window_size() == 1 &&
          block_.straight.brakes_to_rest_from(local);
