@@ -8,6 +8,7 @@
 #include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/metrics/run_metrics.hpp"
+#include "mrtsltp/sim/metrics/settling.hpp"
 
 namespace mrtsltp::sim {
 namespace {
@@ -113,6 +114,52 @@ TEST(Simulation, BusOutageBeyondTheWatchdogFaultsAndShorterDoesNot) {
   ASSERT_FALSE(cut.faults.empty());
   EXPECT_EQ(cut.faults.front().kind, FaultKind::Watchdog);
   EXPECT_EQ(cut.end, RunEnd::Fault);
+}
+
+// The last row in which the preset moved.
+std::size_t preset_end_row(const RunRecord& r) {
+  std::size_t last = 0;
+  for (std::size_t k = 1; k < r.preset.size(); ++k)
+    if (r.preset[k] != r.preset[k - 1]) last = k;
+  return last;
+}
+
+// duration_s is the arrival at standstill, not the end of the preset (docs/run-output.md,
+// "Duration and the S-filter"). Two moving averages of m taps end their output exactly 2 (m - 1)
+// samples after their input, so the S-filter lengthens the preset by that; it also removes the
+// acceleration steps that make the arm ring after it, and on this arc the shorter ringing more than
+// pays for the longer preset: more taps, shorter duration.
+TEST(Simulation, TheSFilterLengthensThePresetYetTheArmComesToRestSooner) {
+  Scenario s = paper_scenario();
+  s.planner.filter_taps = 0;
+  const RunRecord unfiltered = simulate(s, paper_input("5.2-arc"));
+  ASSERT_EQ(unfiltered.end, RunEnd::Finished);
+  const std::size_t unfiltered_end = preset_end_row(unfiltered);
+  for (const int taps : {1, 3, 10, 25, 40}) {
+    s.planner.filter_taps = taps;
+    const RunRecord r = simulate(s, paper_input("5.2-arc"));
+    ASSERT_EQ(r.end, RunEnd::Finished) << taps;
+    EXPECT_EQ(preset_end_row(r), unfiltered_end + 2 * static_cast<std::size_t>(taps - 1)) << taps;
+  }
+  // The duration is the first of the run's last 20 cycles, each with every motor below the rest
+  // speed; the drives' demand stopped for good at the rest row before it.
+  const auto standstill_s = [&](const RunRecord& r) {
+    EXPECT_DOUBLE_EQ(r.duration_s, r.t[r.t.size() - 20]);
+    const Settling settled = settling(r.t, r.command, evaluate(s, r).load_tcp_mm);
+    // The command is the preset of output delay + 1 cycles earlier, in whole encoder counts: its
+    // last change is at most that many cycles later.
+    EXPECT_LE(settled.rest_row, preset_end_row(r) + s.bus.output_delay_cycles + 1);
+    return r.duration_s - r.t[settled.rest_row];
+  };
+  const int taps = 40;
+  s.planner.filter_taps = taps;
+  const RunRecord filtered = simulate(s, paper_input("5.2-arc"));
+  ASSERT_EQ(filtered.end, RunEnd::Finished);
+  // Measured at these limits (A_max 30 rad/s^2): 0.252 s from the rest row to standstill without
+  // the filter, 0.108 s with 40 taps; shorter by more than the 78 cycles the preset grew.
+  const double preset_growth_s = 2 * (taps - 1) * s.planner.options.period;
+  EXPECT_LT(standstill_s(filtered) + preset_growth_s, standstill_s(unfiltered));
+  EXPECT_LT(filtered.duration_s, unfiltered.duration_s);
 }
 
 TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
