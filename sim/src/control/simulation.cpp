@@ -74,7 +74,9 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * period;
     if (k == max_cycles) {
+      // The end was not reached: the run lasted at least until its last cycle.
       record.end = RunEnd::Timeout;
+      record.duration_s = record.t.empty() ? 0.0 : record.t.back();
       break;
     }
     faults.inject_due(t, bench);

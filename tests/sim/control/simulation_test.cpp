@@ -3,6 +3,7 @@
 // and a bus outage ending in a controlled stop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mrtsltp/robot/path.hpp"
@@ -160,6 +161,28 @@ TEST(Simulation, TheSFilterLengthensThePresetYetTheArmComesToRestSooner) {
   const double preset_growth_s = 2 * (taps - 1) * s.planner.options.period;
   EXPECT_LT(standstill_s(filtered) + preset_growth_s, standstill_s(unfiltered));
   EXPECT_LT(filtered.duration_s, unfiltered.duration_s);
+}
+
+// A run cut by max_sim_time_s never reached its end: its duration is the time it ran, a lower
+// bound, so that max_duration_s (and a baseline's duration) can fail on it, and the report's
+// frames spread over what was simulated.
+TEST(Simulation, ARunCutByTheSimulationTimeLastedAtLeastThatLong) {
+  Scenario s = paper_scenario();
+  s.thresholds.max_duration_s = 0.1;
+  for (const double max_sim_time_s : {0.1, 0.25}) {
+    s.max_sim_time_s = max_sim_time_s;
+    const RunRecord r = simulate(s, paper_input("5.2-arc"));
+    ASSERT_EQ(r.end, RunEnd::Timeout);
+    EXPECT_FALSE(r.ended_at_rest);
+    ASSERT_FALSE(r.t.empty());
+    EXPECT_EQ(r.duration_s, r.t.back());
+    EXPECT_NEAR(r.duration_s, max_sim_time_s - 1e-3, 1e-12);
+    const RunMetrics m = evaluate(s, r);
+    const auto duration = std::find_if(m.thresholds.begin(), m.thresholds.end(),
+                                       [](const auto& t) { return t.name == "max_duration_s"; });
+    ASSERT_NE(duration, m.thresholds.end());
+    EXPECT_EQ(duration->passed, max_sim_time_s - 1e-3 <= 0.1) << max_sim_time_s;
+  }
 }
 
 TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
