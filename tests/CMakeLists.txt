@@ -30,9 +30,10 @@ add_library(mrtsltp_planner_test_support STATIC
   planner/command_case.cpp)
 target_include_directories(mrtsltp_planner_test_support PUBLIC planner)
 target_link_libraries(mrtsltp_planner_test_support PUBLIC mrtsltp::planner GTest::gtest)
-# Runs the command-line tool and collects its exit status and output.
+# Runs the command-line tool and collects its exit status and output, or starts it as a child
+# process to signal and wait for.
 if(TARGET mrtsltp)
-  add_library(mrtsltp_cli_test_support STATIC cli/cli_run.cpp)
+  add_library(mrtsltp_cli_test_support STATIC cli/cli_run.cpp cli/child_process.cpp)
   target_include_directories(mrtsltp_cli_test_support PUBLIC cli)
   target_compile_definitions(mrtsltp_cli_test_support PRIVATE MRTSLTP_CLI_PATH="$<TARGET_FILE:mrtsltp>")
 endif()

@@ -1,18 +1,16 @@
 // `plan` streams (docs/cli.md): its memory does not grow with the input. A million segments are
 // planned within 20 MiB of the process's own start-up peak, both measured from outside (the
 // child's peak resident set, getrusage of the waited-for process).
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "child_process.hpp"
 #include "cli_run.hpp"
 
 namespace mrtsltp::app::testing {
@@ -20,23 +18,11 @@ namespace {
 
 // Runs the executable with `arguments` (stdout and stderr to /dev/null); returns its exit status
 // and its peak resident set in KiB.
-std::pair<int, long> run_measured(std::vector<std::string> arguments) {
-  std::string exe = cli_path();
-  arguments.insert(arguments.begin(), exe);
-  std::vector<char*> argv;
-  for (auto& a : arguments) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ) != 0) return {-1, 0};
-  posix_spawn_file_actions_destroy(&actions);
-  int status = 0;
-  struct rusage usage {};
-  if (::wait4(pid, &status, 0, &usage) != pid) return {-1, 0};
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
+std::pair<int, long> run_measured(const std::vector<std::string>& arguments) {
+  ChildProcess child(arguments);
+  const std::optional<ChildProcess::End> end = child.wait();
+  if (!end) return {-1, 0};
+  return {WIFEXITED(end->status) ? WEXITSTATUS(end->status) : -1, end->peak_resident_kib};
 }
 
 TEST(PlanMemory, AMillionSegmentsWithinTwentyMebibytesOfStartUp) {

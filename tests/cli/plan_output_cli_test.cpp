@@ -1,19 +1,18 @@
 // Where `plan` reads and writes (docs/cli.md): standard input and output, targets that are not
 // regular files (written directly, never replaced), an output that is the input (refused,
 // whatever its name), and a plan ended by a signal (no temporary file left behind).
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
+#include "child_process.hpp"
 #include "cli_run.hpp"
 
 namespace mrtsltp::app::testing {
@@ -117,40 +116,24 @@ void expect_signal_removes_the_temporary(const std::string& dir, int signal) {
   for (int i = 0; i < 200000; ++i)
     csv += std::to_string(i * 1e-3) + "," + std::to_string((i % 2) * 1e-3) + "\n";
   write_file(dir + "/big.csv", csv);
-  const std::string exe = cli_path(), out = dir + "/out.csv";
-  std::vector<std::string> words{exe,      "plan", dir + "/big.csv", "-o", out,
-                                 "--vmax", "0.05", "--amax",         "20"};
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawnattr_t attributes;  // the signals at their default, as from a shell
-  posix_spawnattr_init(&attributes);
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &actions, &attributes, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
+  ChildProcess child(
+      {"plan", dir + "/big.csv", "-o", dir + "/out.csv", "--vmax", "0.05", "--amax", "20"});
+  ASSERT_TRUE(child.started());
   // Wait until the temporary file has data in it: the plan is being written.
-  bool writing = false;
-  for (int i = 0; i < 2000 && !writing; ++i) {
+  const bool writing = wait_until([&] {
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      std::error_code gone;  // renamed or removed since it was listed
       const std::string name = e.path().filename().string();
-      writing |= name.rfind("out.csv.tmp.", 0) == 0 && std::filesystem::file_size(e.path()) > 0;
+      const auto size = std::filesystem::file_size(e.path(), gone);
+      if (name.rfind("out.csv.tmp.", 0) == 0 && !gone && size > 0) return true;
     }
-    if (!writing) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+    return false;
+  });
   ASSERT_TRUE(writing) << "the plan never started writing";
-  ASSERT_EQ(::kill(pid, signal), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(child.send(signal));
+  const std::optional<ChildProcess::End> end = child.wait();
+  ASSERT_TRUE(end.has_value());
+  const int status = end->status;
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << "status " << status;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().rfind("out.csv", 0), std::string::npos)

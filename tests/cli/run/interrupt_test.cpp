@@ -1,18 +1,14 @@
 // SIGINT and SIGTERM during `mrtsltp run` (docs/run-output.md, "Interrupted runs"; docs/scale.md,
 // "Interrupted suites"): no temporary file is left, a run's record is whole or absent, and a
 // suite passes the signal on to its workers, writes its files for what ran, then ends by it.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
-#include <functional>
-#include <thread>
+#include <optional>
 
+#include "child_process.hpp"
 #include "cli_run.hpp"
 #include "suite_files.hpp"
 
@@ -20,43 +16,6 @@ namespace mrtsltp::app::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-// `mrtsltp ARGS...` as a shell would start it: the signals at their default, output discarded.
-pid_t spawn(const std::vector<std::string>& arguments) {
-  std::vector<std::string> words{cli_path()};
-  words.insert(words.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, s);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-  pid_t pid = 0;
-  const int error =
-      posix_spawn(&pid, words[0].c_str(), &actions, &attributes, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  return error == 0 ? pid : -1;
-}
-
-bool wait_until(const std::function<bool()>& condition) {
-  for (int i = 0; i < 12000; ++i) {  // a minute: the machine may be loaded
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
 
 std::vector<std::string> temporaries_in(const std::string& dir) {
   std::vector<std::string> found;
@@ -77,11 +36,12 @@ std::size_t record_files(const std::string& dir) {
   return n;
 }
 
-int end_by_signal(pid_t pid, int signal) {
-  EXPECT_EQ(::kill(pid, signal), 0);
-  int status = 0;
-  EXPECT_EQ(::waitpid(pid, &status, 0), pid);
-  return status;
+// Sends `signal` and waits for the end: the wait status (0 when it could not be waited for).
+int end_by_signal(ChildProcess& child, int signal) {
+  EXPECT_TRUE(child.send(signal));
+  const std::optional<ChildProcess::End> end = child.wait();
+  EXPECT_TRUE(end.has_value());
+  return end ? end->status : 0;
 }
 
 // Interrupted during the simulation (as soon as its folder is there) and during the report (once
@@ -93,11 +53,11 @@ TEST(RunInterrupted, LeavesNoTemporaryFileAndTheWholeRecordOrNone) {
   for (const int signal : {SIGINT, SIGTERM}) {
     for (const bool in_report : {false, true}) {
       const std::string out = dir + "/out-" + std::to_string(signal) + (in_report ? "-r" : "-s");
-      const pid_t pid = spawn({"run", dir + "/arc.yaml", "-o", out});
-      ASSERT_GT(pid, 0);
+      ChildProcess child({"run", dir + "/arc.yaml", "-o", out});
+      ASSERT_TRUE(child.started());
       const std::string trigger = in_report ? out + "/summary.json" : out;
       ASSERT_TRUE(wait_until([&] { return fs::exists(trigger); })) << trigger;
-      const int status = end_by_signal(pid, signal);
+      const int status = end_by_signal(child, signal);
       EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal)
           << "status " << status << (in_report ? " in the report" : " in the simulation");
       EXPECT_EQ(temporaries_in(out), std::vector<std::string>());
@@ -118,10 +78,10 @@ TEST(RunInterrupted, ASuitePassesTheSignalOnAndWritesItsFilesForWhatRan) {
   const std::string dir = temporary_directory("suite-interrupted");
   const std::string in = scenario_folder(dir, "in", {{"a", ""}, {"b", ""}, {"c", ""}});
   const std::string out = dir + "/out";
-  const pid_t pid = spawn({"run", in, "-o", out, "-j", "1"});
-  ASSERT_GT(pid, 0);
+  ChildProcess child({"run", in, "-o", out, "-j", "1"});
+  ASSERT_TRUE(child.started());
   ASSERT_TRUE(wait_until([&] { return fs::exists(out + "/a/summary.json"); }));
-  const int status = end_by_signal(pid, SIGTERM);
+  const int status = end_by_signal(child, SIGTERM);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
   EXPECT_EQ(temporaries_in(out), std::vector<std::string>());
   const nlohmann::json runs = read_json(out + "/runs.json");
