@@ -188,46 +188,18 @@ void BM_HarnessOverheadBench(benchmark::State& state) {
 // (--benchmark_repetitions=N shows it as _min).
 double least(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-BENCHMARK(BM_SimulatedLoopPaperLine)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->UseManualTime()
-    ->ComputeStatistics("min", least)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MujocoStep)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->UseManualTime()
-    ->ComputeStatistics("min", least)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SimulatedLoopPaperLineBench)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->UseManualTime()
-    ->ComputeStatistics("min", least)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MujocoStepBench)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->UseManualTime()
-    ->ComputeStatistics("min", least)
-    ->Unit(benchmark::kMillisecond);
+// Each benchmark at the drives' inner rates of issue 12 (2, 4 and 8 kHz, the physics rates),
+// timed by the CPU time per simulated second it sets itself, in milliseconds.
+void at_each_rate(benchmark::internal::Benchmark* b) {
+  b->Arg(2000)->Arg(4000)->Arg(8000)->UseManualTime()->Unit(benchmark::kMillisecond);
+}
 
-BENCHMARK(BM_HarnessOverhead)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->UseManualTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HarnessOverheadBench)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->UseManualTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimulatedLoopPaperLine)->Apply(at_each_rate)->ComputeStatistics("min", least);
+BENCHMARK(BM_MujocoStep)->Apply(at_each_rate)->ComputeStatistics("min", least);
+BENCHMARK(BM_SimulatedLoopPaperLineBench)->Apply(at_each_rate)->ComputeStatistics("min", least);
+BENCHMARK(BM_MujocoStepBench)->Apply(at_each_rate)->ComputeStatistics("min", least);
+
+BENCHMARK(BM_HarnessOverhead)->Apply(at_each_rate);
+BENCHMARK(BM_HarnessOverheadBench)->Apply(at_each_rate);
 
 }  // namespace
