@@ -173,7 +173,7 @@ void add_kinematics_commands(CLI::App& root) {
       "Forward kinematics of the paper's robot (table 1, modified DH): prints the 4x4 tool pose,\n"
       "rotation and position in mm, one row per line.\n"
       "Usage: mrtsltp fk Q1,...,Q6 [--json]: six joint values in radians within table 1's ranges\n"
-      "(commas or spaces).");
+      "(separated by commas, or given as separate arguments).");
   fk->allow_extras(true);
   fk->add_flag("--json", args->fk_json, "print {\"q_rad\": [...], \"pose_mm\": 4x4} instead");
   fk->callback([args, fk] { run_fk(fk->remaining(), args->fk_json); });
