@@ -56,7 +56,8 @@ double forward_bound(const WindowSegment& segment, double start_speed_sq, double
   // more than the segment and the samples jumped (311 rad/s^2 against A_max = 4).
   // The allowance is relative to the motion left, x + D. An excess of absolute rounding (a
   // fraction of an ulp of the segment's length, from a re-plan at an offset late in braking to
-  // rest) exceeds it at low speed: realtime.cpp does not make that re-plan (forced_to_rest).
+  // rest) exceeds it at low speed, and dropping that one instead would stretch the braking rate:
+  // realtime.cpp does not make that re-plan (forced_to_rest says why).
   const double rounding = 1e-12 * (start_speed_sq + d);
   const double excess = start_speed_sq - d;
   const double lowest = beta > 0 && excess > rounding ? excess / beta : 0.0;

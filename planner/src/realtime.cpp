@@ -326,9 +326,13 @@ void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
 // 1.9e-8 instead of at rest, and the reversal after it flipped the velocity within one period:
 // A_max was broken by 1.6e-6 relative. Still needed after forward_bound's own correction (the
 // plan_fuzzer finding): that one drops an excess within 1e-12 (v^2 + 2 A (L - offset)), a rounding
-// relative to the motion left, 7.2e-18 here, 51 times below this excess. Without this case the
-// seed's test and RealtimeCommands.CommandsInTheLastPeriodsOfBrakingToRest... fail. Kept as
-// planned, the block ends exactly at rest.
+// relative to the motion left, 7.2e-18 here, 51 times below this excess. Nor would an allowance
+// scaled by L do (tried): dropping the excess, plan_straight stretches the braking rate by
+// excess / (2 A (L - offset)), 1.0e-6 relative (6.2e-15 over 6.1e-9, 3 us before rest) at seed 13
+// of RealtimeCommands.CommandsInTheLastPeriodsOfBrakingToRest.... The state at the sample is
+// itself off the braking parabola by rounding, so no re-plan from it both ends at rest and keeps
+// A_max. Without this case that test and the seed's fail. Kept as planned, the block ends exactly
+// at rest.
 bool RealtimePlanner::Impl::forced_to_rest(double local) const {
   return block_.state == BlockState::Straight && window_.window_size() == 1 &&
          block_.straight.brakes_to_rest_from(local);
