@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "html_page.hpp"
 #include "html_text.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
 
@@ -17,19 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The run's and the sweep's own rules, after the shared ones (html_page.hpp).
 constexpr const char* kStyle = R"(
-body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;margin:2em auto;
-max-width:1320px;padding:0 1em;color:#1a1a1a;background:#fff}
-h1{margin-bottom:.2em}h2{margin-top:2em;border-bottom:1px solid #ddd;padding-bottom:.2em}
-.verdict{display:inline-block;padding:.25em .8em;border-radius:4px;font-weight:bold;color:#fff}
-.verdict.pass{background:#1e7e34}.verdict.fail{background:#c62828}
-dl.facts{display:grid;grid-template-columns:max-content auto;gap:.2em 1.2em;margin:1em 0}
-dl.facts dt{color:#555}dl.facts dd{margin:0}
-table{border-collapse:collapse;margin:1em 0}
-th,td{border:1px solid #ccc;padding:.35em .8em;text-align:left}
-th{background:#f3f3f3}td.num{text-align:right;font-variant-numeric:tabular-nums}
-tr.pass td{background:#e8f5e9}tr.fail td{background:#ffebee}
-tr.pass td.status{color:#1b5e20;font-weight:bold}tr.fail td.status{color:#b71c1c;font-weight:bold}
+body{max-width:1320px}
+h2{margin-top:2em;border-bottom:1px solid #ddd;padding-bottom:.2em}
 figure{margin:1.5em 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}
 figcaption{color:#444;margin-top:.3em}
 )";
@@ -118,12 +110,7 @@ void write_html_report(const std::string& path, const HtmlReport& report) {
   const bool verdict = report.passed.value_or(passed == report.thresholds.size());
 
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       << "<title>" << html_escape(report.title) << "</title>\n<style>" << kStyle << "</style>\n"
-       << "</head>\n<body>\n<h1>" << html_escape(report.title) << "</h1>\n"
-       << "<p><span class=\"verdict " << (verdict ? "pass" : "fail") << "\">"
-       << (verdict ? "PASS" : "FAIL") << "</span>";
+  html << html_page_start(report.title, kStyle) << "<p>" << html_verdict(verdict);
   if (!report.thresholds.empty())  // a page without thresholds (a sweep's) has its own verdict
     html << " " << passed << " of " << report.thresholds.size() << " thresholds passed";
   html << "</p>\n";

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "html_page.hpp"
 #include "html_text.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/report/page/sweep_report.hpp"
@@ -17,22 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The suite's own rules, after the shared ones (html_page.hpp): sortable columns, and the rows
+// that end in an error or are worse than the baseline.
 constexpr const char* kStyle = R"(
-body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;margin:2em auto;
-max-width:1500px;padding:0 1em;color:#1a1a1a;background:#fff}
-h1{margin-bottom:.2em}
-.verdict{display:inline-block;padding:.25em .8em;border-radius:4px;font-weight:bold;color:#fff}
-.verdict.pass{background:#1e7e34}.verdict.fail{background:#c62828}
-dl.facts{display:grid;grid-template-columns:max-content auto;gap:.2em 1.2em;margin:1em 0}
-dl.facts dt{color:#555}dl.facts dd{margin:0}
-table{border-collapse:collapse;margin:1em 0}
-th,td{border:1px solid #ccc;padding:.35em .6em;text-align:left;vertical-align:top}
-th{background:#f3f3f3;cursor:pointer;user-select:none}th:hover{background:#e6e6e6}
-td.num{text-align:right;font-variant-numeric:tabular-nums}
-tr.pass td{background:#e8f5e9}tr.fail td,tr.error td{background:#ffebee}
-tr.worse td{background:#fff8e1}td.status{font-weight:bold}
-tr.pass td.status{color:#1b5e20}tr.fail td.status,tr.error td.status{color:#b71c1c}
-tr.worse td.status{color:#8d6e00}td.notes{max-width:40em;font-size:.9em}
+body{max-width:1500px}
+th,td{padding:.35em .6em;vertical-align:top}
+th{cursor:pointer;user-select:none}th:hover{background:#e6e6e6}
+tr.error td{background:#ffebee}tr.worse td{background:#fff8e1}
+tr.error td.status{color:#b71c1c}tr.worse td.status{color:#8d6e00}
+td.notes{max-width:40em;font-size:.9em}
 )";
 
 // Sorting by a column: its cells' data-v, as numbers when every one is a number; a second click
@@ -170,12 +164,7 @@ void write_suite_page(const std::string& path, const std::string& title,
   }
   const bool passed = counts[static_cast<int>(Status::Pass)] == static_cast<int>(results.size());
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       << "<title>" << html_escape(title) << "</title>\n<style>" << kStyle << "</style>\n"
-       << "</head>\n<body>\n<h1>" << html_escape(title) << "</h1>\n"
-       << "<p><span class=\"verdict " << (passed ? "pass" : "fail") << "\">"
-       << (passed ? "PASS" : "FAIL") << "</span> <span id=\"counts\">"
+  html << html_page_start(title, kStyle) << "<p>" << html_verdict(passed) << " <span id=\"counts\">"
        << counts[static_cast<int>(Status::Pass)] << " of " << results.size() << " passed, "
        << counts[static_cast<int>(Status::Fail)] << " failed, "
        << counts[static_cast<int>(Status::Error)] << " stopped with an error, "
