@@ -1,5 +1,6 @@
 #include "mrtsltp/sim/metrics/run_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -59,19 +60,29 @@ Eigen::Vector3d tool(const robot::Vector6d& q) {
 }
 
 // Largest |v| / V_max and |a| / A_max per axis of the preset's first `rows` rows, by finite
-// differences at the period T.
+// differences at the period T, each less its rounding. The presets are doubles of at most P in
+// magnitude, each within 8 eps P of the planner's exact sample (the allowance of the planner's
+// own checker, tests/planner/trajectory_check.cpp), so a first difference is only sure to 2 x that
+// and a second to 4 x. Without it a preset at exactly A_max reads 1 + 1e-11 (the 5.2 arc without
+// the S-filter) and fails max_acc_ratio: 1.
 void preset_ratios(const Scenario& scenario, const RunRecord& record, std::size_t rows,
                    RunMetrics& m) {
   const double T = scenario.planner.options.period;
   const robot::Vector6d v_max(scenario.limits.max_velocity),
       a_max(scenario.limits.max_acceleration);
   const std::vector<robot::Vector6d>& p = record.preset;
+  double largest = 0;
+  for (std::size_t k = 0; k < rows; ++k) largest = std::max(largest, p[k].cwiseAbs().maxCoeff());
+  const double rounding = 8 * std::numeric_limits<double>::epsilon() * largest;
+  const auto sure = [](const robot::Vector6d& difference, double off) -> robot::Vector6d {
+    return (difference.cwiseAbs().array() - off).max(0.0).matrix();
+  };
   for (std::size_t k = 1; k < rows; ++k) {
-    const robot::Vector6d v = (p[k] - p[k - 1]) / T;
-    m.max_velocity_ratio = m.max_velocity_ratio.cwiseMax(v.cwiseAbs().cwiseQuotient(v_max));
+    const robot::Vector6d v = sure(p[k] - p[k - 1], 2 * rounding) / T;
+    m.max_velocity_ratio = m.max_velocity_ratio.cwiseMax(v.cwiseQuotient(v_max));
     if (k + 1 == rows) break;
-    const robot::Vector6d a = (p[k + 1] - 2 * p[k] + p[k - 1]) / (T * T);
-    m.max_acceleration_ratio = m.max_acceleration_ratio.cwiseMax(a.cwiseAbs().cwiseQuotient(a_max));
+    const robot::Vector6d a = sure(p[k + 1] - 2 * p[k] + p[k - 1], 4 * rounding) / (T * T);
+    m.max_acceleration_ratio = m.max_acceleration_ratio.cwiseMax(a.cwiseQuotient(a_max));
   }
 }
 

@@ -185,6 +185,24 @@ TEST(Simulation, ARunCutByTheSimulationTimeLastedAtLeastThatLong) {
   }
 }
 
+// Without the S-filter the preset accelerates at exactly A_max; its finite differences in doubles
+// differ from that by rounding (1 + 1.4e-11 on this arc), which must not fail max_acc_ratio: 1.
+TEST(Simulation, AnUnfilteredPresetAtItsLimitsPassesRatiosOfOne) {
+  Scenario s = paper_scenario();
+  s.planner.filter_taps = 0;
+  s.thresholds.max_acc_ratio = 1.0;
+  s.thresholds.max_vel_ratio = 1.0;
+  const RunRecord r = simulate(s, paper_input("5.2-arc"));
+  ASSERT_EQ(r.end, RunEnd::Finished);
+  const RunMetrics m = evaluate(s, r);
+  EXPECT_TRUE(m.passed);
+  EXPECT_LE(m.max_acceleration_ratio.maxCoeff(), 1.0);
+  EXPECT_GT(m.max_acceleration_ratio.maxCoeff(), 1 - 1e-9) << "the planner uses A_max";
+  // A limit a millionth below fails: the rounding taken off is far smaller than that.
+  s.thresholds.max_acc_ratio = 1 - 1e-6;
+  EXPECT_FALSE(evaluate(s, r).passed);
+}
+
 TEST(Simulation, WithoutVelocityFeedforwardTheErrorGrows) {
   Scenario s = paper_scenario();
   const double with = evaluate(s, simulate(s, paper_input("5.2-line"))).max_joint_error_overall_rad;

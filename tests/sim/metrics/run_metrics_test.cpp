@@ -110,6 +110,25 @@ TEST(RunMetrics, ThePresetsRatiosAreOverThePlannedCyclesOnly) {
       << "counted over the freeze, the step would be a huge acceleration";
 }
 
+// The preset's ratios are taken less the finite differences' rounding (run_metrics.cpp): an
+// acceleration of exactly A_max from 2 rad reads at most 1, and one a ten-millionth above shows.
+TEST(RunMetrics, ThePresetsRatiosShowAnExcessAboveTheirRounding) {
+  for (const double factor : {1.0, 1 + 1e-7}) {
+    RunRecord r = record(101, 0, 0, 0, 0);
+    for (std::size_t k = 0; k < r.preset.size(); ++k) {
+      const double t = kT * static_cast<double>(k);
+      r.preset[k](1) = 2 + 0.5 * 30.0 * factor * t * t;  // joint 2 at factor x A_max, to 3 rad/s
+    }
+    const double ratio = evaluate(scenario_without_path(), r).max_acceleration_ratio(1);
+    if (factor == 1.0) {
+      EXPECT_LE(ratio, 1.0);
+      EXPECT_GT(ratio, 1 - 1e-9);
+    } else {
+      EXPECT_GT(ratio, 1 + 5e-8);
+    }
+  }
+}
+
 TEST(RunMetrics, ContourErrorsAreDistancesFromTheIntendedLine) {
   RunRecord r = record(200, 50, 1.0, 0.0, 0.001);
   // The intended path: a joint-space input whose polyline is the preset's own path, so the
