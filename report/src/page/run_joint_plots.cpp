@@ -12,14 +12,15 @@ namespace {
 
 std::string joint(int j) { return "Joint " + std::to_string(j + 1); }
 
-// The six joints as panels of one grid image, filled in by `fill` for each joint.
+// The six joints against time as the panels of one grid image (kJointGrid*), plots/NAME.png,
+// each panel filled in by `fill` for its joint.
 template <typename Fill>
-std::vector<PlotSpec> joint_panels(const std::string& what, const std::string& y_label,
-                                   const std::string& x_label, Fill fill) {
+ReportImage joint_grid(PlotSink& sink, const std::string& what, const std::string& y_label,
+                       Fill fill, const std::string& name, const std::string& caption) {
   std::vector<PlotSpec> panels(kAxes);
   for (int j = 0; j < kAxes; ++j) {
     panels[j].title = joint(j) + " " + what;
-    panels[j].x_label = x_label;
+    panels[j].x_label = "time [s]";
     panels[j].y_label = y_label;
     fill(j, panels[j]);
     // One series needs no legend (the title says what it is); two go inside, where the data
@@ -34,7 +35,7 @@ std::vector<PlotSpec> joint_panels(const std::string& what, const std::string& y
       }
     }
   }
-  return panels;
+  return sink.grid(panels, kJointGridColumns, kJointGridWidth, kJointGridHeight, name, caption);
 }
 
 // All six joints over time in one plot, as the paper draws positions.
@@ -75,24 +76,24 @@ ReportSection input_plots(PlotSink& sink, const RunInput& in, const RunSummary& 
   section.images.push_back(sink.plot(six_joints("Input joint positions", in.t, in.q, "time [s]"),
                                      "input_positions",
                                      "Fig. 16: input joint positions (input.csv)"));
-  section.images.push_back(sink.grid(
-      joint_panels("input velocity", "[rad/s]", "time [s]",
-                   [&](int j, PlotSpec& p) {
-                     const Sampled v = first_difference(in.t, in.q[j]);
-                     p.series = {{"input", kInputColor, v.t, v.y}};
-                     p.limits = velocity_limit(s, j);
-                   }),
-      kJointGridColumns, kJointGridWidth, kJointGridHeight, "input_velocities",
+  section.images.push_back(joint_grid(
+      sink, "input velocity", "[rad/s]",
+      [&](int j, PlotSpec& p) {
+        const Sampled v = first_difference(in.t, in.q[j]);
+        p.series = {{"input", kInputColor, v.t, v.y}};
+        p.limits = velocity_limit(s, j);
+      },
+      "input_velocities",
       "Fig. 17: input joint velocities (finite differences of input.csv) and the limits +-Vmax"));
   if (in.t.size() >= 3) {
-    section.images.push_back(sink.grid(
-        joint_panels("input acceleration", "[rad/s^2]", "time [s]",
-                     [&](int j, PlotSpec& p) {
-                       const Sampled a = second_difference(in.t, in.q[j]);
-                       p.series = {{"input", kInputColor, a.t, a.y}};
-                       p.limits = acceleration_limit(s, j);
-                     }),
-        kJointGridColumns, kJointGridWidth, kJointGridHeight, "input_accelerations",
+    section.images.push_back(joint_grid(
+        sink, "input acceleration", "[rad/s^2]",
+        [&](int j, PlotSpec& p) {
+          const Sampled a = second_difference(in.t, in.q[j]);
+          p.series = {{"input", kInputColor, a.t, a.y}};
+          p.limits = acceleration_limit(s, j);
+        },
+        "input_accelerations",
         "Fig. 18: input joint accelerations (second differences of input.csv) and the limits "
         "+-Amax"));
   }
@@ -107,26 +108,26 @@ ReportSection preset_plots(PlotSink& sink, const RunTrajectory& tr, const RunSum
   section.images.push_back(sink.plot(positions, "preset_positions",
                                      "Figs. 19 and 22: preset joint positions (cmd_q), with the "
                                      "velocity-tuning, stop and resume commands"));
-  section.images.push_back(sink.grid(
-      joint_panels("preset velocity", "[rad/s]", "time [s]",
-                   [&](int j, PlotSpec& p) {
-                     const Sampled v = first_difference(tr.t, tr.cmd_q[j]);
-                     p.series = {{"preset", kPresetColor, v.t, v.y}};
-                     p.limits = velocity_limit(s, j);
-                     p.events = markers;
-                   }),
-      kJointGridColumns, kJointGridWidth, kJointGridHeight, "preset_velocities",
+  section.images.push_back(joint_grid(
+      sink, "preset velocity", "[rad/s]",
+      [&](int j, PlotSpec& p) {
+        const Sampled v = first_difference(tr.t, tr.cmd_q[j]);
+        p.series = {{"preset", kPresetColor, v.t, v.y}};
+        p.limits = velocity_limit(s, j);
+        p.events = markers;
+      },
+      "preset_velocities",
       "Figs. 20 and 23: preset joint velocities (1 ms differences), the limits +-Vmax and the "
       "commands"));
-  section.images.push_back(sink.grid(
-      joint_panels("preset acceleration", "[rad/s^2]", "time [s]",
-                   [&](int j, PlotSpec& p) {
-                     const Sampled a = second_difference(tr.t, tr.cmd_q[j]);
-                     p.series = {{"preset", kPresetColor, a.t, a.y}};
-                     p.limits = acceleration_limit(s, j);
-                     p.events = markers;
-                   }),
-      kJointGridColumns, kJointGridWidth, kJointGridHeight, "preset_accelerations",
+  section.images.push_back(joint_grid(
+      sink, "preset acceleration", "[rad/s^2]",
+      [&](int j, PlotSpec& p) {
+        const Sampled a = second_difference(tr.t, tr.cmd_q[j]);
+        p.series = {{"preset", kPresetColor, a.t, a.y}};
+        p.limits = acceleration_limit(s, j);
+        p.events = markers;
+      },
+      "preset_accelerations",
       "Figs. 21 and 24: preset joint accelerations (1 ms second differences), the limits +-Amax "
       "and the commands"));
   return section;
@@ -135,58 +136,56 @@ ReportSection preset_plots(PlotSink& sink, const RunTrajectory& tr, const RunSum
 ReportSection tracking_plots(PlotSink& sink, const RunTrajectory& tr, const RunSummary& s) {
   const std::vector<EventMarker> markers = run_markers(s);
   ReportSection section{"Preset vs actual: what the drives were sent and what the robot did", {}};
-  section.images.push_back(
-      sink.grid(joint_panels("position", "[rad]", "time [s]",
-                             [&](int j, PlotSpec& p) {
-                               p.series = {{"preset", kPresetColor, tr.t, tr.cmd_q[j]},
-                                           {"actual", kActualColor, tr.t, tr.act_q[j]}};
-                               p.events = markers;
-                             }),
-                kJointGridColumns, kJointGridWidth, kJointGridHeight, "tracking_positions",
-                "Figs. 35-36: preset vs actual joint positions"));
-  section.images.push_back(
-      sink.grid(joint_panels("velocity", "[rad/s]", "time [s]",
-                             [&](int j, PlotSpec& p) {
-                               const Sampled cmd = first_difference(tr.t, tr.cmd_q[j]);
-                               const Sampled act = first_difference(tr.t, tr.act_q[j]);
-                               p.series = {{"preset", kPresetColor, cmd.t, cmd.y},
-                                           {"actual", kActualColor, act.t, act.y}};
-                               p.limits = velocity_limit(s, j);
-                               p.events = markers;
-                             }),
-                kJointGridColumns, kJointGridWidth, kJointGridHeight, "tracking_velocities",
-                "Figs. 37-38: preset vs actual joint velocities and the limits +-Vmax"));
+  section.images.push_back(joint_grid(
+      sink, "position", "[rad]",
+      [&](int j, PlotSpec& p) {
+        p.series = {{"preset", kPresetColor, tr.t, tr.cmd_q[j]},
+                    {"actual", kActualColor, tr.t, tr.act_q[j]}};
+        p.events = markers;
+      },
+      "tracking_positions", "Figs. 35-36: preset vs actual joint positions"));
+  section.images.push_back(joint_grid(
+      sink, "velocity", "[rad/s]",
+      [&](int j, PlotSpec& p) {
+        const Sampled cmd = first_difference(tr.t, tr.cmd_q[j]);
+        const Sampled act = first_difference(tr.t, tr.act_q[j]);
+        p.series = {{"preset", kPresetColor, cmd.t, cmd.y}, {"actual", kActualColor, act.t, act.y}};
+        p.limits = velocity_limit(s, j);
+        p.events = markers;
+      },
+      "tracking_velocities",
+      "Figs. 37-38: preset vs actual joint velocities and the limits +-Vmax"));
   // Errors are a thousandth of the positions: mrad gives tick labels without long decimals.
   const ThresholdRow* limit = numeric_threshold(s, "max_joint_error_rad");
-  section.images.push_back(sink.grid(
-      joint_panels("error", "[mrad]", "time [s]",
-                   [&](int j, PlotSpec& p) {
-                     std::vector<double> e(tr.t.size());
-                     for (std::size_t i = 0; i < e.size(); ++i) {
-                       e[i] = 1e3 * (tr.act_q[j][i] - tr.cmd_q[j][i]);
-                     }
-                     p.series = {{"error", kErrorColor, tr.t, e}};
-                     if (limit != nullptr) {
-                       add_threshold(p, 1e3 * limit->limit, true, "mrad");
-                     }
-                     p.events = markers;
-                   }),
-      kJointGridColumns, kJointGridWidth, kJointGridHeight, "joint_errors",
+  section.images.push_back(joint_grid(
+      sink, "error", "[mrad]",
+      [&](int j, PlotSpec& p) {
+        std::vector<double> e(tr.t.size());
+        for (std::size_t i = 0; i < e.size(); ++i) {
+          e[i] = 1e3 * (tr.act_q[j][i] - tr.cmd_q[j][i]);
+        }
+        p.series = {{"error", kErrorColor, tr.t, e}};
+        if (limit != nullptr) {
+          add_threshold(p, 1e3 * limit->limit, true, "mrad");
+        }
+        p.events = markers;
+      },
+      "joint_errors",
       "Figs. 39-40: joint tracking error act_q - cmd_q per axis" +
           std::string(limit != nullptr ? ", and the threshold max_joint_error_rad" : "")));
   if (!tr.torque[0].empty() && !s.max_torque_nm.empty()) {
-    section.images.push_back(sink.grid(
-        joint_panels("torque / limit", "", "time [s]",
-                     [&](int j, PlotSpec& p) {
-                       std::vector<double> ratio(tr.t.size());
-                       for (std::size_t i = 0; i < ratio.size(); ++i) {
-                         ratio[i] = tr.torque[j][i] / s.max_torque_nm[j];
-                       }
-                       p.series = {{"torque / limit", kActualColor, tr.t, ratio}};
-                       p.limits = plus_minus("limit", 1.0, "");
-                       p.events = markers;
-                     }),
-        kJointGridColumns, kJointGridWidth, kJointGridHeight, "torque_ratios",
+    section.images.push_back(joint_grid(
+        sink, "torque / limit", "",
+        [&](int j, PlotSpec& p) {
+          std::vector<double> ratio(tr.t.size());
+          for (std::size_t i = 0; i < ratio.size(); ++i) {
+            ratio[i] = tr.torque[j][i] / s.max_torque_nm[j];
+          }
+          p.series = {{"torque / limit", kActualColor, tr.t, ratio}};
+          p.limits = plus_minus("limit", 1.0, "");
+          p.events = markers;
+        },
+        "torque_ratios",
         "Total motor torque per joint as a fraction of its drive's limit (0x6072), +-1 the "
         "limit"));
   }
