@@ -9,6 +9,7 @@
 
 #include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
+#include "paper_scenario.hpp"
 #include "recorder.hpp"
 
 namespace mrtsltp::sim {
@@ -16,11 +17,7 @@ namespace {
 
 // The paper's fast line with joint 2 blocked at 0.2 s.
 RunRecord blocked_joint_run() {
-  Scenario s;
-  s.name = "test";
-  s.model_file = std::string(MRTSLTP_SOURCE_DIR) + "/models/robot6.xml";
-  s.limits = {Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
-  s.planner.filter_taps = 50;
+  Scenario s = paper_scenario();
   s.faults.push_back({FaultInjection::Kind::BlockJoint, 0.2, 1, 0});
   return simulate(s, robot::paper_joint_path("5.2-line"));
 }

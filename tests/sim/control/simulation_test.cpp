@@ -10,18 +10,10 @@
 #include "mrtsltp/sim/control/simulation.hpp"
 #include "mrtsltp/sim/metrics/run_metrics.hpp"
 #include "mrtsltp/sim/metrics/settling.hpp"
+#include "paper_scenario.hpp"
 
 namespace mrtsltp::sim {
 namespace {
-
-Scenario paper_scenario() {
-  Scenario s;
-  s.name = "test";
-  s.model_file = std::string(MRTSLTP_SOURCE_DIR) + "/models/robot6.xml";
-  s.limits = {Eigen::VectorXd::Constant(6, 4.0), Eigen::VectorXd::Constant(6, 30.0)};
-  s.planner.filter_taps = 50;
-  return s;
-}
 
 planner::Waypoints paper_input(const std::string& name) { return robot::paper_joint_path(name); }
 
