@@ -65,11 +65,10 @@ TEST(RunOutput, AnEmptyOrUncreatableOutputFolderIsRefused) {
 
 TEST(RunOutput, ARunFolderThatIsAFileInASuiteIsRefused) {
   const std::string dir = temporary_directory("out-sub");
-  std::filesystem::create_directories(dir + "/in");
+  const std::string in = scenario_folder(dir, "in", {{"a", ""}});
   std::filesystem::create_directories(dir + "/out");
-  write_file(dir + "/in/a.yaml", arc_scenario("a"));
   write_file(dir + "/out/a", "");
-  const CliResult r = run_cli("run " + dir + "/in -o " + dir + "/out --no-render");
+  const CliResult r = run_cli("run " + in + " -o " + dir + "/out --no-render");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--output: '" + dir + "/out': 'a' in it is a file"), std::string::npos)
       << r.err;
@@ -116,10 +115,9 @@ TEST(RunRecord, ARunThatStopsWithAnErrorWritesItsWholeRecord) {
 
 TEST(RunSuite, AnErrorRunIsAnErrorInTheSuitesJunitAndRunsJson) {
   const std::string dir = temporary_directory("error-suite");
-  std::filesystem::create_directories(dir + "/in");
-  write_file(dir + "/in/lossy.yaml", arc_scenario("lossy", "bus:\n  loss_probability: 1\n"));
-  write_file(dir + "/in/good.yaml", arc_scenario("good"));
-  const CliResult r = run_cli("run " + dir + "/in -o " + dir + "/out --no-render -j 2");
+  const std::string in =
+      scenario_folder(dir, "in", {{"lossy", "bus:\n  loss_probability: 1\n"}, {"good", ""}});
+  const CliResult r = run_cli("run " + in + " -o " + dir + "/out --no-render -j 2");
   EXPECT_EQ(r.status, 1) << r.err;
   const json runs = read_json(dir + "/out/runs.json");
   ASSERT_EQ(runs.size(), 2u);
@@ -135,16 +133,16 @@ TEST(RunSuite, AnErrorRunIsAnErrorInTheSuitesJunitAndRunsJson) {
 
 TEST(RunSuite, WorkersInParallelGiveTheResultsOfASerialRun) {
   const std::string dir = temporary_directory("parallel");
-  std::filesystem::create_directories(dir + "/in");
-  write_file(dir + "/in/arc.yaml", arc_scenario("arc"));
-  write_file(dir + "/in/stop.yaml", arc_scenario("stop", "events:\n  - {at_s: 0.3, stop: true}\n"));
-  write_file(dir + "/in/jitter.yaml",
-             arc_scenario("jitter", "bus:\n  jitter_probability: 0.05\n  seed: 11\n"));
-  write_file(dir + "/in/lost.yaml", arc_scenario("lost",
-                                                 "faults:\n  - {at_s: 0.3, lose_frames_s: 0.02}\n"
-                                                 "thresholds:\n  expected_fault: watchdog\n"));
-  const CliResult serial = run_cli("run " + dir + "/in -o " + dir + "/j1 --no-render -j 1");
-  const CliResult parallel = run_cli("run " + dir + "/in -o " + dir + "/j3 --no-render -j 3");
+  const std::string in =
+      scenario_folder(dir, "in",
+                      {{"arc", ""},
+                       {"stop", "events:\n  - {at_s: 0.3, stop: true}\n"},
+                       {"jitter", "bus:\n  jitter_probability: 0.05\n  seed: 11\n"},
+                       {"lost",
+                        "faults:\n  - {at_s: 0.3, lose_frames_s: 0.02}\nthresholds:\n  "
+                        "expected_fault: watchdog\n"}});
+  const CliResult serial = run_cli("run " + in + " -o " + dir + "/j1 --no-render -j 1");
+  const CliResult parallel = run_cli("run " + in + " -o " + dir + "/j3 --no-render -j 3");
   EXPECT_EQ(serial.status, 0) << serial.out << serial.err;
   EXPECT_EQ(parallel.status, 0) << parallel.out << parallel.err;
   for (const char* name : {"arc", "stop", "jitter", "lost"}) {
@@ -163,10 +161,9 @@ TEST(RunSuite, WorkersInParallelGiveTheResultsOfASerialRun) {
 
 TEST(RunSuite, OneJunitForTheSuiteNamesTheFailedThresholdValueAndLimit) {
   const std::string dir = temporary_directory("junit");
-  std::filesystem::create_directories(dir + "/in");
-  write_file(dir + "/in/slow.yaml", arc_scenario("slow", "thresholds:\n  max_duration_s: 0.25\n"));
-  write_file(dir + "/in/fine.yaml", arc_scenario("fine"));
-  const CliResult r = run_cli("run " + dir + "/in -o " + dir + "/out --no-render");
+  const std::string in =
+      scenario_folder(dir, "in", {{"slow", "thresholds:\n  max_duration_s: 0.25\n"}, {"fine", ""}});
+  const CliResult r = run_cli("run " + in + " -o " + dir + "/out --no-render");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("mrtsltp: check failed: 1 of 2 scenarios failed"), std::string::npos);
   const std::string junit = read_file(dir + "/out/junit.xml");
