@@ -37,6 +37,7 @@ inline ScenarioResult sweep_variant(double taps, double acceleration) {
                {"max_preset_contour_error_mm", 0.001 * taps},
                {"max_contour_error_mm", 0.002 * taps + 0.01},
                {"duration_s", 0.7 * slow + 10 / acceleration},
+               {"demand_rest_s", 0.6 + 0.002 * taps + 5 / acceleration},
                {"max_torque_ratio", 0.02 * acceleration / slow}};
   if (taps > 0) r.figures["settling_time_s"] = 0.1 / slow;
   return r;

@@ -154,6 +154,7 @@ std::string summary_json(const RunOutput& run) {
   s["planned_cycles"] = r.planned_cycles;
   s["residual_vibration_mm"] = maybe(m.residual_vibration_mm);
   s["settling_time_s"] = maybe(m.settling_time_s);
+  s["demand_rest_s"] = maybe(m.demand_rest_s);
   s["ended_at_rest"] = r.ended_at_rest;
   s["limits"] = {{"max_velocity", vector_json(run.scenario.limits.max_velocity)},
                  {"max_acceleration", vector_json(run.scenario.limits.max_acceleration)},

@@ -155,6 +155,7 @@ const std::vector<SweepFigure>& sweep_figures() {
       {"max_preset_contour_error_mm", "max contour error of the preset [mm]", 1},
       {"max_contour_error_mm", "max contour error, load side [mm]", 1},
       {"duration_s", "duration [s]", 1},
+      {"demand_rest_s", "demand at rest [s]", 1},
       {"residual_vibration_mm", "residual vibration [mm]", 1},
       {"settling_time_s", "settling time [s]", 1},
       {"max_torque_ratio", "max torque ratio (largest joint)", 1},

@@ -166,8 +166,9 @@ RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
     const Settling s = settling(record.t, record.command, m.load_tcp_mm);
     m.settling_time_s = s.settling_time_s;
     m.residual_vibration_mm = s.residual_vibration_mm;
+    m.demand_rest_s = record.t[s.rest_row];
   } else {
-    m.settling_time_s = m.residual_vibration_mm = kNotApplicable;
+    m.settling_time_s = m.residual_vibration_mm = m.demand_rest_s = kNotApplicable;
   }
   check_thresholds(scenario, record, m);
   return m;

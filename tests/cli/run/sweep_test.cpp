@@ -64,6 +64,7 @@ const std::vector<std::string> kSweepFigures = {"max_joint_error_rad.overall",
                                                 "max_preset_contour_error_mm",
                                                 "max_contour_error_mm",
                                                 "duration_s",
+                                                "demand_rest_s",
                                                 "residual_vibration_mm",
                                                 "settling_time_s",
                                                 "max_torque_ratio"};

@@ -138,11 +138,13 @@ TEST(Simulation, TheSFilterLengthensThePresetYetTheArmComesToRestSooner) {
   // speed; the drives' demand stopped for good at the rest row before it.
   const auto standstill_s = [&](const RunRecord& r) {
     EXPECT_DOUBLE_EQ(r.duration_s, r.t[r.t.size() - 20]);
-    const Settling settled = settling(r.t, r.command, evaluate(s, r).load_tcp_mm);
+    const RunMetrics m = evaluate(s, r);
+    const Settling settled = settling(r.t, r.command, m.load_tcp_mm);
+    EXPECT_EQ(m.demand_rest_s, r.t[settled.rest_row]);
     // The command is the preset of output delay + 1 cycles earlier, in whole encoder counts: its
     // last change is at most that many cycles later.
     EXPECT_LE(settled.rest_row, preset_end_row(r) + s.bus.output_delay_cycles + 1);
-    return r.duration_s - r.t[settled.rest_row];
+    return r.duration_s - m.demand_rest_s;
   };
   const int taps = 40;
   s.planner.filter_taps = taps;

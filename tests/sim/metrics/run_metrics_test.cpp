@@ -156,6 +156,7 @@ TEST(RunMetrics, EveryThresholdCanFail) {
   const RunMetrics m = evaluate(s, r);
   ASSERT_GT(m.residual_vibration_mm, 0);
   ASSERT_GT(m.settling_time_s, 0);
+  EXPECT_EQ(m.demand_rest_s, r.t[200]) << "the demand stops at row 200";
   using Limit = std::optional<double> Thresholds::*;
   const std::pair<Limit, double> cases[] = {
       {&Thresholds::max_joint_error_rad, m.max_joint_error_overall_rad},
@@ -209,6 +210,7 @@ TEST(RunMetrics, MustEndAtRestFailsARunStillMovingAndCanBeTurnedOff) {
   EXPECT_EQ(m.thresholds.back().name, "must_end_at_rest");
   EXPECT_FALSE(m.thresholds.back().passed);
   EXPECT_TRUE(std::isnan(m.settling_time_s)) << "no rest: nothing settled";
+  EXPECT_TRUE(std::isnan(m.demand_rest_s));
   s.thresholds.must_end_at_rest = false;
   EXPECT_TRUE(evaluate(s, r).passed);
 }

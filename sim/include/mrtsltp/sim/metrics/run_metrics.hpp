@@ -46,6 +46,9 @@ struct RunMetrics {
   robot::Vector6d max_acceleration_ratio = robot::Vector6d::Zero();
   double residual_vibration_mm = 0;
   double settling_time_s = 0;
+  // t(rest row): when the drives' demand came to rest for good, the motion's own end; duration_s
+  // adds the servo's settling to standstill (docs/run-output.md).
+  double demand_rest_s = 0;
   // Per cycle, forward kinematics, mm.
   std::vector<Eigen::Vector3d> command_tcp_mm, actual_tcp_mm, preset_tcp_mm, load_tcp_mm;
   // Per cycle, distance from the intended path of the load side's tool and of the preset's
