@@ -22,6 +22,7 @@
 #include "mrtsltp/report/page/suite_page.hpp"
 #include "mrtsltp/report/page/sweep_report.hpp"
 #include "mrtsltp/sim/control/simulation.hpp"
+#include "mrtsltp/sim/metrics/distinct_numbers.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
 #include "output_folder.hpp"
 #include "run_scenario.hpp"
@@ -113,10 +114,12 @@ void print_result(const report::ScenarioResult& r) {
     if (f.verdict == report::FigureComparison::Verdict::Same) continue;
     std::cout << "     ";
     if (f.verdict == report::FigureComparison::Verdict::Worse) {
-      std::cout << "worse than the baseline: " << f.figure << " " << f.value << " > " << f.allowed
+      const auto [value, allowed] = sim::distinct_numbers(f.value, f.allowed);
+      std::cout << "worse than the baseline: " << f.figure << " " << value << " > " << allowed
                 << " allowed (baseline " << f.baseline << ")\n";
     } else {
-      std::cout << "better than the baseline: " << f.figure << " " << f.value << " < " << f.baseline
+      const auto [value, baseline] = sim::distinct_numbers(f.value, f.baseline);
+      std::cout << "better than the baseline: " << f.figure << " " << value << " < " << baseline
                 << "\n";
     }
   }

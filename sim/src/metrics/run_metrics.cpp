@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mrtsltp/robot/kinematics.hpp"
+#include "mrtsltp/sim/metrics/distinct_numbers.hpp"
 #include "mrtsltp/sim/metrics/intended_path.hpp"
 #include "mrtsltp/sim/metrics/settling.hpp"
 
@@ -21,7 +22,9 @@ ThresholdResult at_most(const std::string& name, double limit, double value, con
     d << "not measured in this run (" << name << " <= " << limit << " " << unit
       << " cannot be shown)";
   } else {
-    d << value << " " << unit << (value <= limit ? " <= " : " > ") << limit << " " << unit;
+    const auto [value_text, limit_text] = distinct_numbers(value, limit);
+    d << value_text << " " << unit << (value <= limit ? " <= " : " > ") << limit_text << " "
+      << unit;
   }
   return {name, limit, value, value <= limit, d.str()};
 }

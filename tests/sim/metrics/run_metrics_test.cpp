@@ -185,6 +185,13 @@ TEST(RunMetrics, EveryThresholdCanFail) {
     EXPECT_FALSE(failed.passed) << value;
     ASSERT_EQ(failed.thresholds.size(), 3u);  // the limit, expected_fault, must_end_at_rest
     EXPECT_FALSE(failed.thresholds[0].passed) << failed.thresholds[0].name;
+    // "V unit > L unit": 1e-9 relative apart, the two must not read alike ("1 > 1").
+    const std::string& detail = failed.thresholds[0].detail;
+    const std::size_t gt = detail.find(" > ");
+    ASSERT_NE(gt, std::string::npos) << detail;
+    const std::string shown_value = detail.substr(0, detail.find(' '));
+    const std::string shown_limit = detail.substr(gt + 3, detail.find(' ', gt + 3) - (gt + 3));
+    EXPECT_NE(shown_value, shown_limit) << detail;
   }
 }
 
