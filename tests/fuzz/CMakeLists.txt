@@ -22,5 +22,7 @@ target_link_libraries(plan_fuzzer PRIVATE mrtsltp_cli mrtsltp::planner mrtsltp::
 # (b) the scenario loader: YAML text to a scenario and its joint input, or a clean error
 if(TARGET mrtsltp_scenario)
   mrtsltp_fuzzer(scenario_fuzzer scenario_fuzzer.cpp)
+  # sections.hpp: the loader's own count of a task-space path's positions (piece_profile)
+  target_include_directories(scenario_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/sim/src/scenario)
   target_link_libraries(scenario_fuzzer PRIVATE mrtsltp::scenario mrtsltp::io)
 endif()

@@ -6,7 +6,8 @@
 // ../models/robot6.xml` and `joints: {csv: ../examples/...}` resolve as in scenarios/) and
 // in.csv is a short joint CSV. Each execution counts the sweep's variants, loads the first two
 // and the last, and computes each one's joint input (rough interpolation and inverse
-// kinematics: the reachability check). What is checked (a broken promise aborts):
+// kinematics: the reachability check) when it is small enough for the per-input timeout (below).
+// What is checked (a broken promise aborts):
 // - the only exception is ScenarioError, which `check` and `run` turn into exit 2; anything else
 //   (yaml-cpp's own exceptions, std::out_of_range, bad_alloc) would be an internal error, exit 3;
 // - its message is one printable line that starts with the file's name and a colon
@@ -25,6 +26,7 @@
 
 #include "mrtsltp/io/message_text.hpp"
 #include "mrtsltp/sim/scenario/scenario.hpp"
+#include "sections.hpp"
 
 namespace {
 
@@ -65,9 +67,30 @@ void check_message(const std::string& message) {
     violated("the message is not one printable line: " + mrtsltp::io::escaped(message));
 }
 
+// The loader lets task-space pieces make up to 1 000 000 rough-interpolation positions (about 5 s
+// of inverse kinematics in a release build, some 30 times that under the sanitizers, so far beyond
+// the per-input timeout of scripts/fuzz.sh): a path of more is loaded but not inverted. 10 000 is
+// 13 times the largest bundled scenario's and costs about 2 s of CPU here.
+constexpr double kMaxInvertedPositions = 10'000;
+
+// The positions the pieces make, counted as the loader counts them (read_pieces).
+double task_space_positions(const mrtsltp::sim::Scenario& scenario) {
+  namespace detail = mrtsltp::sim::scenario_detail;
+  double positions = 0;
+  for (const mrtsltp::sim::TaskPiece& piece : scenario.path.pieces) {
+    const double duration =
+        detail::piece_profile(piece, detail::piece_path(piece).length_mm()).duration_s();
+    positions += duration / scenario.path.rough_period_s + 1;
+  }
+  return positions;
+}
+
 void load(std::size_t variant) {
   const mrtsltp::sim::Scenario scenario = mrtsltp::sim::load_scenario(scenario_file, variant);
   if (scenario.name.empty()) violated("a scenario without a name");
+  if (scenario.path.source == mrtsltp::sim::PathConfig::Source::TaskSpace &&
+      task_space_positions(scenario) > kMaxInvertedPositions)
+    return;
   const mrtsltp::planner::Waypoints input = mrtsltp::sim::joint_input(scenario);
   if (input.positions.size() < 2) violated("a joint input of fewer than 2 positions");
   for (const Eigen::VectorXd& q : input.positions) {
