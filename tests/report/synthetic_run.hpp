@@ -164,7 +164,7 @@ inline void write_synthetic_run(const std::string& dir, const SyntheticRun& run 
   "model": ")"
           << run.model << R"(", "passed": false,
   "duration_s": )"
-          << move_s + 0.18 << R"(, "end": "finished",
+          << move_s + 0.18 << R"(, "demand_rest_s": )" << move_s + 0.1 << R"(, "end": "finished",
   "max_joint_error_rad": {"overall": 0.012, "per_axis": [0.012, 0.006, 0.006, 0.005, 0.004, 0.007]},
   "max_cartesian_error_mm": 6.5,
   "max_vel_ratio": [0.8, 0.5, 0.5, 0.7, 0.4, 0.8], "max_acc_ratio": [0.8, 0.7, 0.6, 0.8, 0.5, 0.8],

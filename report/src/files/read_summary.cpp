@@ -278,6 +278,7 @@ RunSummary read_run_summary(const std::string& path) {
   }
   s.passed = f.boolean("passed");
   s.duration_s = f.number("duration_s");
+  s.demand_rest_s = f.optional_number("demand_rest_s");
   s.end = f.optional_text("end");
   read_per_axis(f, "max_joint_error_rad", &s.max_joint_error_rad, &s.max_joint_error_per_axis);
   s.max_cartesian_error_mm = f.optional_number("max_cartesian_error_mm");

@@ -73,6 +73,12 @@ std::vector<std::pair<std::string, std::string>> facts(const RunSummary& s) {
   f.emplace_back("model", s.model);
   f.emplace_back("end", s.end.empty() ? "-" : s.end);
   f.emplace_back("duration", fixed(s.duration_s, 3) + " s");
+  // Beside the duration, which runs on while the arm settles: when the motion itself ended. A
+  // summary with the settling figures and no rest row (null) shows "-".
+  const bool extended = !s.max_torque_ratio.empty();  // a summary written with these figures
+  if (s.demand_rest_s || extended) {
+    f.emplace_back("demand at rest", s.demand_rest_s ? fixed(*s.demand_rest_s, 3) + " s" : "-");
+  }
   if (s.max_joint_error_rad) {
     f.emplace_back("max joint error", general(*s.max_joint_error_rad) + " rad");
   }
@@ -88,7 +94,6 @@ std::vector<std::pair<std::string, std::string>> facts(const RunSummary& s) {
                              bool present) {
     if (present) f.emplace_back(name, v ? general(*v) + unit : std::string("-"));
   };
-  const bool extended = !s.max_torque_ratio.empty();  // a summary written with these figures
   optional("max joint error, controller frame", s.max_controller_frame_joint_error_rad, " rad",
            s.max_controller_frame_joint_error_rad.has_value());
   if (!s.max_controller_frame_joint_error_per_axis.empty()) {

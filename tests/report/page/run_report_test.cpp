@@ -177,7 +177,8 @@ TEST(RunReport, PageReferencesExactlyTheImagesThatExistAndStatesTheVerdict) {
   EXPECT_THAT(html, HasSubstr("<td>max_cartesian_error_mm</td><td class=\"num\">6.5 mm</td>"));
   // A null value is told by the threshold's detail.
   EXPECT_THAT(html, HasSubstr("<td>expected_fault</td><td class=\"num\">no fault expected</td>"));
-  EXPECT_THAT(html, HasSubstr("<dt>duration</dt><dd>1.580 s</dd>"));
+  EXPECT_THAT(html, HasSubstr("<dt>duration</dt><dd>1.580 s</dd>\n"
+                              "<dt>demand at rest</dt><dd>1.500 s</dd>"));
   EXPECT_THAT(html, HasSubstr("<dt>realtime factor</dt><dd>350"));
   EXPECT_THAT(html, HasSubstr("<dt>max Cartesian error</dt><dd>6.5 mm</dd>"));
   // Events with their response after the command, faults with the 1-based joint.
