@@ -55,8 +55,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
   const double period = scenario.planner.options.period;
   // Task scheduling (section 5.1): the communication task every cycle, the planning task every
   // planning_cycles of them unless a stall holds it.
-  const auto planning_cycles =
-      static_cast<std::size_t>(std::lround(scenario.planner.planning_period_s / period));
+  const std::size_t planning_cycles = sim::planning_cycles(scenario);
   // A plant the physics cannot integrate even braked at its start throws PhysicsDiverged here:
   // the run ends as an error (simulate), with the message and no cycle recorded.
   Bench bench(scenario, input.positions.front());
@@ -64,7 +63,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
   FaultInjector faults(scenario.faults, period);
   record.round_trip_cycles =
       static_cast<int>(scenario.bus.output_delay_cycles + scenario.bus.input_delay_cycles);
-  const std::size_t max_cycles = static_cast<std::size_t>(scenario.max_sim_time_s / period);
+  const std::size_t max_cycles = run_cycles(scenario);
   Recorder recorder(record, max_cycles, bench);
   EndDetector end;
 

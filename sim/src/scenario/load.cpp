@@ -147,12 +147,11 @@ Scenario load_scenario(const std::string& path, std::size_t variant) {
   scenario.limits = read_limits(top.get("limits"));
   scenario.planner = read_planner(top.get("planner"));
   scenario.path = read_path(top.require("path"), directory);
-  scenario.events = read_events(top.get("events"), scenario.max_sim_time_s);
+  scenario.events = read_events(top.get("events"), scenario);
   scenario.plant = read_plant(top.get("plant"));
   scenario.drive = read_drive(top.get("drive"));
   scenario.bus = read_bus(top.get("bus"), scenario.max_sim_time_s, scenario.drive.cycle_time_s);
-  scenario.faults =
-      read_faults(top.get("faults"), scenario.max_sim_time_s, scenario.drive.cycle_time_s);
+  scenario.faults = read_faults(top.get("faults"), scenario, scenario.drive.cycle_time_s);
   scenario.thresholds = read_thresholds(top.get("thresholds"));
   scenario.render = read_render(top.get("render"), scenario.max_sim_time_s);
   return scenario;

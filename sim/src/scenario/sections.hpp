@@ -36,10 +36,10 @@ RenderConfig read_render(const std::optional<Value>& section, double max_sim_tim
 // plant_section.cpp: the preset (default loaded) with the file's overrides.
 PlantParameters read_plant(const std::optional<Value>& section);
 
-// timeline.cpp: sorted by time; times within [0, max_sim_time_s].
-std::vector<io::TimedCommand> read_events(const std::optional<Value>& section,
-                                          double max_sim_time_s);
-std::vector<FaultInjection> read_faults(const std::optional<Value>& section, double max_sim_time_s,
+// timeline.cpp: sorted by time; each at a time the run reaches: events by its last planning task,
+// faults by its last cycle. `run`: the scenario read so far (max_sim_time_s and planner).
+std::vector<io::TimedCommand> read_events(const std::optional<Value>& section, const Scenario& run);
+std::vector<FaultInjection> read_faults(const std::optional<Value>& section, const Scenario& run,
                                         double cycle_time_s);
 
 // path.cpp: `directory` is the scenario file's, for a relative `joints.csv`.

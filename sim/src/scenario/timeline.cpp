@@ -3,6 +3,7 @@
 // and are sorted by time (stable, so entries at the same time keep the file's order).
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 #include "mrtsltp/io/command_schedule.hpp"
 #include "sections.hpp"
@@ -24,14 +25,39 @@ std::pair<std::string, Value> action_of(const Value& entry, const Map& map,
   return found[0];
 }
 
-double read_time(const Map& map, double max_sim_time_s) {
+// The last cycle of the run on which an entry can be due: a multiple of `every` cycles (1 for
+// faults, planning_cycles for events, which only the planning task delivers). None: the run has
+// no such cycle.
+std::optional<std::size_t> last_cycle(const Scenario& run, std::size_t every) {
+  const std::size_t cycles = run_cycles(run);
+  if (cycles == 0) return std::nullopt;
+  return (cycles - 1) / every * every;
+}
+
+// `what` is due at the first cycle at t with at_s <= t + T/2 (CommandSchedule::deliver,
+// FaultInjector::inject_due, the same expressions): a time after the last such cycle, even one
+// at exactly max_sim_time_s, would never take place.
+double read_time(const Map& map, const Scenario& run, std::size_t every, const char* what) {
   const Value at = map.require("at_s");
   const double t = at.number();
   // The command schedule's own rule for times, on a schedule of one stop at t.
   check_with_library(at, [&] { io::CommandSchedule({{io::TimedCommand::Kind::Stop, t, 1}}); });
-  if (t > max_sim_time_s) {
-    at.fail("at " + at.text() + " s is after max_sim_time_s (" + number_text(max_sim_time_s) +
+  if (t > run.max_sim_time_s) {
+    at.fail("at " + at.text() + " s is after max_sim_time_s (" + number_text(run.max_sim_time_s) +
             " s)");
+  }
+  const double period = run.planner.options.period;
+  const std::optional<std::size_t> last = last_cycle(run, every);
+  if (!last) {
+    at.fail("the run has no cycle (max_sim_time_s " + number_text(run.max_sim_time_s) +
+            " s is less than half of one): it would never " + what);
+  }
+  const double last_s = static_cast<double>(*last) * period;
+  if (t > last_s + 0.5 * period) {
+    at.fail("at " + at.text() + " s is after the run's last " +
+            (every == 1 ? "cycle" : "planning task") + " (at " + number_text(last_s) +
+            " s, max_sim_time_s " + number_text(run.max_sim_time_s) + " s): it would never " +
+            what);
   }
   return t;
 }
@@ -52,14 +78,14 @@ std::vector<std::size_t> order_by_time(const std::vector<double>& times) {
 }  // namespace
 
 std::vector<io::TimedCommand> read_events(const std::optional<Value>& section,
-                                          double max_sim_time_s) {
+                                          const Scenario& run) {
   if (!section) return {};
   std::vector<io::TimedCommand> events;
   std::vector<Value> actions;
   for (const Value& entry : section->list()) {
     const Map map = entry.map({"at_s", "override", "stop", "resume"});
     io::TimedCommand command;
-    command.time = read_time(map, max_sim_time_s);
+    command.time = read_time(map, run, planning_cycles(run), "be delivered");
     const auto [name, value] = action_of(entry, map, {"override", "stop", "resume"});
     if (name == "override") {
       command.kind = io::TimedCommand::Kind::FeedOverride;
@@ -89,14 +115,15 @@ std::vector<io::TimedCommand> read_events(const std::optional<Value>& section,
   return sorted;
 }
 
-std::vector<FaultInjection> read_faults(const std::optional<Value>& section, double max_sim_time_s,
+std::vector<FaultInjection> read_faults(const std::optional<Value>& section, const Scenario& run,
                                         double cycle_time_s) {
+  const double max_sim_time_s = run.max_sim_time_s;
   if (!section) return {};
   std::vector<FaultInjection> faults;
   for (const Value& entry : section->list()) {
     const Map map = entry.map({"at_s", "block_joint", "lose_frames_s", "stall_planner_s"});
     FaultInjection fault;
-    fault.time_s = read_time(map, max_sim_time_s);
+    fault.time_s = read_time(map, run, 1, "be injected");
     const auto [name, value] =
         action_of(entry, map, {"block_joint", "lose_frames_s", "stall_planner_s"});
     if (name == "block_joint") {

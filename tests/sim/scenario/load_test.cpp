@@ -139,6 +139,21 @@ std::vector<Malformed> malformed_files() {
        ":4:25: events[1].resume: resume at 1 s without an earlier stop"},
       {"event_after_run", kPath + "max_sim_time_s: 5\nevents:\n  - {at_s: 7, stop: true}\n",
        ":4:12: events[0].at_s: at 7 s is after max_sim_time_s (5 s)"},
+      // The last planning task of a 5 s run is at 4.98 s (cycle 4980 of 0 to 4999, 20 ms apart),
+      // the last cycle of a 1 s run at 0.999 s; an entry is due half a cycle early at most.
+      {"event_at_the_end", kPath + "max_sim_time_s: 5\nevents:\n  - {at_s: 5, stop: true}\n",
+       ":4:12: events[0].at_s: at 5 s is after the run's last planning task (at 4.98 s, "
+       "max_sim_time_s 5 s): it would never be delivered"},
+      {"event_after_last_task",
+       kPath + "max_sim_time_s: 5\nevents:\n  - {at_s: 4.981, override: 0.5}\n",
+       ":4:12: events[0].at_s: at 4.981 s is after the run's last planning task (at 4.98 s, "
+       "max_sim_time_s 5 s): it would never be delivered"},
+      {"fault_at_the_end", kPath + "max_sim_time_s: 1\nfaults:\n  - {at_s: 1, block_joint: 2}\n",
+       ":4:12: faults[0].at_s: at 1 s is after the run's last cycle (at 0.999 s, max_sim_time_s 1 "
+       "s): it would never be injected"},
+      {"run_without_cycles", kPath + "max_sim_time_s: 0.0004\nevents:\n  - {at_s: 0, stop: true}\n",
+       ":4:12: events[0].at_s: the run has no cycle (max_sim_time_s 0.0004 s is less than half of "
+       "one): it would never be delivered"},
       {"override_zero", kPath + "events:\n  - {at_s: 0.4, override: 0}\n",
        ":3:27: events[0].override: feed override at 0.400000 s must be between 0.001000 and "
        "100.000000, got 0.000000"},

@@ -233,7 +233,7 @@ TEST_F(ScenarioRunEdges, CatalogueOfGeneratedEdgeScenariosEndsInAResultOrOneLine
     yaml += "events: " +
             pick({"[]", "[{at_s: 0, stop: true}]", "[{at_s: 0, override: 0.001}]",
                   "[{at_s: 0.1, stop: true}, {at_s: 0.1, resume: true}]",
-                  "[{at_s: 4, override: 100}]"}) +
+                  "[{at_s: 3.98, override: 100}]"}) +
             "\n";
     yaml += "faults: " +
             pick({"[]", "[{at_s: 0, block_joint: 1}]", "[{at_s: 0, lose_frames_s: 0.001}]",

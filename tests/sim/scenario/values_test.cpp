@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "mrtsltp/robot/path.hpp"
 #include "mrtsltp/sim/ethercat/counts.hpp"
@@ -209,6 +210,41 @@ TEST_F(ScenarioValues, BufferDefaultGrowsWithThePlanningPeriod) {
   const Scenario s = load_scenario(
       write("slow.yaml", "path: {paper_case: 4.3-arc}\nplanner: {planning_period_s: 0.1}\n"));
   EXPECT_EQ(s.planner.buffer_samples, 100);
+}
+
+// An event at the run's last planning task and a fault on its last cycle still take place, so they
+// load (one a moment later is refused: load_test.cpp).
+TEST_F(ScenarioValues, EntriesOnTheLastCycleThatCanTakeThemLoad) {
+  const Scenario s = load_scenario(
+      write("late.yaml",
+            "path: {paper_case: 5.2-line}\nmax_sim_time_s: 5\n"
+            "events: [{at_s: 4.98, stop: true}]\nfaults: [{at_s: 4.999, block_joint: 1}]\n"));
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.events[0].time, 4.98);
+  ASSERT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.faults[0].time_s, 4.999);
+}
+
+// A run of max_sim_time_s = n T has exactly the n cycles t = 0, T, ..., (n - 1) T, though n T / T
+// is often not n in doubles (0.3 / 0.001 = 299.99999999999994); in general the cycles are those
+// with t + T/2 <= max_sim_time_s.
+TEST(RunCycles, ARunOfNPeriodsHasNCycles) {
+  Scenario s;
+  s.planner.options.period = 0.001;
+  s.max_sim_time_s = 0.3;
+  EXPECT_EQ(run_cycles(s), 300u);
+  std::mt19937 rng(6);
+  for (int i = 0; i < 20000; ++i) {
+    const int n = std::uniform_int_distribution<int>(1, 600000)(rng);
+    s.max_sim_time_s = n / 1000.0;  // as the file's decimal "0.3" reads
+    ASSERT_EQ(run_cycles(s), static_cast<std::size_t>(n)) << s.max_sim_time_s;
+    s.max_sim_time_s = std::uniform_real_distribution<double>(0, 600)(rng);
+    const double cycles = static_cast<double>(run_cycles(s)), T = s.planner.options.period;
+    EXPECT_LE((cycles - 1) * T + T / 2, s.max_sim_time_s * (1 + 1e-12));
+    EXPECT_GT(cycles * T + T / 2, s.max_sim_time_s * (1 - 1e-12));
+  }
+  s.max_sim_time_s = 0.0004;
+  EXPECT_EQ(run_cycles(s), 0u);
 }
 
 TEST_F(ScenarioValues, RelativeFilesAreResolvedFromTheScenariosFolder) {

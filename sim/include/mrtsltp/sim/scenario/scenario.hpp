@@ -154,6 +154,14 @@ struct Scenario {
   std::string sweep_name;
 };
 
+// The run's cycles are t = k T (T = planner.options.period) for k < run_cycles(scenario): every k
+// with t + T/2 <= max_sim_time_s, half a period being the slack within which an event or fault is
+// due (io::CommandSchedule::deliver, FaultInjector::inject_due). Rounding, not floor: 0.3 / 0.001
+// is 299.99999999999994, and floor would cut a 0.3 s run one cycle short.
+std::size_t run_cycles(const Scenario& scenario);
+// The planning task runs on the cycles k that are multiples of this (section 5.1).
+std::size_t planning_cycles(const Scenario& scenario);
+
 // Reads and validates a scenario file. Throws ScenarioError for unknown keys, wrong types, values
 // out of range or inconsistent, missing files, malformed YAML (with its line and column).
 Scenario load_scenario(const std::string& path);
