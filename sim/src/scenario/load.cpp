@@ -150,10 +150,10 @@ Scenario load_scenario(const std::string& path, std::size_t variant) {
   scenario.events = read_events(top.get("events"), scenario);
   scenario.plant = read_plant(top.get("plant"));
   scenario.drive = read_drive(top.get("drive"));
-  scenario.bus = read_bus(top.get("bus"), scenario.max_sim_time_s, scenario.drive.cycle_time_s);
+  scenario.bus = read_bus(top.get("bus"), scenario);
   scenario.faults = read_faults(top.get("faults"), scenario, scenario.drive.cycle_time_s);
   scenario.thresholds = read_thresholds(top.get("thresholds"));
-  scenario.render = read_render(top.get("render"), scenario.max_sim_time_s);
+  scenario.render = read_render(top.get("render"), scenario);
   return scenario;
 }
 

@@ -28,10 +28,11 @@ constexpr double kPaperMaxAcceleration = 30;
 planner::AxisLimits read_limits(const std::optional<Value>& section);
 PlannerConfig read_planner(const std::optional<Value>& section);
 ethercat::DriveParameters read_drive(const std::optional<Value>& section);
-ethercat::BusParameters read_bus(const std::optional<Value>& section, double max_sim_time_s,
-                                 double cycle_time_s);
+// read_bus and read_render: `run` is the scenario read so far (max_sim_time_s and planner); lost
+// cycles and frames must be within the run's cycles (run_cycles).
+ethercat::BusParameters read_bus(const std::optional<Value>& section, const Scenario& run);
 Thresholds read_thresholds(const std::optional<Value>& section);
-RenderConfig read_render(const std::optional<Value>& section, double max_sim_time_s);
+RenderConfig read_render(const std::optional<Value>& section, const Scenario& run);
 
 // plant_section.cpp: the preset (default loaded) with the file's overrides.
 PlantParameters read_plant(const std::optional<Value>& section);

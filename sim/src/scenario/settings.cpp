@@ -184,9 +184,11 @@ ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
   return drive;
 }
 
-ethercat::BusParameters read_bus(const std::optional<Value>& section, double max_sim_time_s,
-                                 double cycle_time_s) {
+ethercat::BusParameters read_bus(const std::optional<Value>& section, const Scenario& run) {
   ethercat::BusParameters bus;
+  const double max_sim_time_s = run.max_sim_time_s;
+  // The bus cycles once per run cycle (read_planner holds the period to the drive's cycle time).
+  const double cycle_time_s = run.planner.options.period;
   const auto map =
       section_map(section, {"output_delay_cycles", "input_delay_cycles", "jitter_probability",
                             "loss_probability", "lost_cycles", "seed"});
@@ -218,6 +220,17 @@ ethercat::BusParameters read_bus(const std::optional<Value>& section, double max
         element.fail("cycle " + element.text() + " is at " +
                      number_text(static_cast<double>(cycle) * cycle_time_s) +
                      " s, after max_sim_time_s (" + number_text(max_sim_time_s) + " s)");
+      }
+      // Run cycles 0 to run_cycles - 1 exchange a frame (Bench counts them from the first): a
+      // later one, even the cycle at exactly max_sim_time_s, never comes to be lost.
+      const std::size_t cycles = run_cycles(run);
+      if (cycle >= cycles) {
+        element.fail(
+            "cycle " + element.text() + " is after the run's last cycle (" +
+            (cycles == 0 ? std::string("it has none")
+                         : "cycle " + std::to_string(cycles - 1) + " at " +
+                               number_text(static_cast<double>(cycles - 1) * cycle_time_s) + " s") +
+            ", max_sim_time_s " + number_text(max_sim_time_s) + " s): it would never be lost");
       }
       bus.lost_cycles.push_back(cycle);
     }
@@ -272,8 +285,9 @@ Thresholds read_thresholds(const std::optional<Value>& section) {
   return thresholds;
 }
 
-RenderConfig read_render(const std::optional<Value>& section, double max_sim_time_s) {
+RenderConfig read_render(const std::optional<Value>& section, const Scenario& run) {
   RenderConfig render;
+  const double max_sim_time_s = run.max_sim_time_s;
   const auto map = section_map(section, {"enabled", "frame_times_s", "width", "height"});
   if (!map) return render;
   if (auto v = map->get("enabled")) render.enabled = v->flag();
@@ -283,6 +297,22 @@ RenderConfig read_render(const std::optional<Value>& section, double max_sim_tim
       if (t > max_sim_time_s) {
         element.fail("frame at " + element.text() + " s is after max_sim_time_s (" +
                      number_text(max_sim_time_s) + " s)");
+      }
+      // The run records a row at each of its cycles, t = k T, and a frame shows the row nearest
+      // its time (report run_frames): one more than T/2 after the last row's time, even one at
+      // exactly max_sim_time_s, would show a moment the run never records.
+      const std::size_t cycles = run_cycles(run);
+      const double period = run.planner.options.period;
+      if (cycles == 0) {
+        element.fail("the run has no cycle (max_sim_time_s " + number_text(max_sim_time_s) +
+                     " s is less than half of one): it records no row to show");
+      }
+      const double last_s = static_cast<double>(cycles - 1) * period;
+      if (t > last_s + 0.5 * period) {
+        element.fail("frame at " + element.text() + " s is after the run's last row (at " +
+                     number_text(last_s) + " s, max_sim_time_s " + number_text(max_sim_time_s) +
+                     " s): a frame can be at " + number_text(last_s + 0.5 * period) +
+                     " s at the latest");
       }
       render.frame_times_s.push_back(t);
     }

@@ -181,6 +181,14 @@ std::vector<Malformed> malformed_files() {
        ":2:28: drive.max_missed_frames: must be >= 0, got -3"},
       {"lost_cycle_after_run", kPath + "max_sim_time_s: 2\nbus: {lost_cycles: [10, 5000]}\n",
        ":3:25: bus.lost_cycles[1]: cycle 5000 is at 5 s, after max_sim_time_s (2 s)"},
+      // A 4 s run's cycles are 0 to 3999; cycle 4000, at exactly max_sim_time_s, is not one.
+      {"lost_cycle_at_the_end", kPath + "max_sim_time_s: 4\nbus: {lost_cycles: [3999, 4000]}\n",
+       ":3:27: bus.lost_cycles[1]: cycle 4000 is after the run's last cycle (cycle 3999 at 3.999 "
+       "s, "
+       "max_sim_time_s 4 s): it would never be lost"},
+      {"lost_cycle_without_cycles", kPath + "max_sim_time_s: 0.0004\nbus: {lost_cycles: [0]}\n",
+       ":3:21: bus.lost_cycles[0]: cycle 0 is after the run's last cycle (it has none, "
+       "max_sim_time_s 0.0004 s): it would never be lost"},
       {"expected_fault", kPath + "thresholds: {expected_fault: watchdgo}\n",
        ":2:30: thresholds.expected_fault: unknown value 'watchdgo'; did you mean 'watchdog'?"},
       {"threshold_negative", kPath + "thresholds: {max_joint_error_rad: -0.001}\n",
@@ -193,6 +201,16 @@ std::vector<Malformed> malformed_files() {
        ":2:32: thresholds.must_end_at_rest: expected true or false, got '1'"},
       {"frame_after_run", kPath + "max_sim_time_s: 3\nrender: {frame_times_s: [0, 4]}\n",
        ":3:29: render.frame_times_s[1]: frame at 4 s is after max_sim_time_s (3 s)"},
+      // A 3 s run's last row is at 2.999 s; a frame shows the row nearest its time.
+      {"frame_at_the_end", kPath + "max_sim_time_s: 3\nrender: {frame_times_s: [0, 3]}\n",
+       ":3:29: render.frame_times_s[1]: frame at 3 s is after the run's last row (at 2.999 s, "
+       "max_sim_time_s 3 s): a frame can be at 2.9995 s at the latest"},
+      {"frame_after_last_row", kPath + "max_sim_time_s: 3\nrender: {frame_times_s: [2.9996]}\n",
+       ":3:26: render.frame_times_s[0]: frame at 2.9996 s is after the run's last row (at 2.999 s, "
+       "max_sim_time_s 3 s): a frame can be at 2.9995 s at the latest"},
+      {"frame_without_cycles", kPath + "max_sim_time_s: 0.0004\nrender: {frame_times_s: [0]}\n",
+       ":3:26: render.frame_times_s[0]: the run has no cycle (max_sim_time_s 0.0004 s is less than "
+       "half of one): it records no row to show"},
       {"name", kPath + "name: my/scenario\n",
        ":2:7: name: must be 1 to 100 letters, digits, '.', '_' or '-', not starting with '.', got "
        "'my/scenario'"},

@@ -222,7 +222,7 @@ TEST_F(ScenarioRunEdges, CatalogueOfGeneratedEdgeScenariosEndsInAResultOrOneLine
             ", input_delay_cycles: " + pick({"0", "1", "1000"}) +
             ", jitter_probability: " + pick({"0", "0.001", "0.5", "1"}) +
             ", loss_probability: " + pick({"0", "0.001", "0.1", "0.5", "1"}) +
-            ", lost_cycles: " + pick({"[]", "[0]", "[0, 1, 2, 3]", "[3999, 4000]"}) +
+            ", lost_cycles: " + pick({"[]", "[0]", "[0, 1, 2, 3]", "[3998, 3999]"}) +
             ", seed: " + pick({"0", "18446744073709551615"}) + "}\n";
     yaml += "drive: {max_missed_frames: " + pick({"0", "3", "4294967295"}) +
             ", following_error_window_rad: " + pick({"0", "0.0628", "100"}) +

@@ -225,6 +225,17 @@ TEST_F(ScenarioValues, EntriesOnTheLastCycleThatCanTakeThemLoad) {
   EXPECT_EQ(s.faults[0].time_s, 4.999);
 }
 
+// A lost cycle on the run's last cycle and a frame at its last row (or half a cycle after it,
+// which still shows that row) load (one a moment later is refused: load_test.cpp).
+TEST_F(ScenarioValues, LostCyclesAndFramesAtTheRunsLastCycleLoad) {
+  const Scenario s = load_scenario(
+      write("late_bus.yaml",
+            "path: {paper_case: 5.2-line}\nmax_sim_time_s: 4\nbus: {lost_cycles: [3999]}\n"
+            "render: {frame_times_s: [3.999, 3.9995]}\n"));
+  EXPECT_EQ(s.bus.lost_cycles, (std::vector<std::uint64_t>{3999}));
+  EXPECT_EQ(s.render.frame_times_s, (std::vector<double>{3.999, 3.9995}));
+}
+
 // A run of max_sim_time_s = n T has exactly the n cycles t = 0, T, ..., (n - 1) T, though n T / T
 // is often not n in doubles (0.3 / 0.001 = 299.99999999999994); in general the cycles are those
 // with t + T/2 <= max_sim_time_s.
