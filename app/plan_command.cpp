@@ -352,8 +352,9 @@ void add_plan_command(CLI::App& root) {
                          "resume after the stop at time T s, to the same end");
   cmd->add_flag(
       "--json", args->json,
-      "print a JSON summary: duration_s, segments, samples, plan_us_median, plan_us_max,\n"
-      "and per command its effect time, first changed sample and time to the new speed");
+      "print a JSON summary: duration_s, segments, samples, the settings, window_peak,\n"
+      "plan_us_median, plan_us_max, and per command its effect time, first changed sample\n"
+      "and time to the new speed (docs/cli.md lists every key)");
   cmd->callback([args] { run_plan(*args); });
 }
 
