@@ -62,7 +62,42 @@ void Baseline::set_tolerance(const std::string& option) {
     throw UsageError(
         "--tolerance: '" + option +
         "' is not FIGURE=RELATIVE[,FLOOR] with numbers >= 0, e.g. duration_s=0.05,0.002");
-  tolerances_[option.substr(0, equals)] = t;
+  const std::string figure = option.substr(0, equals);
+  check_figure_name(figure);
+  tolerances_[figure] = t;
+}
+
+// A tolerance for a figure the comparison never looks at would be silently without effect (a
+// typo such as `max_jont`): the figures compared are those of the baseline's runs, less
+// kNotCompared.
+void Baseline::check_figure_name(const std::string& figure) const {
+  if (kNotCompared.count(figure))
+    throw UsageError("--tolerance: '" + figure +
+                     "' is not compared with the baseline (a wall-clock time, a setting or a "
+                     "ratio of the limits used; docs/scale.md, \"Baselines\")");
+  std::set<std::string> known;
+  for (const auto& [name, run] : runs_) {
+    for (const auto& [key, value] : run.figures) {
+      if (!kNotCompared.count(key)) known.insert(key);
+    }
+  }
+  if (known.count(figure)) return;
+  // The suggestion: the known figure sharing the longest start with the name, at least 3
+  // characters (the list itself is too long for one message line).
+  std::string nearest;
+  std::size_t longest = 2;
+  for (const std::string& k : known) {
+    std::size_t common = 0;
+    while (common < k.size() && common < figure.size() && k[common] == figure[common]) ++common;
+    if (common > longest) {
+      longest = common;
+      nearest = k;
+    }
+  }
+  throw UsageError("--tolerance: '" + figure + "' is not a figure the baseline compares" +
+                   (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") + " (its " +
+                   std::to_string(known.size()) +
+                   " figures are the keys of \"figures\" in its runs.json)");
 }
 
 Tolerance Baseline::tolerance(const std::string& figure) const {

@@ -23,7 +23,8 @@ class Baseline {
   // naming --baseline for a missing or malformed file.
   explicit Baseline(const std::string& previous);
 
-  // `--tolerance FIGURE=RELATIVE[,FLOOR]`, e.g. "duration_s=0.05,0.002"; throws UsageError.
+  // `--tolerance FIGURE=RELATIVE[,FLOOR]`, e.g. "duration_s=0.05,0.002"; throws UsageError,
+  // also for a FIGURE the comparison does not know.
   void set_tolerance(const std::string& option);
 
   // Fills result.baseline; a scenario the baseline lacks is marked missing (not a failure).
@@ -33,6 +34,8 @@ class Baseline {
   Tolerance tolerance(const std::string& figure) const;
 
  private:
+  void check_figure_name(const std::string& figure) const;
+
   std::string with_;
   std::map<std::string, report::ScenarioResult> runs_;
   std::map<std::string, Tolerance> tolerances_;

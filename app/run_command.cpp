@@ -229,7 +229,9 @@ void run(const RunArguments& args) {
   // A signal removes the temporary file of any output being written (docs/run-output.md,
   // "Interrupted runs"); a suite's parent takes the signals itself while its workers run.
   io::remove_temporaries_on_signal();
-  if (args.jobs < 0) throw UsageError("--jobs: " + std::to_string(args.jobs) + " is below 1");
+  if (args.jobs < 0)
+    throw UsageError("--jobs: " + std::to_string(args.jobs) +
+                     " must be 0 (all processors) or more");
   if (args.worker) {  // one variant of one file, which the suite has checked already
     sim::Scenario scenario;
     try {
@@ -292,7 +294,7 @@ void add_run_command(CLI::App& root) {
   cmd->add_option("-o,--output", args->output, "output directory")->required();
   cmd->add_flag("--no-render", args->no_render, "skip the plots, frames and HTML (fast CI)");
   cmd->add_option("-j,--jobs", args->jobs,
-                  "worker processes for a suite (default: the number of processors)");
+                  "worker processes for a suite, 0 or more (0, the default: the processors)");
   cmd->add_option(
       "--shard", args->shard,
       "run only part I of N (1 <= I <= N) of the suite, by a hash of each name;\n"

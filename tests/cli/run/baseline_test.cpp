@@ -2,6 +2,8 @@
 // fails, a better one is reported, and both show in runs.json and junit.xml (docs/scale.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "cli_run.hpp"
 #include "suite_files.hpp"
 
@@ -114,6 +116,41 @@ TEST(Baseline, BadBaselinesAndTolerancesAreRefusedBeforeRunning) {
               std::string::npos)
         << r.err;
   }
+  // A figure the comparison does not know is refused, not silently without effect: a typo (with
+  // the figure it most likely meant), a name the baseline's runs lack, a figure never compared.
+  write_file(dir + "/one.json",
+             R"([{"scenario": "arc", "passed": true, "directory": "arc", "figures": )"
+             R"({"duration_s": 1.5, "max_joint_error_rad.overall": 0.01, "wall_s": 0.2}}])");
+  const struct {
+    const char* tolerance;
+    const char* message;
+  } unknown[] = {
+      {"max_jont=0.1",
+       "'max_jont' is not a figure the baseline compares; did you mean "
+       "'max_joint_error_rad.overall'? (its 2 figures are the keys of \"figures\" in its "
+       "runs.json)"},
+      {"duration=0.1",
+       "'duration' is not a figure the baseline compares; did you mean "
+       "'duration_s'?"},
+      {"bus.lost_frames=1", "'bus.lost_frames' is not a figure the baseline compares (its 2"},
+      {"wall_s=1", "'wall_s' is not compared with the baseline"},
+      {"max_vel_ratio=1", "'max_vel_ratio' is not compared with the baseline"}};
+  for (const auto& u : unknown) {
+    r = run_cli("run " + a + " -o " + dir + "/out --baseline " + dir + "/one.json" +
+                " --tolerance duration_s=1 --tolerance '" + u.tolerance + "'");
+    EXPECT_EQ(r.status, 2) << u.tolerance;
+    EXPECT_NE(r.err.find(std::string("mrtsltp: error: --tolerance: ") + u.message),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  // The empty baseline compares no figure at all.
+  r = run_cli("run " + a + " -o " + dir + "/out --baseline " + dir +
+              "/empty.json --tolerance duration_s=1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'duration_s' is not a figure the baseline compares (its 0 figures"),
+            std::string::npos)
+      << r.err;
   r = run_cli("run " + a + " -o " + dir + "/out --tolerance duration_s=1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--tolerance: only with --baseline"), std::string::npos) << r.err;

@@ -256,7 +256,9 @@ TEST(RunShards, BadShardsAndJobCountsAreRefusedNamingTheOptionOrVariable) {
   EXPECT_NE(r.err.find("MRTSLTP_SHARD_COUNT"), std::string::npos) << r.err;
   r = run_cli("run " + dir + " -o " + dir + "/out -j -1");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("mrtsltp: error: --jobs: -1 is below 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mrtsltp: error: --jobs: -1 must be 0 (all processors) or more"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(file_exists(dir + "/out"));
 }
 
