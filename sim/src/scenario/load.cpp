@@ -117,7 +117,7 @@ Scenario load_scenario(const std::string& path, std::size_t variant) {
                                 std::to_string(sweep.size()));
   const std::vector<std::pair<std::string, std::string>> swept = sweep.apply(variant);
   const Map top =
-      root_value(&path, document)
+      root_value(&path, document, &sweep.keys())
           .map({"name", "description", "model", "max_sim_time_s", "limits", "planner", "path",
                 "events", "plant", "drive", "bus", "faults", "thresholds", "render"});
   Scenario scenario;

@@ -23,6 +23,15 @@ constexpr std::uint64_t kMaxU64 = std::numeric_limits<std::uint64_t>::max();
 // Buffer 3's size bound: 1000 s of samples at 1 ms, far beyond any planning period.
 constexpr int kMaxBufferSamples = 1'000'000;
 
+// An optional sign and digits: text that is meant as a number of segments (Value::integer then
+// checks its range); anything else is neither form of `lookahead`.
+bool looks_like_integer(const std::string& text) {
+  const std::size_t digits = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  return text.size() > digits &&
+         std::all_of(text.begin() + static_cast<std::ptrdiff_t>(digits), text.end(),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
 planner::AxisLimits paper_limits() {
   return {Eigen::VectorXd::Constant(kAxes, kPaperMaxVelocity),
           Eigen::VectorXd::Constant(kAxes, kPaperMaxAcceleration)};
@@ -74,6 +83,10 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
     // auto (the default): the adaptive window; else the paper's fixed k.
     if (v->is_scalar() && v->text() == "auto") {
       options.lookahead = planner::kAdaptiveLookahead;
+    } else if (!v->is_scalar() || !looks_like_integer(v->text())) {
+      // Name both forms, as `mrtsltp plan --lookahead` does ("Auto" is not `auto`).
+      v->fail("expected auto or a whole number of segments from 1 to " +
+              std::to_string(planner::kMaxLookahead) + ", got " + v->describe());
     } else {
       options.lookahead = static_cast<int>(v->integer(1, planner::kMaxLookahead));
     }

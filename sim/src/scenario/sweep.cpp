@@ -66,6 +66,7 @@ Sweep::Sweep(const std::string* file, YAML::Node document) : document_(document)
     if (size_ > kMaxVariants / axis.values.size())
       list.fail("the sweep has more than " + std::to_string(kMaxVariants) + " variants");
     size_ *= axis.values.size();
+    keys_.push_back({key, mark.line + 1, mark.column + 1});
     axes_.push_back(std::move(axis));
   }
   // Every key on the way must be a map (or absent): a value there is replaced, never a list.

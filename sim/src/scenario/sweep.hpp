@@ -18,6 +18,8 @@ class Sweep {
   Sweep(const std::string* file, YAML::Node document);
 
   std::size_t size() const { return size_; }
+  // The swept keys and where each is written, for errors about a key the sweep puts in place.
+  const SweptKeys& keys() const { return keys_; }
   // Puts variant `index` (0-based; the last key varies fastest) into the document and returns the
   // swept keys with the values' YAML text.
   std::vector<std::pair<std::string, std::string>> apply(std::size_t index) const;
@@ -33,6 +35,7 @@ class Sweep {
   };
   YAML::Node document_;
   std::vector<Axis> axes_;
+  SweptKeys keys_;
   std::size_t size_ = 1;
   std::vector<std::size_t> digits(std::size_t index) const;
 };

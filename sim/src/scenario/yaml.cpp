@@ -76,6 +76,16 @@ void require_text(const std::string& file, const std::string& text) {
   fail(file, at.line, at.column, "", what);
 }
 
+// The first of the sweep's keys that is `field` or passes through it (`field` a prefix of its
+// parts), if any.
+const SweptKey* swept_key(const SweptKeys* swept, const std::string& field) {
+  if (!swept) return nullptr;
+  for (const SweptKey& s : *swept) {
+    if (s.key == field || s.key.compare(0, field.size() + 1, field + ".") == 0) return &s;
+  }
+  return nullptr;
+}
+
 std::string join_field(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
@@ -160,10 +170,20 @@ std::string number_text(double value) {
   return os.str();
 }
 
-Value::Value(const std::string* file, YAML::Node node, std::string field, int line, int column)
-    : file_(file), node_(std::move(node)), field_(std::move(field)), line_(line), column_(column) {}
+Value::Value(const std::string* file, YAML::Node node, std::string field, int line, int column,
+             const SweptKeys* swept)
+    : file_(file),
+      swept_(swept),
+      node_(std::move(node)),
+      field_(std::move(field)),
+      line_(line),
+      column_(column) {}
 
 void Value::fail(const std::string& what) const {
+  if (placed_by_) {
+    scenario_detail::fail(*file_, placed_by_->line, placed_by_->column, "sweep." + placed_by_->key,
+                          field_ + ": " + what);
+  }
   scenario_detail::fail(*file_, line_, column_, field_, what);
 }
 
@@ -286,7 +306,7 @@ std::vector<Value> Value::list() const {
   for (const YAML::Node& element : node_) {
     const YAML::Mark mark = element.Mark();
     elements.emplace_back(file_, element, field_ + "[" + std::to_string(elements.size()) + "]",
-                          mark.line + 1, mark.column + 1);
+                          mark.line + 1, mark.column + 1, swept_);
   }
   return elements;
 }
@@ -327,14 +347,24 @@ Map Value::map(std::initializer_list<const char*> known) const {
       }
     }
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
-      scenario_detail::fail(
-          *file_, line, column, field,
-          "unknown key" + choice_hint(key, std::vector<std::string>(known.begin(), known.end())));
+      const std::string hint =
+          choice_hint(key, std::vector<std::string>(known.begin(), known.end()));
+      // A key without a position is one the sweep put there: report it at the sweep's key that
+      // names it (the whole dotted key, or one that passes through this unknown map key).
+      if (const SweptKey* s = key_mark.is_null() ? swept_key(swept_, field) : nullptr) {
+        scenario_detail::fail(
+            *file_, s->line, s->column, "sweep." + s->key,
+            (s->key == field ? "unknown key" : "unknown key " + quoted(key)) + hint);
+      }
+      scenario_detail::fail(*file_, line, column, field, "unknown key" + hint);
     }
     // A key with no value ("key:") is a null node whose mark is the next token's; point at the key.
     const YAML::Mark value_mark = it->second.IsNull() ? key_mark : it->second.Mark();
-    result.entries_.push_back(
-        {key, Value(file_, it->second, field, value_mark.line + 1, value_mark.column + 1)});
+    Value value(file_, it->second, field, value_mark.line + 1, value_mark.column + 1, swept_);
+    // A map the sweep put there (for `planner.lookahead.x`, the map at `lookahead`) has no
+    // position: its errors are the sweep key's.
+    if (value_mark.is_null()) value.placed_by_ = swept_key(swept_, field);
+    result.entries_.push_back({key, value});
   }
   return result;
 }
@@ -446,9 +476,9 @@ YAML::Node parse_document(const std::string& file, const std::string& text) {
   }
 }
 
-Value root_value(const std::string* file, const YAML::Node& root) {
+Value root_value(const std::string* file, const YAML::Node& root, const SweptKeys* swept) {
   const YAML::Mark mark = root.Mark();
-  return Value(file, root, "", mark.line + 1, mark.column + 1);
+  return Value(file, root, "", mark.line + 1, mark.column + 1, swept);
 }
 
 }  // namespace mrtsltp::sim::scenario_detail

@@ -44,10 +44,19 @@ std::string choice_hint(const std::string& word, const std::vector<std::string>&
 
 class Map;
 
+// A dotted key of the document's `sweep:` (sweep.hpp) and where it is written. A key the sweep puts
+// into the document has no position of its own, so an unknown one is reported here.
+struct SweptKey {
+  std::string key;
+  int line, column;
+};
+using SweptKeys = std::vector<SweptKey>;
+
 // One value of the document, with where it is.
 class Value {
  public:
-  Value(const std::string* file, YAML::Node node, std::string field, int line, int column);
+  Value(const std::string* file, YAML::Node node, std::string field, int line, int column,
+        const SweptKeys* swept = nullptr);
 
   const std::string& field() const { return field_; }
   const std::string& file() const { return *file_; }
@@ -87,6 +96,8 @@ class Value {
   std::string scalar_for_number(const char* expected) const;
 
   const std::string* file_;
+  const SweptKeys* swept_;
+  const SweptKey* placed_by_ = nullptr;  // the sweep key that put this map here, if it did
   YAML::Node node_;
   std::string field_;
   int line_, column_;
@@ -133,7 +144,7 @@ void check_with_library(const Value& value, Check&& check, const std::string& co
 // ScenarioError with yaml-cpp's line and column; an empty file or several documents are errors.
 YAML::Node parse_document(const std::string& file, const std::string& text);
 
-// The document's root as a Value (field path empty).
-Value root_value(const std::string* file, const YAML::Node& root);
+// The document's root as a Value (field path empty); `swept`, the sweep's keys (none: no sweep).
+Value root_value(const std::string* file, const YAML::Node& root, const SweptKeys* swept = nullptr);
 
 }  // namespace mrtsltp::sim::scenario_detail

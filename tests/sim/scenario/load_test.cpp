@@ -84,13 +84,48 @@ std::vector<Malformed> malformed_files() {
       {"non_text_key", kPath + "planner: {[1, 2]: 3}\n",
        ":2:11: planner: a key must be plain text, got a list"},
       {"missing_path", "name: x\n", ":1:1: path: required key is missing"},
+      // A key the sweep puts in place has no position of its own: at the sweep's key.
+      {"sweep_unknown_key", kPath + "sweep: {thresholds.max_joint_error: [1, 2]}\n",
+       ":2:9: sweep.thresholds.max_joint_error: unknown key; did you mean 'max_joint_error_rad'?"},
+      {"sweep_unknown_key_beside",
+       kPath + "thresholds: {}\nsweep:\n  thresholds.max_joint_error: [1]\n",
+       ":4:3: sweep.thresholds.max_joint_error: unknown key; did you mean 'max_joint_error_rad'?"},
+      {"sweep_unknown_section", kPath + "sweep: {thresholdz.max_duration_s: [1]}\n",
+       ":2:9: sweep.thresholdz.max_duration_s: unknown key 'thresholdz'; did you mean "
+       "'thresholds'?"},
+      {"sweep_below_a_value", kPath + "sweep: {planner.lookahead.x: [1, 2]}\n",
+       ":2:9: sweep.planner.lookahead.x: planner.lookahead: expected auto or a whole number of "
+       "segments from 1 to 1048576, got a map"},
+      {"sweep_below_a_value_deeper",
+       kPath + "sweep:\n  bus.seed: [1]\n  planner.lookahead.x.y: [1]\n",
+       ":4:3: sweep.planner.lookahead.x.y: planner.lookahead: expected auto or a whole number of "
+       "segments from 1 to 1048576, got a map"},
+      // ... and the sweep's values keep their own positions.
+      {"sweep_value", kPath + "sweep: {planner.lookahead: [Auto, 4]}\n",
+       ":2:29: planner.lookahead: expected auto or a whole number of segments from 1 to 1048576, "
+       "got 'Auto'"},
       // Types.
-      {"string_for_number", kPath + "planner: {lookahead: many}\n",
-       ":2:22: planner.lookahead: expected a whole number, got 'many'"},
+      // lookahead names both of its forms, as `mrtsltp plan --lookahead` does.
+      {"string_for_lookahead", kPath + "planner: {lookahead: many}\n",
+       ":2:22: planner.lookahead: expected auto or a whole number of segments from 1 to 1048576, "
+       "got 'many'"},
+      {"capital_auto", kPath + "planner: {lookahead: Auto}\n",
+       ":2:22: planner.lookahead: expected auto or a whole number of segments from 1 to 1048576, "
+       "got 'Auto'"},
+      {"fraction_for_lookahead", kPath + "planner: {lookahead: 2.5}\n",
+       ":2:22: planner.lookahead: expected auto or a whole number of segments from 1 to 1048576, "
+       "got '2.5'"},
+      {"map_for_lookahead", kPath + "planner: {lookahead: {k: 3}}\n",
+       ":2:22: planner.lookahead: expected auto or a whole number of segments from 1 to 1048576, "
+       "got a map"},
+      {"lookahead_out_of_range", kPath + "planner: {lookahead: 0}\n",
+       ":2:22: planner.lookahead: must be between 1 and 1048576, got 0"},
+      {"quoted_lookahead", kPath + "planner: {lookahead: \"3\"}\n",
+       ":2:22: planner.lookahead: expected a whole number, got the quoted text '3'"},
       {"quoted_number", kPath + "planner: {interpolation_period_s: \"0.001\"}\n",
        ":2:35: planner.interpolation_period_s: expected a number, got the quoted text '0.001'"},
-      {"fraction_for_integer", kPath + "planner: {lookahead: 2.5}\n",
-       ":2:22: planner.lookahead: expected a whole number, got '2.5'"},
+      {"fraction_for_integer", kPath + "planner: {buffer_samples: 2.5}\n",
+       ":2:27: planner.buffer_samples: expected a whole number, got '2.5'"},
       {"nothing_for_text", kPath + "description:\n",
        ":2:1: description: expected text, got nothing"},
       {"list_for_map", kPath + "planner: [1, 2]\n",
