@@ -16,4 +16,10 @@ std::size_t planning_cycles(const Scenario& scenario) {
       std::lround(scenario.planner.planning_period_s / scenario.planner.options.period));
 }
 
+std::optional<std::size_t> last_cycle(const Scenario& scenario, std::size_t every) {
+  const std::size_t cycles = run_cycles(scenario);
+  if (cycles == 0) return std::nullopt;
+  return (cycles - 1) / every * every;
+}
+
 }  // namespace mrtsltp::sim

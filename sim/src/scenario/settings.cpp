@@ -314,13 +314,13 @@ RenderConfig read_render(const std::optional<Value>& section, const Scenario& ru
       // The run records a row at each of its cycles, t = k T, and a frame shows the row nearest
       // its time (report run_frames): one more than T/2 after the last row's time, even one at
       // exactly max_sim_time_s, would show a moment the run never records.
-      const std::size_t cycles = run_cycles(run);
+      const std::optional<std::size_t> last = last_cycle(run, 1);
       const double period = run.planner.options.period;
-      if (cycles == 0) {
+      if (!last) {
         element.fail("the run has no cycle (max_sim_time_s " + number_text(max_sim_time_s) +
                      " s is less than half of one): it records no row to show");
       }
-      const double last_s = static_cast<double>(cycles - 1) * period;
+      const double last_s = static_cast<double>(*last) * period;
       if (t > last_s + 0.5 * period) {
         element.fail("frame at " + element.text() + " s is after the run's last row (at " +
                      number_text(last_s) + " s, max_sim_time_s " + number_text(max_sim_time_s) +

@@ -25,15 +25,6 @@ std::pair<std::string, Value> action_of(const Value& entry, const Map& map,
   return found[0];
 }
 
-// The last cycle of the run on which an entry can be due: a multiple of `every` cycles (1 for
-// faults, planning_cycles for events, which only the planning task delivers). None: the run has
-// no such cycle.
-std::optional<std::size_t> last_cycle(const Scenario& run, std::size_t every) {
-  const std::size_t cycles = run_cycles(run);
-  if (cycles == 0) return std::nullopt;
-  return (cycles - 1) / every * every;
-}
-
 // `what` is due at the first cycle at t with at_s <= t + T/2 (CommandSchedule::deliver,
 // FaultInjector::inject_due, the same expressions): a time after the last such cycle, even one
 // at exactly max_sim_time_s, would never take place.

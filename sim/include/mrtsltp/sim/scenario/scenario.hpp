@@ -161,6 +161,9 @@ struct Scenario {
 std::size_t run_cycles(const Scenario& scenario);
 // The planning task runs on the cycles k that are multiples of this (section 5.1).
 std::size_t planning_cycles(const Scenario& scenario);
+// The run's last cycle that is a multiple of `every` (1: its last cycle; planning_cycles: its last
+// planning task); none when the run has no cycle.
+std::optional<std::size_t> last_cycle(const Scenario& scenario, std::size_t every);
 
 // Reads and validates a scenario file. Throws ScenarioError for unknown keys, wrong types, values
 // out of range or inconsistent, missing files, malformed YAML (with its line and column).
