@@ -13,6 +13,7 @@
 #include "mrtsltp/planner/realtime.hpp"
 #include "mrtsltp/planner/s_filter.hpp"
 #include "mrtsltp/sim/ethercat/counts.hpp"
+#include "mrtsltp/sim/ethercat/parameters.hpp"
 #include "sections.hpp"
 
 namespace mrtsltp::sim::scenario_detail {
@@ -48,6 +49,18 @@ void read_axis_values(const Value& value, Eigen::VectorXd planner::AxisLimits::*
     (probe.*member)[j] = x;
     check_with_library(elements[static_cast<std::size_t>(j)], [&] { planner::validate(probe); });
     (limits.*member)[j] = x;
+  }
+}
+
+// Runs the drives' own range check (validate(), ethercat::ParameterError) and reports its range at
+// `value` as the loader reports its own: "must be at most 1000, got " and `got`, the file's value
+// (or what it stands for).
+template <class Check>
+void check_drive_parameter(const Value& value, Check&& check, const std::string& got) {
+  try {
+    check();
+  } catch (const ethercat::ParameterError& e) {
+    value.fail(e.requirement() + ", got " + got);
   }
 }
 
@@ -147,9 +160,9 @@ ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
                 "position_gain_1_s", "velocity_bandwidth_hz", "velocity_integral_time_s",
                 "current_bandwidth_hz", "velocity_feedforward_gain", "torque_feedforward"});
   if (!map) return drive;
-  // The servo loops' settings: read together, then checked by validate(ServoGains), whose message
-  // names the field out of range (a bandwidth is judged against the loop rate of the same file);
-  // it is reported at that key, or at the section when the key is a default.
+  // The servo loops' settings: read together, then checked by validate(ServoGains), which names the
+  // field out of range and its range (a bandwidth is judged against the loop rate of the same
+  // file); it is reported at that key, or at the section when the key is a default.
   ethercat::ServoGains& servo = drive.servo;
   const std::pair<const char*, double ethercat::ServoGains::*> servo_keys[] = {
       {"loop_rate_hz", &ethercat::ServoGains::loop_rate_hz},
@@ -163,15 +176,11 @@ ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
   }
   try {
     ethercat::validate(servo, drive.cycle_time_s);
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    for (const auto& [key, member] : servo_keys) {
-      const std::string name = key;
-      const bool named = message.size() >= name.size() &&
-                         message.compare(message.size() - name.size(), name.size(), name) == 0;
-      if (named && map->has(key)) map->get(key)->fail(message);
-    }
-    map->self().fail(message);
+  } catch (const ethercat::ParameterError& e) {
+    if (auto v = map->get(e.field())) v->fail(e.requirement() + ", got " + v->text());
+    const Value& at = map->self();
+    scenario_detail::fail(at.file(), at.line(), at.column(), map->field_of(e.field()),
+                          e.requirement() + ", got the default " + number_text(e.value()));
   }
   if (auto v = map->get("torque_feedforward")) servo.torque_feedforward = v->flag();
   if (auto v = map->get("use_velocity_offset")) drive.use_velocity_offset = v->flag();
@@ -182,16 +191,18 @@ ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
     drive.following_error_timeout_ms = static_cast<std::uint32_t>(v->unsigned_integer(kMaxU32));
   }
   if (auto v = map->get("following_error_window_rad")) {
-    // The file speaks joint radians; the drive's object 0x6065 is in encoder counts.
+    // The file speaks joint radians; the drive's object 0x6065 is in encoder counts, and its range
+    // is the drive's (a count beyond 32 bits is held at the largest, which it refuses too).
     const double per_rad = ethercat::counts_per_rad(drive.encoder_bits, drive.gear_ratio);
     const double counts = std::round(v->non_negative() * per_rad);
-    const std::string context = " (" + v->text() + " rad is " + number_text(counts) + " counts)";
-    if (counts > kMaxU32)
-      v->fail("too large for the drive's 32-bit following error window" + context);
     ethercat::DriveParameters probe;
-    probe.following_error_window_counts = static_cast<std::uint32_t>(counts);
-    check_with_library(
-        *v, [&] { ethercat::validate(probe); }, context);
+    probe.following_error_window_counts =
+        static_cast<std::uint32_t>(std::min<double>(counts, kMaxU32));
+    // Whole counts in full below 2^53, where the bound 2^31 - 1 lies.
+    const std::string counts_text =
+        counts < 0x1p53 ? std::to_string(static_cast<std::uint64_t>(counts)) : number_text(counts);
+    check_drive_parameter(
+        *v, [&] { ethercat::validate(probe); }, counts_text + " counts (" + v->text() + " rad)");
     drive.following_error_window_counts = probe.following_error_window_counts;
   }
   return drive;
@@ -209,7 +220,8 @@ ethercat::BusParameters read_bus(const std::optional<Value>& section, const Scen
   const auto checked = [](const Value& v, auto member, auto value) {
     ethercat::BusParameters probe;
     probe.*member = value;
-    check_with_library(v, [&] { ethercat::validate(probe); });
+    check_drive_parameter(
+        v, [&] { ethercat::validate(probe); }, v.text());
     return value;
   };
   if (auto v = map->get("output_delay_cycles")) {

@@ -209,9 +209,9 @@ std::vector<Malformed> malformed_files() {
        "s)"},
       // Drive, bus, thresholds, render.
       {"probability", kPath + "bus: {loss_probability: 1.5}\n",
-       ":2:25: bus.loss_probability: ethercat: parameter out of range: loss_probability"},
+       ":2:25: bus.loss_probability: must be between 0 and 1, got 1.5"},
       {"delay", kPath + "bus: {output_delay_cycles: 2000}\n",
-       ":2:28: bus.output_delay_cycles: ethercat: parameter out of range: output_delay_cycles"},
+       ":2:28: bus.output_delay_cycles: must be at most 1000, got 2000"},
       {"unsigned_negative", kPath + "drive: {max_missed_frames: -3}\n",
        ":2:28: drive.max_missed_frames: must be >= 0, got -3"},
       {"lost_cycle_after_run", kPath + "max_sim_time_s: 2\nbus: {lost_cycles: [10, 5000]}\n",
@@ -266,13 +266,33 @@ std::vector<Malformed> malformed_files() {
       {"plant_stiffness", kPath + "plant: {joint_stiffness_nm_rad: 0}\n",
        ":2:33: plant.joint_stiffness_nm_rad: must be > 0, got 0"},
       {"drive_bandwidth", kPath + "drive: {loop_rate_hz: 1000, velocity_bandwidth_hz: 60}\n",
-       ":2:52: drive.velocity_bandwidth_hz: ethercat: parameter out of range: "
-       "velocity_bandwidth_hz"},
+       ":2:52: drive.velocity_bandwidth_hz: must be > 0 and at most 50 (loop_rate_hz / 20), got "
+       "60"},
+      {"drive_bandwidth_above", kPath + "drive: {velocity_bandwidth_hz: 101}\n",
+       ":2:32: drive.velocity_bandwidth_hz: must be > 0 and at most 100 (loop_rate_hz / 20), got "
+       "101"},
+      // A default out of the range another key sets is reported at the section, with its value.
+      {"drive_bandwidth_default", kPath + "drive: {loop_rate_hz: 1000}\n",
+       ":2:8: drive.velocity_bandwidth_hz: must be > 0 and at most 50 (loop_rate_hz / 20), got the "
+       "default 100"},
+      {"drive_position_gain", kPath + "drive: {position_gain_1_s: 700}\n",
+       ":2:28: drive.position_gain_1_s: must be at most 628.3185307179587 (2 pi "
+       "velocity_bandwidth_hz), got 700"},
+      {"drive_integral_time", kPath + "drive: {velocity_integral_time_s: 0}\n",
+       ":2:35: drive.velocity_integral_time_s: must be > 0, got 0"},
+      {"drive_window", kPath + "drive: {following_error_window_rad: 130}\n",
+       ":2:37: drive.following_error_window_rad: must be at most 2147483647, got 2169518697 counts "
+       "(130 "
+       "rad)"},
+      {"jitter", kPath + "bus: {jitter_probability: -0.5}\n",
+       ":2:27: bus.jitter_probability: must be between 0 and 1, got -0.5"},
       {"drive_rate", kPath + "drive: {loop_rate_hz: 2500}\n",
-       ":2:23: drive.loop_rate_hz: ethercat: parameter out of range: loop_rate_hz"},
+       ":2:23: drive.loop_rate_hz: must be a whole multiple of the bus cycle's rate (1000 Hz), got "
+       "2500"},
+      {"drive_rate_above", kPath + "drive: {loop_rate_hz: 200000}\n",
+       ":2:23: drive.loop_rate_hz: must be > 0 and at most 100000, got 200000"},
       {"drive_feedforward", kPath + "drive: {velocity_feedforward_gain: 1.2}\n",
-       ":2:36: drive.velocity_feedforward_gain: ethercat: parameter out of range: "
-       "velocity_feedforward_gain"},
+       ":2:36: drive.velocity_feedforward_gain: must be between 0 and 1, got 1.2"},
       {"drive_torque_ff", kPath + "drive: {torque_feedforward: 1}\n",
        ":2:29: drive.torque_feedforward: expected true or false, got '1'"},
       // Files.

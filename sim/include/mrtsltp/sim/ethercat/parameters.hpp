@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mrtsltp::sim::ethercat {
@@ -97,7 +99,22 @@ struct BusParameters {
   std::uint64_t seed = 1;  // seeds jitter and loss: the same seed gives the same run
 };
 
-// Throws std::invalid_argument naming the first field out of range. Called by the constructors.
+// The first field out of range: its name, the range it must be in ("must be at most 100
+// (loop_rate_hz / 20)") and its value; what() is "ethercat: FIELD REQUIREMENT, got VALUE". A caller
+// that knows where the value came from (the scenario loader) reports the requirement there.
+class ParameterError : public std::invalid_argument {
+ public:
+  ParameterError(std::string field, std::string requirement, double value);
+  const std::string& field() const { return field_; }
+  const std::string& requirement() const { return requirement_; }
+  double value() const { return value_; }
+
+ private:
+  std::string field_, requirement_;
+  double value_;
+};
+
+// Throw ParameterError for the first field out of range. Called by the constructors.
 void validate(const DriveParameters& parameters);  // servo included
 void validate(const ServoGains& gains, double cycle_time_s);
 void validate(const BusParameters& parameters);
