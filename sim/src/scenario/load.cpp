@@ -135,9 +135,10 @@ Scenario load_scenario(const std::string& path, std::size_t variant) {
   }
   if (auto v = top.get("description")) scenario.description = v->text();
   scenario.model_file = read_model(top.get("model"), path, directory);
-  scenario.model_origin =
-      top.get("model") ? where(path, top.get("model")->line(), top.get("model")->column(), "model")
-                       : where(path, 0, 0, "model");
+  // The default model's errors (a frame larger than its offscreen buffer) are reported where an
+  // absent key is: at its map's position, here the document's start.
+  const Value model_at = top.has("model") ? *top.get("model") : top.self();
+  scenario.model_origin = where(path, model_at.line(), model_at.column(), "model");
   // Read first: every time in the file must lie within the run.
   if (auto v = top.get("max_sim_time_s")) {
     scenario.max_sim_time_s = v->positive();

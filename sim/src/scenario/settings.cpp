@@ -125,10 +125,9 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
   if (auto v = map->get("planning_period_s")) config.planning_period_s = v->positive();
   const double ratio = config.planning_period_s / T;
   const double cycles = std::round(ratio);
-  const Value at = map->has("planning_period_s") ? *map->get("planning_period_s") : map->self();
   const auto fail_planning_period = [&](const std::string& what) {
-    scenario_detail::fail(at.file(), at.line(), at.column(), map->field_of("planning_period_s"),
-                          what);
+    if (auto v = map->get("planning_period_s")) v->fail(what);
+    map->fail_absent("planning_period_s", what);
   };
   if (cycles < 1 || std::abs(ratio - cycles) > 1e-9 * ratio) {
     fail_planning_period("must be a whole multiple of interpolation_period_s (" + number_text(T) +
@@ -178,9 +177,7 @@ ethercat::DriveParameters read_drive(const std::optional<Value>& section) {
     ethercat::validate(servo, drive.cycle_time_s);
   } catch (const ethercat::ParameterError& e) {
     if (auto v = map->get(e.field())) v->fail(e.requirement() + ", got " + v->text());
-    const Value& at = map->self();
-    scenario_detail::fail(at.file(), at.line(), at.column(), map->field_of(e.field()),
-                          e.requirement() + ", got the default " + number_text(e.value()));
+    map->fail_absent(e.field(), e.requirement() + ", got the default " + number_text(e.value()));
   }
   if (auto v = map->get("torque_feedforward")) servo.torque_feedforward = v->flag();
   if (auto v = map->get("use_velocity_offset")) drive.use_velocity_offset = v->flag();

@@ -179,12 +179,14 @@ Value::Value(const std::string* file, YAML::Node node, std::string field, int li
       line_(line),
       column_(column) {}
 
-void Value::fail(const std::string& what) const {
+void Value::fail(const std::string& what) const { fail_about(field_, what); }
+
+void Value::fail_about(const std::string& field, const std::string& what) const {
   if (placed_by_) {
     scenario_detail::fail(*file_, placed_by_->line, placed_by_->column, "sweep." + placed_by_->key,
-                          field_ + ": " + what);
+                          field + ": " + what);
   }
-  scenario_detail::fail(*file_, line_, column_, field_, what);
+  scenario_detail::fail(*file_, line_, column_, field, what);
 }
 
 std::string Value::describe() const {
@@ -393,8 +395,11 @@ std::vector<std::pair<std::string, Value>> Map::present(
 
 Value Map::require(const std::string& key) const {
   if (auto value = get(key)) return *value;
-  scenario_detail::fail(self_.file(), self_.line(), self_.column(), field_of(key),
-                        "required key is missing");
+  fail_absent(key, "required key is missing");
+}
+
+void Map::fail_absent(const std::string& key, const std::string& what) const {
+  self_.fail_about(field_of(key), what);
 }
 
 std::string Map::field_of(const std::string& key) const { return join_field(self_.field(), key); }

@@ -94,6 +94,9 @@ class Value {
 
  private:
   std::string scalar_for_number(const char* expected) const;
+  friend class Map;
+  // fail() about `field` rather than this value's own (Map::fail_absent).
+  [[noreturn]] void fail_about(const std::string& field, const std::string& what) const;
 
   const std::string* file_;
   const SweptKeys* swept_;
@@ -113,6 +116,9 @@ class Map {
   std::optional<Value> get(const std::string& key) const;
   // Fails at the map's position "FIELD.KEY: required key is missing" when absent.
   Value require(const std::string& key) const;
+  // Fails about `key`, which the map does not hold (missing, or its default out of a range another
+  // key sets), at the map's position: for a map the sweep put in place, the sweep key's.
+  [[noreturn]] void fail_absent(const std::string& key, const std::string& what) const;
   // The entries among `keys` that are present, in the file's order (for "give one of" checks,
   // which report the later of two).
   std::vector<std::pair<std::string, Value>> present(const std::vector<std::string>& keys) const;

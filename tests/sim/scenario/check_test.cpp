@@ -93,7 +93,7 @@ TEST_F(ScenarioCheckCommand, TheBundledModelIsCheckedWithoutTheSimulation) {
   r = light_check(wide);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "mrtsltp: error: " + wide +
-                       ": model: the offscreen buffer 1280x720 is smaller than the frames' "
+                       ":1:1: model: the offscreen buffer 1280x720 is smaller than the frames' "
                        "2000x720 (render.width, render.height); raise <visual><global offwidth "
                        "offheight/> in the model\n");
 

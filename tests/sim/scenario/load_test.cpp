@@ -84,6 +84,13 @@ std::vector<Malformed> malformed_files() {
       {"non_text_key", kPath + "planner: {[1, 2]: 3}\n",
        ":2:11: planner: a key must be plain text, got a list"},
       {"missing_path", "name: x\n", ":1:1: path: required key is missing"},
+      // A map the sweep put in place has no position: a key it lacks is reported at the sweep's.
+      {"sweep_missing_key", "sweep: {path.joints.times_s: [[0, 1]]}\n",
+       ":1:9: sweep.path.joints.times_s: path.joints.positions: required key is missing"},
+      // A default out of the range a swept key sets, in a section the sweep created: at its key.
+      {"sweep_drive_default", kPath + "sweep: {drive.loop_rate_hz: [1000]}\n",
+       ":2:9: sweep.drive.loop_rate_hz: drive.velocity_bandwidth_hz: must be > 0 and at most 50 "
+       "(loop_rate_hz / 20), got the default 100"},
       // A key the sweep puts in place has no position of its own: at the sweep's key.
       {"sweep_unknown_key", kPath + "sweep: {thresholds.max_joint_error: [1, 2]}\n",
        ":2:9: sweep.thresholds.max_joint_error: unknown key; did you mean 'max_joint_error_rad'?"},

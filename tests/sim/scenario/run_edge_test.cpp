@@ -185,7 +185,7 @@ TEST_F(ScenarioRunEdges, AModelThatIsNotTheRobotIsRefusedByCheckAndRun) {
   const Result r = cli("check '" + wide + "'");
   expect_refused(r,
                  wide +
-                     ": model: the offscreen buffer 1280x720 is smaller than the frames' "
+                     ":1:1: model: the offscreen buffer 1280x720 is smaller than the frames' "
                      "2000x720",
                  directory);
   // Without rendering the frames' size does not matter.
