@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -77,7 +78,19 @@ nlohmann::ordered_json matrix_json(const Eigen::Matrix4d& m) {
   return out;
 }
 
+// The numbers come from CLI11's extra arguments, where an option it does not know also lands: a
+// token spelt like one ("--jsn", "-x"; a number starts with a digit, '.' or a sign before one) is
+// refused as CLI11 refuses an unknown option of any other subcommand.
+void refuse_options(const std::vector<std::string>& tokens) {
+  for (const std::string& t : tokens) {
+    const bool numeric =
+        t.size() > 1 && (std::isdigit(static_cast<unsigned char>(t[1])) || t[1] == '.');
+    if (t.size() > 1 && t[0] == '-' && !numeric) throw CLI::ExtrasError({t});
+  }
+}
+
 void run_fk(const std::vector<std::string>& tokens, bool json) {
+  refuse_options(tokens);
   const std::vector<double> values = parse_numbers("fk", tokens);
   if (values.size() != 6) {
     throw UsageError("fk: expected 6 joint values Q1,...,Q6 in radians, got " +
@@ -112,6 +125,7 @@ Eigen::Matrix3d rpy_rotation(double roll, double pitch, double yaw) {
 }
 
 void run_ik(const std::vector<std::string>& tokens, bool json) {
+  refuse_options(tokens);
   const std::vector<double> v = parse_numbers("ik", tokens);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   if (v.size() == 12) {

@@ -132,4 +132,14 @@ CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+CLI::Option* refuse_option_as_value(CLI::Option* option) {
+  return option->check(CLI::Validator(
+      [](const std::string& value) -> std::string {
+        if (value.size() > 1 && value[0] == '-')
+          return "expected a value, got the option " + io::quoted(value);
+        return "";
+      },
+      ""));
+}
+
 }  // namespace mrtsltp::app

@@ -49,4 +49,10 @@ CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
                                     std::vector<double>& values, NumberRange range,
                                     const std::string& description);
 
+// A text option (a file name) whose value may not be spelt like an option: CLI11 takes the token
+// after "-o" as its value whatever it is, so "-o --bogus" (a forgotten value, or an option after
+// it) would write a file named --bogus. Refused as "--output: expected a value, got the option
+// '--bogus'"; ./--bogus still names such a file.
+CLI::Option* refuse_option_as_value(CLI::Option* option);
+
 }  // namespace mrtsltp::app

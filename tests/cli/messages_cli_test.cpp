@@ -72,10 +72,38 @@ const ErrorCase kCases[] = {
     {"BadNumber", kLine, "plan IN -o OUT --vmax 1 --amax 1 --filter-taps 1.5",
      "--filter-taps: '1.5' is not a whole number from 0 to 10000"},
     {"UnknownCommand", kLine, "plna IN", "plna: unknown command; see mrtsltp --help"},
+    // An unknown option is refused naming it by every subcommand, fk and ik too, whose numbers
+    // are extra arguments (where CLI11 leaves an option it does not know).
+    {"FkUnknownOption", kLine, "fk 0 0 0 0 0 0 --jsn",
+     "The following argument was not expected: --jsn; see mrtsltp fk --help"},
+    {"FkUnknownOptionFirst", kLine, "fk --bogus 0,0,0,0,0,0",
+     "The following argument was not expected: --bogus; see mrtsltp fk --help"},
+    {"IkUnknownOption", kLine, "ik 595,0,465,0,0,0 -x",
+     "The following argument was not expected: -x; see mrtsltp ik --help"},
+    {"PathUnknownOption", kLine, "path 5.2-line -o OUT --bogus",
+     "The following argument was not expected: --bogus; see mrtsltp path --help"},
+    {"CheckUnknownOption", kLine, "check --bogus IN",
+     "The following argument was not expected: --bogus; see mrtsltp check --help"},
+    // ... and so is one where a file name belongs: CLI11 would take it as the name.
+    {"OutputIsAnOption", kLine, "plan IN -o --json --vmax 1 --amax 1",
+     "--output: expected a value, got the option '--json'; see mrtsltp plan --help"},
+    {"PathOutputIsAnOption", kLine, "path 5.2-line -o --bogus",
+     "--output: expected a value, got the option '--bogus'; see mrtsltp path --help"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, OneLineErrors, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// fk's and ik's numbers may be negative: "-0.5" and "-.5" are values, not options.
+TEST(KinematicsArguments, NegativeNumbersAreValues) {
+  auto r = run_cli("fk -0.5 -.5 0 0,0 -0");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4) << r.out;
+  // fk's pose at q = 0, the 3x4 [R|p] row by row.
+  r = run_cli("ik 0 0 1 595 0 -1 0 0 1 0 0 465");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(r.out.empty());
+}
 
 // What the user wrote reaches the terminal escaped and cut: no control character, one short line.
 TEST(MessagesShowUserText, EscapedAndCutNeverRaw) {

@@ -260,6 +260,19 @@ TEST(RunShards, BadShardsAndJobCountsAreRefusedNamingTheOptionOrVariable) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(file_exists(dir + "/out"));
+  // A folder's option does not take an option as its name (CLI11 would: a folder --no-render).
+  r = run_cli_in(dir, "run a.yaml -o --no-render");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "mrtsltp: error: --output: expected a value, got the option '--no-render'; see mrtsltp "
+            "run --help\n");
+  r = run_cli_in(dir, "run a.yaml -o out --baseline --no-render");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "mrtsltp: error: --baseline: expected a value, got the option '--no-render'; see "
+            "mrtsltp run --help\n");
+  EXPECT_FALSE(file_exists(dir + "/--no-render"));
+  EXPECT_FALSE(file_exists(dir + "/out"));
 }
 
 }  // namespace
