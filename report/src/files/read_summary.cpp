@@ -85,10 +85,11 @@ class Fields {
     }
     return v.get<bool>();
   }
-  // An array of numbers, of `size` entries unless size is 0; empty when absent.
+  // An array of numbers, of `size` entries unless size is 0; empty when absent or null (a figure
+  // not measured).
   std::vector<double> numbers(const std::string& key, std::size_t size = 0) const {
     const json* v = get(key);
-    if (v == nullptr) {
+    if (v == nullptr || v->is_null()) {
       return {};
     }
     if (!v->is_array() || (size > 0 && v->size() != size)) {
@@ -249,11 +250,14 @@ RunEvent read_event(const Fields& f) {
   return e;
 }
 
-// A per-axis figure: {"overall": x, "per_axis": [6]}, or a bare number (the overall maximum).
+// A per-axis figure: {"overall": x, "per_axis": [6]}, or a bare number (the overall maximum), or
+// null (not measured).
 void read_per_axis(const Fields& f, const std::string& key, std::optional<double>* overall,
                    std::vector<double>* per_axis) {
   if (const json* e = f.get(key); e != nullptr && e->is_number()) {
     *overall = e->get<double>();
+  } else if (e != nullptr && e->is_null()) {
+    return;
   } else if (const std::optional<Fields> figure = f.object(key)) {
     *overall = figure->optional_number("overall");
     *per_axis = figure->numbers("per_axis", kAxes);

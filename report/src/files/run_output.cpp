@@ -30,6 +30,15 @@ json vector_json(const Eigen::VectorXd& v) {
 // NaN and infinity are not JSON: null.
 json maybe(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+// A figure per axis, null when not measured (NaN: the run ended before its first cycle).
+json per_axis_or_null(const Eigen::VectorXd& v) {
+  return v.hasNaN() ? json(nullptr) : vector_json(v);
+}
+json overall_and_per_axis(double overall, const Eigen::VectorXd& v) {
+  if (std::isnan(overall)) return nullptr;
+  return {{"overall", overall}, {"per_axis", vector_json(v)}};
+}
+
 std::string trajectory_csv(const RunOutput& run) {
   std::string out = "t";
   for (const char* prefix : {"cmd_q", "act_q"}) {
@@ -138,19 +147,18 @@ std::string summary_json(const RunOutput& run) {
   s["end"] = sim::run_end_name(r.end);
   if (r.end == sim::RunEnd::Error) s["error"] = r.error;
   s["duration_s"] = r.duration_s;
-  s["max_joint_error_rad"] = {{"overall", m.max_joint_error_overall_rad},
-                              {"per_axis", vector_json(m.max_joint_error_rad)}};
-  s["max_cartesian_error_mm"] = m.max_cartesian_error_mm;
-  s["max_controller_frame_joint_error_rad"] = {
-      {"overall", m.max_controller_frame_joint_error_overall_rad},
-      {"per_axis", vector_json(m.max_controller_frame_joint_error_rad)}};
-  s["max_controller_frame_cartesian_error_mm"] = m.max_controller_frame_cartesian_error_mm;
-  s["max_load_side_cartesian_error_mm"] = m.max_load_side_cartesian_error_mm;
+  s["max_joint_error_rad"] =
+      overall_and_per_axis(m.max_joint_error_overall_rad, m.max_joint_error_rad);
+  s["max_cartesian_error_mm"] = maybe(m.max_cartesian_error_mm);
+  s["max_controller_frame_joint_error_rad"] = overall_and_per_axis(
+      m.max_controller_frame_joint_error_overall_rad, m.max_controller_frame_joint_error_rad);
+  s["max_controller_frame_cartesian_error_mm"] = maybe(m.max_controller_frame_cartesian_error_mm);
+  s["max_load_side_cartesian_error_mm"] = maybe(m.max_load_side_cartesian_error_mm);
   s["max_preset_contour_error_mm"] = maybe(m.max_preset_contour_error_mm);
   s["max_contour_error_mm"] = maybe(m.max_contour_error_mm);
-  s["max_torque_ratio"] = vector_json(m.max_torque_ratio);
-  s["max_vel_ratio"] = vector_json(m.max_velocity_ratio);
-  s["max_acc_ratio"] = vector_json(m.max_acceleration_ratio);
+  s["max_torque_ratio"] = per_axis_or_null(m.max_torque_ratio);
+  s["max_vel_ratio"] = per_axis_or_null(m.max_velocity_ratio);
+  s["max_acc_ratio"] = per_axis_or_null(m.max_acceleration_ratio);
   s["planned_cycles"] = r.planned_cycles;
   s["residual_vibration_mm"] = maybe(m.residual_vibration_mm);
   s["settling_time_s"] = maybe(m.settling_time_s);

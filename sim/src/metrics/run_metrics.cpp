@@ -50,12 +50,27 @@ ThresholdResult fault_check(const Scenario& scenario, const RunRecord& record) {
 
 ThresholdResult rest_check(const RunRecord& record) {
   ThresholdResult r{"must_end_at_rest", kNotApplicable, kNotApplicable, record.ended_at_rest, ""};
-  r.detail = record.ended_at_rest ? "every joint at rest at the end"
-             : record.end == RunEnd::Timeout
-                 ? "the run had not ended after max_sim_time_s"
-                 : std::string("the run ended (") + run_end_name(record.end) +
-                       ") with a joint still moving";
+  r.detail = record.ended_at_rest            ? "every joint at rest at the end"
+             : record.end == RunEnd::Timeout ? "the run had not ended after max_sim_time_s"
+             : record.t.empty()              ? std::string("not measured: the run ended (") +
+                                      run_end_name(record.end) + ") before its first cycle"
+                                : std::string("the run ended (") + run_end_name(record.end) +
+                                      ") with a joint still moving";
   return r;
+}
+
+// A run that ended before its first cycle (an error while starting, e.g. a bus that never
+// reaches Op) measured nothing: its figures are "not measured", not the zeros they start from,
+// which would pass every threshold.
+void not_measured(RunMetrics& m) {
+  for (robot::Vector6d* v : {&m.max_joint_error_rad, &m.max_controller_frame_joint_error_rad,
+                             &m.max_torque_ratio, &m.max_velocity_ratio, &m.max_acceleration_ratio})
+    v->setConstant(kNotApplicable);
+  for (double* x : {&m.max_joint_error_overall_rad, &m.max_cartesian_error_mm,
+                    &m.max_controller_frame_joint_error_overall_rad,
+                    &m.max_controller_frame_cartesian_error_mm, &m.max_load_side_cartesian_error_mm,
+                    &m.max_preset_contour_error_mm, &m.max_contour_error_mm})
+    *x = kNotApplicable;
 }
 
 Eigen::Vector3d tool(const robot::Vector6d& q) {
@@ -106,9 +121,13 @@ void check_thresholds(const Scenario& scenario, const RunRecord& record, RunMetr
   check(th.max_preset_contour_error_mm, "max_preset_contour_error_mm",
         m.max_preset_contour_error_mm, "mm");
   check(th.max_contour_error_mm, "max_contour_error_mm", m.max_contour_error_mm, "mm");
-  check(th.max_torque_ratio, "max_torque_ratio", m.max_torque_ratio.maxCoeff(), "");
-  check(th.max_vel_ratio, "max_vel_ratio", m.max_velocity_ratio.maxCoeff(), "");
-  check(th.max_acc_ratio, "max_acc_ratio", m.max_acceleration_ratio.maxCoeff(), "");
+  // PropagateNaN: a figure not measured stays so (Eigen's default may skip a NaN).
+  check(th.max_torque_ratio, "max_torque_ratio", m.max_torque_ratio.maxCoeff<Eigen::PropagateNaN>(),
+        "");
+  check(th.max_vel_ratio, "max_vel_ratio", m.max_velocity_ratio.maxCoeff<Eigen::PropagateNaN>(),
+        "");
+  check(th.max_acc_ratio, "max_acc_ratio", m.max_acceleration_ratio.maxCoeff<Eigen::PropagateNaN>(),
+        "");
   check(th.max_residual_vibration_mm, "max_residual_vibration_mm", m.residual_vibration_mm, "mm");
   check(th.max_settling_time_s, "max_settling_time_s", m.settling_time_s, "s");
   check(th.max_duration_s, "max_duration_s", record.duration_s, "s");
@@ -165,6 +184,7 @@ RunMetrics evaluate(const Scenario& scenario, const RunRecord& record) {
   m.max_controller_frame_joint_error_overall_rad =
       m.max_controller_frame_joint_error_rad.maxCoeff();
   preset_ratios(scenario, record, planned, m);
+  if (n == 0) not_measured(m);
   if (record.ended_at_rest && n > 0) {
     const Settling s = settling(record.t, record.command, m.load_tcp_mm);
     m.settling_time_s = s.settling_time_s;

@@ -204,6 +204,47 @@ TEST(RunMetrics, AFigureTheRunCannotGiveFailsItsThreshold) {
   EXPECT_NE(m.thresholds[0].detail.find("not measured"), std::string::npos);
 }
 
+// A run that ended before its first cycle (an error while starting) has no figure: each is NaN,
+// "not measured", and fails its threshold however wide, where the 0 it starts from would pass.
+TEST(RunMetrics, ARunWithoutACycleMeasuredNothing) {
+  RunRecord r;
+  r.end = RunEnd::Error;
+  r.error = "the EtherCAT slaves did not reach Op";
+  Scenario s = scenario_without_path();
+  s.path.source = PathConfig::Source::Joints;
+  s.path.joints.positions = {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Constant(6, 0.1)};
+  for (auto limit :
+       {&Thresholds::max_joint_error_rad, &Thresholds::max_cartesian_error_mm,
+        &Thresholds::max_controller_frame_joint_error_rad,
+        &Thresholds::max_controller_frame_cartesian_error_mm,
+        &Thresholds::max_load_side_cartesian_error_mm, &Thresholds::max_preset_contour_error_mm,
+        &Thresholds::max_contour_error_mm, &Thresholds::max_torque_ratio,
+        &Thresholds::max_vel_ratio, &Thresholds::max_acc_ratio})
+    s.thresholds.*limit = 1e9;
+  const RunMetrics m = evaluate(s, r);
+  for (const robot::Vector6d& v :
+       {m.max_joint_error_rad, m.max_controller_frame_joint_error_rad, m.max_torque_ratio,
+        m.max_velocity_ratio, m.max_acceleration_ratio})
+    EXPECT_TRUE(v.array().isNaN().all()) << v.transpose();
+  for (double x :
+       {m.max_joint_error_overall_rad, m.max_cartesian_error_mm,
+        m.max_controller_frame_joint_error_overall_rad, m.max_controller_frame_cartesian_error_mm,
+        m.max_load_side_cartesian_error_mm, m.max_preset_contour_error_mm, m.max_contour_error_mm,
+        m.settling_time_s, m.residual_vibration_mm, m.demand_rest_s})
+    EXPECT_TRUE(std::isnan(x)) << x;
+  EXPECT_FALSE(m.passed);
+  ASSERT_EQ(m.thresholds.size(), 13u);  // the ten limits, expected_fault, completes, at rest
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_FALSE(m.thresholds[i].passed) << m.thresholds[i].name;
+    EXPECT_EQ(m.thresholds[i].detail.rfind("not measured in this run (", 0), 0u)
+        << m.thresholds[i].detail;
+  }
+  EXPECT_EQ(m.thresholds.back().name, "must_end_at_rest");
+  EXPECT_FALSE(m.thresholds.back().passed);
+  EXPECT_EQ(m.thresholds.back().detail,
+            "not measured: the run ended (error) before its first cycle");
+}
+
 TEST(RunMetrics, MustEndAtRestFailsARunStillMovingAndCanBeTurnedOff) {
   RunRecord r = record(200, 100, 1.0, 0, 0);
   Scenario s = scenario_without_path();

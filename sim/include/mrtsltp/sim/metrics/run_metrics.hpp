@@ -24,7 +24,8 @@ struct ThresholdResult {
   std::string detail;  // one line for a person: what was expected and what happened
 };
 
-// NaN marks a figure that the run cannot give (no intended path, no rest at the end).
+// NaN marks a figure that the run cannot give (no intended path, no rest at the end; every figure
+// of a run that ended before its first cycle).
 struct RunMetrics {
   // Drive frame: |actual - command| per axis (the following error, 0x60F4), and the tool distance.
   robot::Vector6d max_joint_error_rad = robot::Vector6d::Zero();
