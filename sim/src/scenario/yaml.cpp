@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "mrtsltp/io/suggestion.hpp"
 #include "utf8.hpp"
 
 namespace mrtsltp::sim::scenario_detail {
@@ -90,53 +91,11 @@ std::string join_field(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-// Edits (insertions, deletions, substitutions, and swaps of neighbours, the commonest typo) that
-// turn a into b: the optimal string alignment distance.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min(
-          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  }
-  return d[a.size()][b.size()];
-}
-
-// The known key a mistyped one most likely meant: a key that only lacks its unit suffix
-// (`speed` for `speed_mm_s`), else the nearest within a third of its length in edits.
-std::optional<std::string> nearest(const std::string& key, const std::vector<std::string>& known) {
-  for (const std::string& candidate : known) {
-    if (candidate.size() > key.size() && candidate.compare(0, key.size(), key) == 0 &&
-        candidate[key.size()] == '_') {
-      return candidate;
-    }
-  }
-  std::optional<std::string> best;
-  std::size_t best_distance = std::max<std::size_t>(1, key.size() / 3) + 1;
-  for (const std::string& k : known) {
-    // The distance is at least the difference in length: skip without building the table, which
-    // also keeps a huge key from the file from costing time or memory.
-    const std::size_t length_difference =
-        key.size() > k.size() ? key.size() - k.size() : k.size() - key.size();
-    if (length_difference >= best_distance) continue;
-    const std::size_t d = edit_distance(key, k);
-    if (d < best_distance) {
-      best_distance = d;
-      best = k;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 std::string choice_hint(const std::string& word, const std::vector<std::string>& known) {
-  if (const auto near = nearest(word, known)) return "; did you mean '" + *near + "'?";
+  if (std::string suggestion = io::did_you_mean(word, known); !suggestion.empty())
+    return suggestion;
   std::string hint = "; expected one of:";
   for (const std::string& k : known) hint += " " + k;
   return hint;

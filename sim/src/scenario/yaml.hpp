@@ -39,7 +39,7 @@ std::string quoted(const std::string& text);
 std::string number_text(double value);
 
 // "; did you mean 'KNOWN'?" when `word` is close to one of `known` (a typo, or a key without its
-// unit suffix), else "; expected one of: A B C".
+// unit suffix: io::did_you_mean), else "; expected one of: A B C".
 std::string choice_hint(const std::string& word, const std::vector<std::string>& known);
 
 class Map;
