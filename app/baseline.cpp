@@ -6,6 +6,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "mrtsltp/io/suggestion.hpp"
 
 namespace mrtsltp::app {
 
@@ -82,20 +83,9 @@ void Baseline::check_figure_name(const std::string& figure) const {
     }
   }
   if (known.count(figure)) return;
-  // The suggestion: the known figure sharing the longest start with the name, at least 3
-  // characters (the list itself is too long for one message line).
-  std::string nearest;
-  std::size_t longest = 2;
-  for (const std::string& k : known) {
-    std::size_t common = 0;
-    while (common < k.size() && common < figure.size() && k[common] == figure[common]) ++common;
-    if (common > longest) {
-      longest = common;
-      nearest = k;
-    }
-  }
+  // The suggestion as the scenario loader makes it (the list is too long for one message line).
   throw UsageError("--tolerance: '" + figure + "' is not a figure the baseline compares" +
-                   (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") + " (its " +
+                   io::did_you_mean(figure, {known.begin(), known.end()}) + " (its " +
                    std::to_string(known.size()) +
                    " figures are the keys of \"figures\" in its runs.json)");
 }

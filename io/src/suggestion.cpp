@@ -29,7 +29,7 @@ std::optional<std::string> nearest_name(const std::string& word,
                                         const std::vector<std::string>& known) {
   for (const std::string& candidate : known) {
     if (candidate.size() > word.size() && candidate.compare(0, word.size(), word) == 0 &&
-        candidate[word.size()] == '_') {
+        (candidate[word.size()] == '_' || candidate[word.size()] == '.')) {
       return candidate;
     }
   }

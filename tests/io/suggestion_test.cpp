@@ -11,9 +11,13 @@ namespace {
 
 const std::vector<std::string> kKnown = {"speed_mm_s", "accel_mm_s2", "watchdog", "paper-bench"};
 
-TEST(Suggestion, ANameWithoutItsUnitSuffixGetsIt) {
+TEST(Suggestion, ANameWithoutItsUnitSuffixOrPartGetsIt) {
   EXPECT_EQ(nearest_name("speed", kKnown), "speed_mm_s");
   EXPECT_EQ(nearest_name("accel", kKnown), "accel_mm_s2");
+  // A dotted figure of runs.json (`run --tolerance`) without its part.
+  EXPECT_EQ(nearest_name("max_joint_error_rad", {"duration_s", "max_joint_error_rad.overall"}),
+            "max_joint_error_rad.overall");
+  EXPECT_EQ(nearest_name("speed_m", kKnown), std::nullopt) << "a part of a word is no suffix";
 }
 
 TEST(Suggestion, ATypoWithinAThirdOfItsLengthGetsTheNearestName) {

@@ -125,10 +125,18 @@ TEST(Baseline, BadBaselinesAndTolerancesAreRefusedBeforeRunning) {
     const char* tolerance;
     const char* message;
   } unknown[] = {
-      {"max_jont=0.1",
-       "'max_jont' is not a figure the baseline compares; did you mean "
+      // The scenario loader's rule (io::did_you_mean): a near typo, a name without its unit
+      // suffix or its part; nothing for a name that only shares its start.
+      {"max_joint_eror_rad.overall=0.1",
+       "'max_joint_eror_rad.overall' is not a figure the baseline compares; did you mean "
        "'max_joint_error_rad.overall'? (its 2 figures are the keys of \"figures\" in its "
        "runs.json)"},
+      {"max_joint_error_rad=0.1",
+       "'max_joint_error_rad' is not a figure the baseline compares; did you mean "
+       "'max_joint_error_rad.overall'?"},
+      {"max_jont=0.1",
+       "'max_jont' is not a figure the baseline compares (its 2 figures are the keys of "
+       "\"figures\" in its runs.json)"},
       {"duration=0.1",
        "'duration' is not a figure the baseline compares; did you mean "
        "'duration_s'?"},

@@ -9,9 +9,10 @@
 
 namespace mrtsltp::io {
 
-// The known name `word` most likely meant: one that only adds a unit suffix to it (`speed` for
-// `speed_mm_s`), else the nearest within a third of its length in edits (insertions, deletions,
-// substitutions and swaps of neighbours, the commonest typo); none when nothing is that near.
+// The known name `word` most likely meant: one that only adds a unit suffix or a part to it
+// (`speed` for `speed_mm_s`, `max_joint_error_rad` for `max_joint_error_rad.overall`), else the
+// nearest within a third of its length in edits (insertions, deletions, substitutions and swaps of
+// neighbours, the commonest typo); none when nothing is that near.
 std::optional<std::string> nearest_name(const std::string& word,
                                         const std::vector<std::string>& known);
 
