@@ -34,7 +34,7 @@ struct PlanArguments {
   std::string input, output;
   std::string vmax, amax;
   std::string lookahead = "auto";
-  std::string blend = planner::blend_name(planner::Blend::Paper);
+  std::string blend = planner::blend_name(planner::PlannerOptions{}.blend);
   double period = 0.001;
   int filter_taps = 0;
   std::string max_jerk;  // chooses filter_taps from a jerk limit
@@ -118,7 +118,7 @@ int parse_lookahead(const std::string& text) {
 
 planner::Blend parse_blend(const std::string& text) {
   if (const auto blend = planner::blend_named(text)) return *blend;
-  throw UsageError("--blend: expected paper, got " + io::quoted(text));
+  throw UsageError("--blend: expected geometric or paper, got " + io::quoted(text));
 }
 
 // "V" or "V1,V2,...,VN" -> one value per axis.
@@ -329,8 +329,9 @@ void add_plan_command(CLI::App& root) {
                   "depends on it (the braking distance), at most 8192 segments")
       ->capture_default_str();
   cmd->add_option("--blend", args->blend,
-                  "the transition at each corner: paper, the paper's parabola at constant speed\n"
-                  "(the only one so far)")
+                  "the transition at each corner: geometric, as wide as the segments (and\n"
+                  "--corner-tolerance) allow, its speed changing within it; or paper, the\n"
+                  "paper's parabola at constant speed, whose size is tied to that speed")
       ->capture_default_str();
   add_number_option(*cmd, "--period", args->period, kPeriodRange, "interpolation period T, s");
   add_integer_option(*cmd, "--filter-taps", args->filter_taps, kFilterTapsRange,

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "block.hpp"
+#include "geometric_blend.hpp"
 #include "lookahead.hpp"
 #include "scaled_transition.hpp"
 #include "segment_window.hpp"
@@ -41,12 +42,14 @@ void validate(const PlannerOptions& options) {
 const char* blend_name(Blend blend) {
   switch (blend) {
     case Blend::Paper: return "paper";
+    case Blend::Geometric: return "geometric";
   }
   return "?";
 }
 
 std::optional<Blend> blend_named(const std::string& name) {
-  if (name == blend_name(Blend::Paper)) return Blend::Paper;
+  for (const Blend blend : {Blend::Paper, Blend::Geometric})
+    if (name == blend_name(blend)) return blend;
   return std::nullopt;
 }
 
@@ -79,6 +82,12 @@ class RealtimePlanner::Impl {
   double speed_cap(const Slot& s) const { return caps_.of(s.feed, s.geometry.max_velocity); }
   // Plans the front segment's block from `start_speed_sq` at `start_offset` along the segment.
   void plan_block(double start_speed_sq, double start_offset);
+  void plan_blend(double entry_speed_sq, int k, double u_start = 0);
+  void resume_blend_at(std::int64_t sample);
+  void stop_in_transition(double tau);
+  void rest_inside_blend(std::int64_t sample);
+  // Where the next segment's block starts after the front segment's transition as committed.
+  double transition_end_radius() const;
   // Drops the finished front segment and starts the next block, or comes to rest (Idle, Stopped
   // or Done): after the transition as planned, or after `duration` ending at `end_speed` (a
   // scaled transition).
@@ -252,20 +261,47 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
                                                         : std::chrono::steady_clock::time_point{};
   const int k = window_.window_size();
   const double front_bound = window_.reverse_pass(k, caps_);
-  const WindowSegment front_segment = window_.window_segment(0, k, caps_);
+  const bool geometric = options_.blend == Blend::Geometric && k > 1 && front.end_corner.leg > 0;
+  // With the geometric blend, a front segment that ends the window rests before its end
+  // (SegmentWindow::rest_leg); once there, it waits for positions (Idle) until it can go on.
+  const double rest_leg = k == 1 ? window_.rest_leg(0) : 0.0;
+  if (rest_leg > 0 && start_speed_sq == 0 && start_offset >= front.geometry.length - rest_leg) {
+    block_.start_offset = start_offset;
+    hold_at(front.start + front.geometry.direction * start_offset, BlockState::Idle);
+    return;
+  }
+  WindowSegment front_segment = window_.window_segment(0, k, caps_);
+  if (options_.blend == Blend::Geometric) {
+    // The blend's legs are fixed: the straight part ends where the blend begins (or where the
+    // window's end rests, or at the corner point of collinear segments), at any speed.
+    front_segment.length -= geometric ? front.end_corner.leg : rest_leg;
+    front_segment.end_radius_per_speed_sq = 0;
+  }
   const double end_speed_sq =
       forward_bound(front_segment, start_speed_sq, start_offset, front_bound);
 
-  const double end_radius = front_segment.end_radius_per_speed_sq * end_speed_sq;
+  const double end_radius = options_.blend == Blend::Geometric
+                                ? (geometric ? front.end_corner.leg : rest_leg)
+                                : front_segment.end_radius_per_speed_sq * end_speed_sq;
   const double straight_length = front.geometry.length - start_offset - end_radius;
   block_.straight = plan_straight(straight_length, start_speed_sq, end_speed_sq, speed_cap(front),
                                   front.geometry.max_acceleration);
-  // A stop that ends within this segment: no transition; the block ends at rest.
-  const bool stops_in_segment = caps_.stop && block_.straight.length < straight_length;
+  // A stop that ends within this segment: no transition; the block ends at rest (for a geometric
+  // blend also where it begins: a traversal from rest to rest would never end).
+  const bool stops_in_segment =
+      rest_leg > 0 || (caps_.stop && (block_.straight.length < straight_length ||
+                                      (geometric && end_speed_sq == 0)));
   block_.corner_speed = stops_in_segment ? 0.0 : std::sqrt(end_speed_sq);
-  block_.transition_time = k > 1 ? transition_duration(front.end_corner, block_.corner_speed) : 0.0;
+  block_.end_leg = 0;
+  block_.transition_time = 0;
+  if (geometric && !stops_in_segment) {
+    plan_blend(end_speed_sq, k);
+  } else if (options_.blend == Blend::Paper && k > 1) {
+    block_.transition_time = transition_duration(front.end_corner, block_.corner_speed);
+  }
   block_.start_offset = start_offset;
   block_.state = stops_in_segment ? BlockState::StraightToRest : BlockState::Straight;
+  block_.rest_for_stop = stops_in_segment && rest_leg == 0;
   command_answered(current_time_);
   if (options_.measure_replan_time) {
     replan_stats_.add(
@@ -273,23 +309,81 @@ void RealtimePlanner::Impl::plan_block(double start_speed_sq, double start_offse
   }
 }
 
+// The knots of the geometric blend at the front segment's end corner, entered at entry_speed_sq
+// at u_start (0, or where a stop left it at rest). Under a stop its caps are 0: the knots brake as
+// hard as the axes allow and the traversal may end at rest inside the curve (BlendKnots::last).
+void RealtimePlanner::Impl::plan_blend(double entry_speed_sq, int k, double u_start) {
+  const Slot& front = window_.slot(0);
+  const double next_bound = k > 2 ? window_.slot(1).end_bound : 0.0;
+  const GeometricBlend blend(front.geometry, front.end_corner, limits_);
+  block_.end_leg = front.end_corner.leg;
+  block_.knots = blend.plan(entry_speed_sq, window_.knot_caps(0, caps_),
+                            window_.blend_exit_bound(0, k, next_bound), u_start);
+  block_.transition_time = blend.duration(block_.knots);
+}
+
+// A resume where a stop left the robot at rest inside a geometric blend: its rest from there, as
+// a new traversal from rest (the one planned under the stop was braking to rest).
+void RealtimePlanner::Impl::resume_blend_at(std::int64_t sample) {
+  const int k = window_.window_size();
+  window_.reverse_pass(k, caps_);
+  block_.clock.start_at(sample);
+  block_.straight = StraightProfile{};
+  block_.corner_speed = 0;
+  plan_blend(0, k, block_.stop_u);
+  block_.state = BlockState::Transition;
+  command_answered(current_time_);
+}
+
+// The geometric blend's knots, planned under a stop, end at rest inside the curve: hold there, or
+// go on from there at once if a resume came while it braked.
+void RealtimePlanner::Impl::rest_inside_blend(std::int64_t sample) {
+  stop_in_transition(block_.transition_time);
+  if (!caps_.stop) resume_blend_at(sample);
+}
+
+// At rest inside the transition, at `tau` of its traversal: hold there until a resume.
+void RealtimePlanner::Impl::stop_in_transition(double tau) {
+  Block& b = block_;
+  const Slot& front = window_.slot(0);
+  if (b.geometric()) {
+    const GeometricBlend blend(front.geometry, front.end_corner, limits_);
+    const GeometricBlend::State state = blend.state_at(b.knots, tau);
+    b.stop_u = state.u;
+    blend.position(window_.end_point(0), state, b.hold);
+  } else {
+    transition_position(window_.end_point(0), front.geometry, front.end_corner, b.corner_speed, tau,
+                        b.hold);
+  }
+  b.state = BlockState::StoppedInTransition;
+}
+
 void RealtimePlanner::Impl::advance_block() {
-  const double end_speed = block_.corner_speed;
-  const double end_radius =
-      end_speed > 0 ? transition_radius(window_.slot(0).end_corner, end_speed) : 0.0;
-  advance_block(block_.straight.duration() + block_.transition_time, end_speed, end_radius);
+  advance_block(block_.straight.duration() + block_.transition_time, block_.exit_speed(),
+                transition_end_radius());
+}
+
+double RealtimePlanner::Impl::transition_end_radius() const {
+  if (options_.blend == Blend::Geometric) return block_.end_leg;  // 0: no blend at this corner
+  return block_.corner_speed > 0
+             ? transition_radius(window_.slot(0).end_corner, block_.corner_speed)
+             : 0.0;
 }
 
 void RealtimePlanner::Impl::advance_block(double duration, double end_speed, double end_radius) {
   window_.drop_front();
   if (window_.count() == 0) {
+    block_.start_offset = 0;
+    block_.hold = window_.last_point();
     block_.state = window_.finished() ? BlockState::Done : BlockState::Idle;
     return;
   }
   block_.clock.shift(duration);
   if (caps_.stop && end_speed == 0) {
-    block_.start_offset = 0;
-    hold_at(window_.slot(0).start, BlockState::Stopped);  // stopped exactly at the corner point
+    // Stopped where the transition ended: the corner point, or a geometric blend's end.
+    block_.start_offset = end_radius;
+    const Slot& front = window_.slot(0);
+    hold_at(front.start + front.geometry.direction * end_radius, BlockState::Stopped);
     return;
   }
   plan_block(end_speed * end_speed, end_radius);
@@ -333,9 +427,15 @@ void RealtimePlanner::Impl::replan_straight_at(std::int64_t sample) {
 // itself off the braking parabola by rounding, so no re-plan from it both ends at rest and keeps
 // A_max. Without this case that test and the seed's fail. Kept as planned, the block ends exactly
 // at rest.
+// The same holds for a block braking to rest under a stop (only a resume changes it) and, with
+// the geometric blend, for one braking to rest where the window ends before its segment's end
+// (SegmentWindow::rest_leg): the soak found the same excess there (seed 1 000 201, an override
+// while braking to a stop before a blend: the blend was entered at 7e-20 and, capped at that
+// entry under the stop, would have taken 3e5 s after the resume).
 bool RealtimePlanner::Impl::forced_to_rest(double local) const {
-  return block_.state == BlockState::Straight && window_.window_size() == 1 &&
-         block_.straight.brakes_to_rest_from(local);
+  if (!block_.straight.brakes_to_rest_from(local)) return false;
+  if (block_.state == BlockState::Straight) return window_.window_size() == 1;
+  return block_.state == BlockState::StraightToRest && (caps_.stop || !block_.rest_for_stop);
 }
 
 double RealtimePlanner::Impl::corner_cap() const {
@@ -346,9 +446,15 @@ double RealtimePlanner::Impl::corner_cap() const {
 
 ScaledTransition::End RealtimePlanner::Impl::advance_scaled(double local) {
   const Slot& front = window_.slot(0);
-  const ScaledTransition::Parabola parabola{front.geometry, front.end_corner, block_.corner_speed,
-                                            block_.transition_time};
-  const double target = std::min(1.0, corner_cap() / block_.corner_speed);
+  const double target = std::min(1.0, corner_cap() / block_.transition_peak_speed());
+  if (block_.geometric()) {
+    const GeometricBlend blend(front.geometry, front.end_corner, limits_);
+    const ScaledTransition::BlendTraversal traversal(blend, block_.knots, axes());
+    return block_.scaled.advance(local, target, traversal, limits_.max_acceleration,
+                                 options_.period);
+  }
+  const ScaledTransition::Parabola parabola(front.geometry, front.end_corner, block_.corner_speed,
+                                            block_.transition_time);
   return block_.scaled.advance(local, target, parabola, limits_.max_acceleration, options_.period);
 }
 
@@ -360,21 +466,27 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   if (b.state == BlockState::Idle && window_.count() == 0 && window_.finished())
     b.state = BlockState::Done;
   if (b.state == BlockState::StoppedInTransition && !caps_.stop) {
-    b.state = BlockState::ScaledTransition;  // resume inside the transition it stopped in
-    b.scaled.resume_at(b.clock.local_time(sample));
+    // Resume inside the transition it stopped in: the paper's parabola with the time scale that
+    // stopped it, the geometric blend with a traversal re-planned from rest.
+    if (b.geometric()) {
+      resume_blend_at(sample);
+    } else {
+      b.state = BlockState::ScaledTransition;
+      b.scaled.resume_at(b.clock.local_time(sample));
+    }
   }
   if ((b.state == BlockState::Idle && window_.count() > 0 && !caps_.stop) ||
       (b.state == BlockState::Stopped && !caps_.stop)) {
     // Start from rest now (not when the previous block ended): after waiting for positions, or on
     // resume after a stop, from where the robot stands.
-    const double offset = b.state == BlockState::Stopped ? b.start_offset : 0.0;
     b.clock.start_at(sample);
-    plan_block(0, offset);
+    plan_block(0, b.start_offset);
   }
   // Re-plan the straight part being executed when more of the path became known than when it was
   // planned (the window's end moved), or a command arrived and can change it.
   if (b.on_straight() && b.clock.local_time(sample) < b.straight.duration()) {
-    if (window_.grew_since_short_plan() ||
+    const bool stopping = b.state == BlockState::StraightToRest && caps_.stop;  // more positions
+    if ((window_.grew_since_short_plan() && !stopping) ||                       // do not change it
         (command_pending_ && !forced_to_rest(b.clock.local_time(sample)))) {
       replan_straight_at(sample);
     } else if (command_pending_) {
@@ -390,14 +502,14 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
     if (b.state == BlockState::Straight && local >= b.straight.duration()) {
       b.state = BlockState::Transition;
       if (observer_ != nullptr && window_.count() > 1) {
-        const double leg = transition_radius(window_.slot(0).end_corner, b.corner_speed);
+        const double leg = transition_end_radius();
         observer_->transition_begun({window_.segments_completed(), leg, leg});
       }
     }
     const double transition_end = b.straight.duration() + b.transition_time;
-    if (b.state == BlockState::Transition && command_pending_ && b.corner_speed > 0 &&
-        corner_cap() < b.corner_speed && local < transition_end) {
-      // A command that lowers the speed arrived during the transition: brake on its parabola.
+    if (b.state == BlockState::Transition && command_pending_ && b.transition_peak_speed() > 0 &&
+        corner_cap() < b.transition_peak_speed() && local < transition_end) {
+      // A command that lowers the speed arrived during the transition: brake along it.
       b.state = BlockState::ScaledTransition;
       b.scaled.begin(local, local - b.straight.duration());
     }
@@ -405,24 +517,28 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
       command_answered(t);
       const ScaledTransition::End end = advance_scaled(local);
       if (end == ScaledTransition::End::Transition) {
-        const double radius =
-            transition_radius(window_.slot(0).end_corner, b.corner_speed);  // as committed
-        advance_block(b.scaled.local(), b.corner_speed * b.scaled.sigma(), radius);
+        if (b.geometric() && b.knots.last() < kBlendPieces) {
+          rest_inside_blend(sample);
+        } else {
+          advance_block(b.scaled.local(), b.exit_speed() * b.scaled.sigma(),
+                        transition_end_radius());  // as committed
+        }
         continue;
       }
       if (end == ScaledTransition::End::AtRest) {
-        const Slot& front = window_.slot(0);
-        transition_position(window_.end_point(0), front.geometry, front.end_corner, b.corner_speed,
-                            b.scaled.tau(), b.hold);
-        b.state = BlockState::StoppedInTransition;
+        stop_in_transition(b.scaled.tau());
         continue;
       }
     }
     if (b.state == BlockState::Transition && local >= transition_end) {
-      advance_block();
+      if (b.geometric() && b.knots.last() < kBlendPieces) {
+        rest_inside_blend(sample);
+      } else {
+        advance_block();
+      }
       continue;
     }
-    path_speed_ = b.position(window_.slot(0), window_.end_point(0), local, out);
+    path_speed_ = b.position(window_.slot(0), window_.end_point(0), limits_, local, out);
     return PlannerStatus::Working;
   }
   path_speed_ = 0;
@@ -434,7 +550,7 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   if (b.state == BlockState::Idle) {
     // At rest where the front segment starts: the first position before any motion (a stop at
     // t = 0 holds it), or the last known position while starved (then the ring is empty).
-    out = window_.count() > 0 ? window_.slot(0).start : window_.last_point();
+    out = window_.count() > 0 ? b.hold : window_.last_point();
     return caps_.stop ? PlannerStatus::Stopped : PlannerStatus::Starved;
   }
   // At the end: exactly the last position given, even when it was merged into the one before

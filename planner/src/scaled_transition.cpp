@@ -6,15 +6,30 @@
 
 namespace mrtsltp::planner {
 
-void ScaledTransition::rate_bounds(const Parabola& parabola,
+void ScaledTransition::Parabola::derivatives(double tau, Eigen::Index j, double& velocity,
+                                             double& acceleration) const {
+  acceleration = corner_.accel * corner_.accel_direction[j];  // A_t,j
+  velocity = speed_ * in_.direction[j] + acceleration * tau;  // v_t R_ij + A_t,j tau
+}
+
+void ScaledTransition::BlendTraversal::derivatives(double tau, Eigen::Index j, double& velocity,
+                                                   double& acceleration) const {
+  if (tau != state_tau_) {
+    state_ = blend_.state_at(knots_, tau);
+    state_tau_ = tau;
+  }
+  velocity = blend_.axis_velocity(state_, j);
+  acceleration = blend_.axis_acceleration(state_, j);
+}
+
+void ScaledTransition::rate_bounds(const Traversal& traversal,
                                    const Eigen::VectorXd& max_acceleration, double tau,
                                    double sigma, double& lo, double& hi) {
-  const Corner& corner = parabola.corner;
   lo = -std::numeric_limits<double>::infinity();
   hi = std::numeric_limits<double>::infinity();
-  for (Eigen::Index j = 0; j < parabola.in.direction.size(); ++j) {
-    const double accel = corner.accel * corner.accel_direction[j];
-    const double slope = parabola.speed * parabola.in.direction[j] + accel * tau;  // p'_j(tau)
+  for (Eigen::Index j = 0; j < traversal.axes(); ++j) {
+    double slope, accel;  // p'_j(tau), p''_j(tau)
+    traversal.derivatives(tau, j, slope, accel);
     if (slope == 0) continue;
     const double a = (-max_acceleration[j] - accel * sigma * sigma) / slope;
     const double b = (max_acceleration[j] - accel * sigma * sigma) / slope;
@@ -26,7 +41,7 @@ void ScaledTransition::rate_bounds(const Parabola& parabola,
 }
 
 ScaledTransition::End ScaledTransition::advance(double local, double target,
-                                                const Parabola& parabola,
+                                                const Traversal& traversal,
                                                 const Eigen::VectorXd& max_acceleration,
                                                 double period) {
   const double span = local - local_;
@@ -38,7 +53,7 @@ ScaledTransition::End ScaledTransition::advance(double local, double target,
     // and sigma), the smaller of the two, and sigma changing by at most 0.05 per step.
     auto rate_at = [&](double tau, double sigma) {
       double lo, hi;
-      rate_bounds(parabola, max_acceleration, tau, sigma, lo, hi);
+      rate_bounds(traversal, max_acceleration, tau, sigma, lo, hi);
       const double step_limit = 0.05 / h;
       if (sigma_ > target) return std::max({0.9 * lo, (target - sigma_) / h, -step_limit});
       if (sigma_ < target) return std::min({0.9 * hi, (target - sigma_) / h, step_limit});
@@ -55,11 +70,11 @@ ScaledTransition::End ScaledTransition::advance(double local, double target,
       end = End::AtRest;
     }
     const double advance = sigma_ * dt + 0.5 * rate * dt * dt;
-    if (tau_ + advance >= parabola.duration) {  // the parabola ends within this step
-      const double left = parabola.duration - tau_;
+    if (tau_ + advance >= traversal.duration()) {  // the transition ends within this step
+      const double left = traversal.duration() - tau_;
       // The root of sigma dt + rate dt^2 / 2 = left, in the form that does not cancel.
       dt = 2 * left / (sigma_ + std::sqrt(std::max(0.0, sigma_ * sigma_ + 2 * rate * left)));
-      tau_ = parabola.duration;
+      tau_ = traversal.duration();
       sigma_ = std::max(0.0, sigma_ + rate * dt);
       local_ += i * h + dt;
       return End::Transition;

@@ -1,6 +1,7 @@
 #include "segment_window.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace mrtsltp::planner {
 
@@ -10,6 +11,7 @@ SegmentWindow::SegmentWindow(const AxisLimits& limits, const PlannerOptions& opt
       adaptive_(options.lookahead == kAdaptiveLookahead),
       lookahead_(options.lookahead),
       corner_tolerance_(options.corner_tolerance),
+      blend_(options.blend),
       incremental_reverse_pass_(options.incremental_reverse_pass),
       last_point_(start),
       final_position_(start) {
@@ -49,25 +51,74 @@ void SegmentWindow::drop_front() {
   ++segments_completed_;
 }
 
+double SegmentWindow::corner_speed_sq_cap(int j, const SpeedCaps& caps) const {
+  const Slot& s = slot(j);
+  const Slot& next = slot(j + 1);
+  // 2.3: the transition speed is capped by both segments.
+  const double cap = std::min(caps.of(s.feed, s.geometry.max_velocity),
+                              caps.of(next.feed, next.geometry.max_velocity));
+  return cap * cap;
+}
+
+KnotCaps SegmentWindow::knot_caps(int j, const SpeedCaps& caps) const {
+  const double feed = std::min(caps.of_feed(slot(j).feed), caps.of_feed(slot(j + 1).feed));
+  const double scale = caps.velocity_scale();
+  return {feed * feed, scale * scale};
+}
+
 WindowSegment SegmentWindow::window_segment(int j, int k, const SpeedCaps& caps) const {
   const Slot& s = slot(j);
   WindowSegment w;
   w.length = s.geometry.length;
   w.accel = s.geometry.max_acceleration;
   if (j + 1 < k) {
-    const Slot& next = slot(j + 1);
-    // 2.3: the transition speed is capped by both segments.
-    const double cap = std::min(caps.of(s.feed, s.geometry.max_velocity),
-                                caps.of(next.feed, next.geometry.max_velocity));
     w.end_radius_per_speed_sq = s.end_corner.radius_per_speed_sq;
-    w.end_speed_sq_cap = std::min(s.end_corner.geometric_speed_sq_cap, cap * cap);
+    w.end_speed_sq_cap =
+        std::min(s.end_corner.geometric_speed_sq_cap, corner_speed_sq_cap(j, caps));
   }
   return w;  // the window's last segment ends at rest: c = 0, cap 0
 }
 
+double SegmentWindow::rest_leg(int j) const {
+  if (blend_ != Blend::Geometric || (!adaptive_ && lookahead_ == 1)) return 0;
+  if (j + 1 < count_) return slot(j).end_corner.leg;
+  return finished_ ? 0.0 : slot(j).geometry.length / 2;
+}
+
+double SegmentWindow::straight_length(int j, int k) const {
+  const double start_leg = j > 0 ? slot(j - 1).end_corner.leg : 0.0;
+  const double end_leg = j + 1 < k ? slot(j).end_corner.leg : rest_leg(j);
+  // Each leg is at most half of the segment (describe_corner); max() only guards the rounding.
+  return std::max(slot(j).geometry.length - start_leg - end_leg, 0.0);
+}
+
+double SegmentWindow::blend_exit_bound(int j, int k, double next_bound) const {
+  return next_bound + 2 * slot(j + 1).geometry.max_acceleration * straight_length(j + 1, k);
+}
+
+double SegmentWindow::bound_before(int j, int k, const SpeedCaps& caps, const WindowSegment& before,
+                                   const WindowSegment& after, double bound) const {
+  if (blend_ == Blend::Paper) {
+    return reverse_bound(after, before.end_radius_per_speed_sq, before.end_speed_sq_cap, bound);
+  }
+  const Slot& s = slot(j - 1);
+  const GeometricBlend blend(s.geometry, s.end_corner, limits_);
+  return blend.entry_bound(knot_caps(j - 1, caps), blend_exit_bound(j - 1, k, bound));
+}
+
+double SegmentWindow::ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment) const {
+  if (blend_ == Blend::Paper) return segment.end_speed_sq_cap;
+  const Slot& s = slot(j);
+  const GeometricBlend blend(s.geometry, s.end_corner, limits_);
+  return blend.entry_bound(knot_caps(j, caps), std::numeric_limits<double>::infinity());
+}
+
 double SegmentWindow::reverse_pass(int k, const SpeedCaps& caps) {
   const double bound = propagate(k, caps);
-  const bool short_window = adaptive_ ? final_corner_ < segments_completed_ : k < lookahead_;
+  // Adaptive, the plan is final once the front segment's end corner is (for the paper's blend; the
+  // geometric blend's knots also depend on the bound of the corner after it).
+  const std::int64_t needed = segments_completed_ + (blend_ == Blend::Geometric ? 1 : 0);
+  const bool short_window = adaptive_ ? final_corner_ < needed : k < lookahead_;
   since_pass_ = short_window && !finished_ ? SincePass::Short : SincePass::Full;
   return bound;
 }
@@ -88,13 +139,12 @@ double SegmentWindow::propagate(int k, const SpeedCaps& caps) {
   WindowSegment after = window_segment(k - 1, k, caps);
   for (int j = k - 1; j >= 1; --j) {
     const WindowSegment before = window_segment(j - 1, k, caps);
-    bound = reverse_bound(after, before.end_radius_per_speed_sq, before.end_speed_sq_cap, bound);
+    bound = bound_before(j, k, caps, before, after, bound);
     const std::int64_t corner = segments_completed_ + j - 1;
     if (seek_final && corner <= final_corner_) seek_final = false;  // known already
-    if (seek_final &&
-        (bound == before.end_speed_sq_cap ||
-         (j + 1 < k && bound == reverse_bound(after, before.end_radius_per_speed_sq,
-                                              before.end_speed_sq_cap, after.end_speed_sq_cap)))) {
+    if (seek_final && (bound == ceiling(j - 1, caps, before) ||
+                       (j + 1 < k && bound == bound_before(j, k, caps, before, after,
+                                                           ceiling(j, caps, after))))) {
       final_corner_ = corner;  // see update_bounds
       seek_final = false;
     }

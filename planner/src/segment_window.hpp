@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometric_blend.hpp"
 #include "lookahead.hpp"
 #include "mrtsltp/planner/limits.hpp"
 #include "mrtsltp/planner/realtime.hpp"
@@ -43,9 +44,12 @@ class SegmentWindow {
   int count() const { return count_; }  // segments in the ring
   bool adaptive() const { return adaptive_; }
   // No more segments needed now: the ring is full, or (adaptive) the next two blocks' bounds are
-  // final.
+  // final; for the geometric blend the next three, since a block's blend also needs the bound of
+  // the corner after it, and a segment that its two blends cover entirely has no straight part
+  // left in which to re-plan once more positions arrive.
   bool full() const {
-    return count_ == capacity() || (adaptive_ && final_corner_ >= segments_completed_ + 1);
+    const int blocks = blend_ == Blend::Geometric ? 2 : 1;
+    return count_ == capacity() || (adaptive_ && final_corner_ >= segments_completed_ + blocks);
   }
   // k, the segments MSLTP plans over: the fixed k (or fewer while the ring holds fewer), or all.
   int window_size() const { return adaptive_ ? count_ : std::min(count_, lookahead_); }
@@ -73,8 +77,28 @@ class SegmentWindow {
   // The front segment is done.
   void drop_front();
 
-  // The scalars MSLTP needs of segment j of a window of k segments under the caps.
+  // The scalars MSLTP needs of segment j of a window of k segments under the caps (for the paper's
+  // blend; the geometric blend's straight parts are what its fixed legs leave, straight_length).
   WindowSegment window_segment(int j, int k, const SpeedCaps& caps) const;
+  // The cap on the speed^2 at segment j's end corner under the caps (2.3: both segments' caps),
+  // and the geometric blend's caps there.
+  double corner_speed_sq_cap(int j, const SpeedCaps& caps) const;
+  KnotCaps knot_caps(int j, const SpeedCaps& caps) const;
+  // Geometric blend: the length of segment j's straight part in a window of k segments, between
+  // the legs of its two corners (the first segment's start corner included: the block's offset).
+  double straight_length(int j, int k) const;
+  // Geometric blend: how far before its end the window's last segment j comes to rest. Not at its
+  // end point as for the paper's blend: a later window blends that corner with a leg fixed by the
+  // geometry, and its path does not pass the corner point, so resting there would not be a plan
+  // of the later window (the sliding window's safety, lookahead.hpp, needs it to be). Resting
+  // where that blend begins is: at the leg when the next segment is known, at half the segment
+  // (the longest a leg can be) when not. 0 at the stream's end, and with a fixed k = 1, whose
+  // windows never hold a corner: every corner is then passed at rest, as for the paper's blend.
+  double rest_leg(int j) const;
+  // Geometric blend: the bound on the speed^2 where the blend at segment j's end corner ends, from
+  // the bound at the end corner of segment j + 1 (`next_bound`; 0 when that one ends the window):
+  // the straight part between them can brake at A_max from there.
+  double blend_exit_bound(int j, int k, double next_bound) const;
   // Reverse pass (2.4) over the window of the first k segments; returns U at the front segment's
   // end corner. Remembers the window, for the next pass and for grew_since_short_plan().
   double reverse_pass(int k, const SpeedCaps& caps);
@@ -100,6 +124,13 @@ class SegmentWindow {
   enum class SincePass { Full, Short, ShortThenGrown };
 
   int capacity() const { return static_cast<int>(slots_.size()); }
+  // The reverse step of 2.4: the bound at the end corner of segment j - 1 from `bound` at the end
+  // corner of segment j, for either blend (before, after: window_segment of j - 1 and j, which
+  // the paper's step reads), and the largest bound the end corner of segment j can have whatever
+  // follows (`segment`'s cap for the paper's blend).
+  double bound_before(int j, int k, const SpeedCaps& caps, const WindowSegment& before,
+                      const WindowSegment& after, double bound) const;
+  double ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment) const;
   // The reverse pass over the first k segments, without changing since_pass_ (see reverse_pass).
   double propagate(int k, const SpeedCaps& caps);
   Slot& mutable_slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
@@ -108,6 +139,7 @@ class SegmentWindow {
   bool adaptive_;
   int lookahead_;
   double corner_tolerance_;
+  Blend blend_;
   bool incremental_reverse_pass_;
   std::vector<Slot> slots_;  // the ring, k + 1 slots
   int front_ = 0;

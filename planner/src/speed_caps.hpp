@@ -17,6 +17,10 @@ struct SpeedCaps {
     if (stop) return 0;
     return std::min(feed_override * feed, std::min(1.0, feed_override) * max_velocity);
   }
+  // The two parts of that cap apart: the feed's, and the factor on V_max (whose per-axis form the
+  // geometric blend applies along its curve).
+  double of_feed(double feed) const { return stop ? 0 : feed_override * feed; }
+  double velocity_scale() const { return stop ? 0 : std::min(1.0, feed_override); }
 };
 
 }  // namespace mrtsltp::planner

@@ -32,6 +32,10 @@ struct Corner {
   double accel = 0;                   // A_p, generalized acceleration of the transition
   double radius_per_speed_sq = 0;     // c = ||dR|| / (2 A_p), so that L_s = c v_t^2 (eq. 10)
   double geometric_speed_sq_cap = 0;  // largest v_t^2 allowed by the geometry (see describe_corner)
+  // The legs of the geometric blend (geometric_blend.hpp), which do not depend on the speed: the
+  // paper's bound L_s <= min(L_i, L_{i+1}) / 2 and the corner tolerance, l ||dR|| / 4 <= tolerance;
+  // 0 when the segments are collinear.
+  double leg = 0;
 };
 
 // Fills `out` (its accel_direction must already have the axes' size) for the corner between
@@ -39,6 +43,7 @@ struct Corner {
 // (section 2.3, so adjacent transitions never overlap) and, when `corner_tolerance` is finite,
 // keeps the corner deviation L_s ||dR|| / 4 <= corner_tolerance. Identical directions (dR = 0, the
 // special case of 2.3) give c = 0 and no geometric cap: the segments join without a transition.
+// `leg` is the largest radius that both bounds allow, the geometric blend's.
 void describe_corner(const Segment& in, const Segment& out_segment, const AxisLimits& limits,
                      double corner_tolerance, Corner& out);
 

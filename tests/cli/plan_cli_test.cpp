@@ -139,7 +139,7 @@ const BadCsv kBadInputs[] = {
     {"ZeroWindow", "q1\n0\n1\n", "--vmax 1 --amax 1 --lookahead 0",
      "--lookahead: expected auto or a whole number of segments from 1 to 1048576, got '0'"},
     {"UnknownBlend", "q1\n0\n1\n", "--vmax 1 --amax 1 --blend smooth",
-     "--blend: expected paper, got 'smooth'"},
+     "--blend: expected geometric or paper, got 'smooth'"},
     {"ZeroPeriod", "q1\n0\n1\n", "--vmax 1 --amax 1 --period 0",
      "--period: '0' is not a finite number >= 1e-06 and <= 1"},
     {"TooManySamples", "q1\n0\n1000\n", "--vmax 1e-3 --amax 1 --max-samples 1000",

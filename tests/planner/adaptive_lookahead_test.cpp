@@ -122,10 +122,14 @@ TEST(AdaptiveLookahead, RandomPathsWithinHalfAPercentOfAWindowOf2000) {
       q = dense_curve(n * 4, 0.5 + u(rng), 1 + 2 * u(rng));
       for (auto& p : q) p += Eigen::VectorXd::Constant(6, 1e-4 * (u(rng) - 0.5));
     }
-    const auto adaptive = run_planner(limits, with_lookahead(kAdaptiveLookahead), q);
-    const auto wide = run_planner(limits, with_lookahead(2000), q);
+    PlannerOptions adaptive_options = with_lookahead(kAdaptiveLookahead);
+    PlannerOptions wide_options = with_lookahead(2000);
+    // Every other seed with the geometric blend, whose window needs one corner more.
+    adaptive_options.blend = wide_options.blend = seed % 2 ? Blend::Geometric : Blend::Paper;
+    const auto adaptive = run_planner(limits, adaptive_options, q);
+    const auto wide = run_planner(limits, wide_options, q);
     EXPECT_LE(duration(adaptive, 1e-3), duration(wide, 1e-3) * 1.005) << "seed " << seed;
-    expect_valid(limits, with_lookahead(kAdaptiveLookahead), q, adaptive);
+    expect_valid(limits, adaptive_options, q, adaptive);
     if (HasFailure()) return;
   }
 }

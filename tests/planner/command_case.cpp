@@ -19,7 +19,7 @@ Eigen::VectorXd random_vector(std::mt19937_64& rng, int n, double scale) {
 
 }  // namespace
 
-CommandCase random_command_case(std::uint64_t seed) {
+CommandCase random_command_case(std::uint64_t seed, Blend blend) {
   std::uniform_real_distribution<double> u(0, 1);
   std::mt19937_64 rng(seed);
   const int n = 1 + static_cast<int>(seed % 6);
@@ -30,6 +30,7 @@ CommandCase random_command_case(std::uint64_t seed) {
                 {},
                 seed % 4 == 0 ? 1 + static_cast<int>(seed % 30) : 0};
   c.options.lookahead = 1 + static_cast<int>(seed % 12);
+  c.options.blend = blend;
   if (seed % 4 == 0) c.options.corner_tolerance = 0.01;
   c.points.push_back(random_vector(rng, n, 1));
   const int m = 3 + static_cast<int>(u(rng) * 20);

@@ -24,9 +24,12 @@ struct CommandCase {
   int filter_taps = 0;  // > 0: the run is also checked through an S-filter of this many taps
 };
 
+// Both blends, for the tests that run each case with each (the seeds draw the same case).
+inline constexpr Blend kBlends[] = {Blend::Paper, Blend::Geometric};
+
 // 1 to 6 axes, a fixed window of 1 to 12 segments, a corner tolerance for one seed in four,
-// reversals and tiny segments among the points; up to 8 commands, ending resumed.
-CommandCase random_command_case(std::uint64_t seed);
+// reversals and tiny segments among the points; up to 8 commands, ending resumed; the blend given.
+CommandCase random_command_case(std::uint64_t seed, Blend blend);
 
 // The first invariant the planned run (and its S-filtered output) breaks, or "" when all hold.
 std::string first_failure(const CommandCase& c);

@@ -22,8 +22,10 @@ using testing::speeds;
 TEST(RealtimeCommands, RandomOverridesStopsAndResumesKeepEveryInvariant) {
   // Seeds 1..800 here; the soak (scripts/soak.sh) draws the same kind of case from other seeds.
   for (std::uint64_t seed = 1; seed <= 800; ++seed) {
-    const std::string failure = testing::first_failure(testing::random_command_case(seed));
-    ASSERT_EQ(failure, "") << "seed " << seed;
+    for (const Blend blend : testing::kBlends) {
+      const std::string failure = testing::first_failure(testing::random_command_case(seed, blend));
+      ASSERT_EQ(failure, "") << "seed " << seed << ", blend " << blend_name(blend);
+    }
   }
 }
 
@@ -32,14 +34,17 @@ TEST(RealtimeCommands, SoakSeed1012224CommandLateInBrakingToTheWindowEnd) {
   // its braking from a remaining length a fraction of an ulp short of v^2 / (2 A); the forward step
   // took that for a real deficit and ended the segment at 2e-8 instead of at rest, and the
   // reversal after it started from rest: axis 1 exceeded A_max by 1.6e-6 relative at sample 495.
-  const testing::CommandCase c = testing::random_command_case(1'012'224);
-  ASSERT_EQ(c.options.lookahead, 1);
-  EXPECT_EQ(testing::first_failure(c), "");
+  for (const Blend blend : testing::kBlends) {
+    const testing::CommandCase c = testing::random_command_case(1'012'224, blend);
+    ASSERT_EQ(c.options.lookahead, 1);
+    EXPECT_EQ(testing::first_failure(c), "") << blend_name(blend);
+  }
 }
 
 TEST(RealtimeCommands, SoakSeed1019604AFilteredReversalInsideTheZoneOfTheCornerBefore) {
   // The checker's walk, not the planner: see TrajectoryCheck.AReversalCutInsideTheZone...
-  EXPECT_EQ(testing::first_failure(testing::random_command_case(1'019'604)), "");
+  for (const Blend blend : testing::kBlends)
+    EXPECT_EQ(testing::first_failure(testing::random_command_case(1'019'604, blend)), "");
 }
 
 TEST(RealtimeCommands, CommandsInTheLastPeriodsOfBrakingToRestKeepEveryInvariant) {

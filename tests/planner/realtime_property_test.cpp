@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "command_case.hpp"
 #include "mrtsltp/planner/position_source.hpp"
 #include "mrtsltp/planner/realtime.hpp"
 #include "planner_run.hpp"
@@ -99,17 +100,22 @@ void expect_valid(const RandomCase& c, const char* label, std::uint64_t seed) {
 }
 
 TEST(RealtimePlannerProperty, RandomPolylinesKeepEveryInvariant) {
-  for (std::uint64_t seed = 1; seed <= 3000; ++seed) {
-    std::mt19937_64 rng(seed);
-    expect_valid(random_case(rng), "random", seed);
-    if (HasFatalFailure()) return;
+  for (const Blend blend : testing::kBlends) {
+    for (std::uint64_t seed = 1; seed <= 3000; ++seed) {
+      std::mt19937_64 rng(seed);
+      RandomCase c = random_case(rng);
+      c.options.blend = blend;
+      expect_valid(c, blend_name(blend), seed);
+      if (HasFatalFailure()) return;
+    }
   }
 }
 
 TEST(RealtimePlannerProperty, IncrementalReversePassIsBitIdenticalToTheFullOne) {
-  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 600; ++seed) {
     std::mt19937_64 rng(seed * 31);
     RandomCase c = random_case(rng);
+    c.options.blend = testing::kBlends[seed % 2];
     const auto incremental = run_planner(c.limits, c.options, c.points, c.feeds);
     c.options.incremental_reverse_pass = false;
     const auto full = run_planner(c.limits, c.options, c.points, c.feeds);
@@ -124,6 +130,7 @@ TEST(RealtimePlannerProperty, CornerToleranceIsHonouredAtEveryCorner) {
   for (std::uint64_t seed = 1; seed <= 500; ++seed) {
     std::mt19937_64 rng(seed * 7919);
     RandomCase c = random_case(rng);
+    c.options.blend = testing::kBlends[seed % 2];
     c.options.corner_tolerance =
         std::pow(10.0, -1 - 4 * std::uniform_real_distribution<double>(0, 1)(rng));
     expect_valid(c, "tolerance", seed);
@@ -140,6 +147,7 @@ TEST(RealtimePlannerProperty, SharpCornersWithSmallWindows) {
     RandomCase c;
     c.limits = {Eigen::Vector2d(2, 3), Eigen::Vector2d(10, 20)};
     c.options.lookahead = 1 + static_cast<int>(seed % 6);
+    c.options.blend = testing::kBlends[seed % 2];
     Eigen::Vector2d q(0, 0);
     c.points.push_back(q);
     for (int i = 0; i < 25; ++i) {
@@ -158,6 +166,7 @@ TEST(RealtimePlannerProperty, ManyAxesAndOneAxis) {
       RandomCase c;
       c.limits = {Eigen::VectorXd::Constant(n, 2.0), Eigen::VectorXd::Constant(n, 15.0)};
       c.options.lookahead = static_cast<int>(1 + seed % 12);
+      c.options.blend = testing::kBlends[seed % 2];
       for (int i = 0; i < 15; ++i) c.points.push_back(random_vector(rng, n));
       expect_valid(c, n == 1 ? "one axis" : "32 axes", seed);
       if (HasFatalFailure()) return;
@@ -204,12 +213,14 @@ TEST(RealtimePlannerStreaming, PositionsArrivingWhileMovingKeepEveryInvariant) {
   // A producer slower than the robot: one position every few samples. The window then often ends
   // at the last known position; the planner must stay safe (stop there if need be), re-plan when
   // more arrives, report Starved while it waits, and still end exactly at the last position.
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
     std::mt19937_64 rng(seed);
     const int n = 3;
     const AxisLimits limits{Eigen::VectorXd::Constant(n, 2.0), Eigen::VectorXd::Constant(n, 20.0)};
     PlannerOptions options;
-    options.lookahead = 1 + static_cast<int>(seed % 8);
+    // Fixed windows of 1 to 8 and the adaptive one, with each blend (seeds 1-200 and 201-400).
+    options.lookahead = seed % 9 == 0 ? kAdaptiveLookahead : 1 + static_cast<int>(seed % 8);
+    options.blend = testing::kBlends[seed > 200 ? 1 : 0];
     std::vector<Eigen::VectorXd> points{random_vector(rng, n)};
     for (int i = 0; i < 20; ++i) points.push_back(points.back() + 0.2 * random_vector(rng, n));
     RealtimePlanner planner(limits, options, points.front());

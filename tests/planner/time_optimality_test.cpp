@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -150,6 +151,42 @@ TEST(TimeOptimality, DenseSmoothCurve) { EXPECT_LT(ratio_to_optimal(dense_curve(
 
 TEST(TimeOptimality, SharpRandomPolylines) {
   for (const auto& points : sharp_polylines(5)) EXPECT_LT(ratio_to_optimal(points), 1.10);
+}
+
+// Issue 13's goal, against the optimum with every corner as wide as the run's largest deviation
+// (what a time-optimal path follower given that deviation does; bench/optimality_bench.cpp has
+// the whole corpus): median <= 1.01 and max <= 1.03 over sharp polylines and a dense curve.
+struct GoalRatios {
+  double median, max;
+};
+GoalRatios ratios_at_max_deviation(Blend blend) {
+  PlannerOptions options;
+  options.blend = blend;
+  std::vector<std::vector<Eigen::VectorXd>> corpus = sharp_polylines(6);
+  corpus.push_back(dense_curve(1000));
+  std::vector<double> ratios;
+  for (const auto& points : corpus) {
+    const testing::TracedRun run = testing::plan_and_trace(kPaperLimits, options, points);
+    const BlendedPath wide = testing::widened(run.path, testing::max_corner_deviation(run.path));
+    ratios.push_back(run.duration / time_optimal_duration(wide, kPaperLimits.max_velocity,
+                                                          kPaperLimits.max_acceleration, 1e-4));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf("  %s: median %.4f, max %.4f\n", blend_name(blend), ratios[ratios.size() / 2],
+              ratios.back());
+  return {ratios[ratios.size() / 2], ratios.back()};
+}
+
+TEST(TimeOptimality, TheGeometricBlendMeetsTheGoalAtTheSameCornerDeviation) {
+  const GoalRatios r = ratios_at_max_deviation(Blend::Geometric);
+  EXPECT_LE(r.median, 1.01);
+  EXPECT_LE(r.max, 1.03);
+}
+
+TEST(TimeOptimality, ThePapersBlendFailsTheSameGoal) {
+  // Its transitions are as tight as they are slow (L_s = c v_t^2), far below the widest corner.
+  const GoalRatios r = ratios_at_max_deviation(Blend::Paper);
+  EXPECT_TRUE(r.median > 1.01 || r.max > 1.03) << r.median << " " << r.max;
 }
 
 }  // namespace

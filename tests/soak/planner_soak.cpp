@@ -1,6 +1,6 @@
 // The soak: many more random command cases (command_case.hpp) than the property test runs, each
-// through the independent checker. Not a ctest test (its length is chosen by the caller): run by
-// scripts/soak.sh, which sets
+// with both blends, through the independent checker. Not a ctest test (its length is chosen by the
+// caller): run by scripts/soak.sh, which sets
 //   MRTSLTP_SOAK_FIRST_SEED  the first seed (default 1000000: beyond the property test's 1..800)
 //   MRTSLTP_SOAK_CASES       how many consecutive seeds (default 1000)
 // A failure names its seed: `MRTSLTP_SOAK_FIRST_SEED=S MRTSLTP_SOAK_CASES=1` replays it.
@@ -34,8 +34,10 @@ TEST(PlannerSoak, RandomCommandSequencesKeepEveryInvariant) {
   const std::uint64_t step = cases >= 10 ? cases / 10 : 1;
   for (std::uint64_t i = 0; i < cases; ++i) {
     const std::uint64_t seed = first + i;
-    const std::string failure = testing::first_failure(testing::random_command_case(seed));
-    ASSERT_EQ(failure, "") << "seed " << seed;
+    for (const Blend blend : testing::kBlends) {
+      const std::string failure = testing::first_failure(testing::random_command_case(seed, blend));
+      ASSERT_EQ(failure, "") << "seed " << seed << ", blend " << blend_name(blend);
+    }
     if ((i + 1) % step == 0) std::cerr << "soak: " << i + 1 << "/" << cases << " cases\n";
   }
 }

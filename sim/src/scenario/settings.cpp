@@ -105,7 +105,8 @@ PlannerConfig read_planner(const std::optional<Value>& section) {
     }
   }
   if (auto v = map->get("blend"))
-    options.blend = *planner::blend_named(v->choice({planner::blend_name(planner::Blend::Paper)}));
+    options.blend = *planner::blend_named(v->choice({planner::blend_name(planner::Blend::Geometric),
+                                                     planner::blend_name(planner::Blend::Paper)}));
   if (auto v = map->get("interpolation_period_s")) {
     options.period = v->number();
     check_with_library(*v, [&] { planner::validate(options); });

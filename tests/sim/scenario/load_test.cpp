@@ -161,7 +161,7 @@ std::vector<Malformed> malformed_files() {
       {"lookahead_zero", kPath + "planner: {lookahead: 0}\n",
        ":2:22: planner.lookahead: must be between 1 and 1048576, got 0"},
       {"blend_unknown", kPath + "planner: {blend: round}\n",
-       ":2:18: planner.blend: unknown value 'round'; expected one of: paper"},
+       ":2:18: planner.blend: unknown value 'round'; expected one of: geometric paper"},
       {"planning_period", kPath + "planner: {planning_period_s: 0.0205}\n",
        ":2:30: planner.planning_period_s: must be a whole multiple of interpolation_period_s "
        "(0.001 s), got 0.0205 s"},

@@ -58,10 +58,13 @@ inline constexpr int kMaxLookahead = 1 << 20;
 
 // The transition at each corner (docs/planner.md).
 enum class Blend {
-  // The paper's parabola at constant speed v_t (sections 2.2-2.3, planner/src/transition.hpp);
-  // the only blend so far: a blend that changes speed within the transition is designed in
-  // docs/planner.md, not implemented. Naming it pins a plan to it when the default changes.
+  // The paper's parabola at constant speed v_t (sections 2.2-2.3, planner/src/transition.hpp):
+  // its size is tied to the speed at the corner, L_s = c v_t^2.
   Paper,
+  // The same quadratic curve with legs set by the geometry alone (half the shorter segment, or
+  // less under corner_tolerance), traversed with a speed that changes within it
+  // (planner/src/geometric_blend.hpp).
+  Geometric,
 };
 // The name of the command line and the scenarios ("paper"), and back (nullopt: no such blend).
 const char* blend_name(Blend blend);

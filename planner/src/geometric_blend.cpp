@@ -1,0 +1,203 @@
+#include "geometric_blend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mrtsltp::planner {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// One linear bound y_b >= (or <=) alpha + beta y_a of a piece's constraint p y_a + q y_b <= c.
+struct Line {
+  double alpha, beta;
+  double at(double y) const { return alpha + beta * y; }
+};
+
+}  // namespace
+
+// The four half-planes of (G3) for every axis on piece m.
+template <typename Take>
+void GeometricBlend::for_each_half_plane(const BlendKnots& at, int m, Take take) const {
+  const double u_a = at.u(m), u_b = at.u(m + 1);
+  const double scale = 1 / (4 * (u_b - u_a));  // M / 4 for the whole curve
+  // Where an axis's velocity or acceleration passes 0 at a knot (a symmetric corner's middle),
+  // the coefficient of y_b is 0 up to rounding, and a bound on y_b divided by it would be
+  // rounding amplified: such a half-plane is one on y_a alone. The coefficients are of order 1
+  // (|g| <= 1, |dR| <= 2, du = 1 / M), so the term dropped is within 1e-12 of the constraint's
+  // scale.
+  auto on_end = [](double q) { return std::abs(q) <= 1e-12 ? 0.0 : q; };
+  for (Eigen::Index j = 0; j < in_.direction.size(); ++j) {
+    const double k_a = (in_.direction[j] + dr(j) * u_a) * scale;
+    const double k_b = (in_.direction[j] + dr(j) * u_b) * scale;
+    const double half_dr = dr(j) / 2;
+    const double c = leg() * limits_.max_acceleration[j];
+    take(half_dr - k_a, on_end(k_a), c);
+    take(k_a - half_dr, on_end(-k_a), c);
+    take(-k_b, on_end(k_b + half_dr), c);
+    take(k_b, on_end(-(k_b + half_dr)), c);
+  }
+}
+
+GeometricBlend::Ends GeometricBlend::allowed_ends(const BlendKnots& at, int m, double y_a) const {
+  Ends ends{0, kInfinity, 0, 0};
+  for_each_half_plane(at, m, [&](double p, double q, double c) {
+    const double y = (c - p * y_a) / q;
+    if (q > 0 && y < ends.hi) ends.hi = y, ends.hi_weight = q;
+    if (q < 0 && y > ends.lo) ends.lo = y, ends.lo_weight = -q;
+  });
+  return ends;
+}
+
+// The feasible y_a are those where the highest lower bound on y_b is at most the lowest upper
+// bound: g(y) = min upper(y) - max lower(y) >= 0, a concave piecewise-linear g with g(0) >= 0
+// (every right-hand side is >= 0), so the set is [0, U]. From y = cap_a, while g(y) < 0, jump to
+// where the two bounds active at y cross: a concave g lies below each of its pieces, so that root
+// is still >= U and strictly below y; the active pieces are finitely many, so this ends at U.
+double GeometricBlend::largest_start(const BlendKnots& at, int m, double cap_a,
+                                     double bound_b) const {
+  double y = cap_a;
+  for_each_half_plane(at, m, [&](double p, double q, double c) {
+    if (q == 0 && p > 0) y = std::min(y, c / p);  // on y_a alone
+  });
+  for (int iteration = 0; iteration < 64 && y > 0; ++iteration) {
+    Line lower{0, 0}, upper{bound_b, 0};  // y_b >= 0 and y_b <= bound_b
+    double lower_value = 0, upper_value = bound_b;
+    for_each_half_plane(at, m, [&](double p, double q, double c) {
+      if (q == 0) return;
+      const Line line{c / q, -p / q};
+      const double value = line.at(y);
+      if (q > 0 && value < upper_value) {
+        upper = line;
+        upper_value = value;
+      } else if (q < 0 && value > lower_value) {
+        lower = line;
+        lower_value = value;
+      }
+    });
+    if (lower_value <= upper_value) return y;
+    const double crossing = (upper.alpha - lower.alpha) / (lower.beta - upper.beta);
+    if (!(crossing < y)) return y;  // no progress left, by rounding
+    y = std::max(crossing, 0.0);
+  }
+  return std::max(y, 0.0);
+}
+
+double GeometricBlend::knot_cap(const BlendKnots& at, int m, const KnotCaps& caps) const {
+  double axes = kInfinity;
+  for (Eigen::Index j = 0; j < in_.direction.size(); ++j) {
+    double largest = 0;  // G_jm
+    for (const int n : {std::max(m - 1, 0), m, std::min(m + 1, kBlendPieces)})
+      largest = std::max(largest, std::abs(in_.direction[j] + dr(j) * at.u(n)));
+    if (largest > 0) {
+      const double v = limits_.max_velocity[j] / largest;
+      axes = std::min(axes, v * v);
+    }
+  }
+  return std::min(caps.path_speed_sq, caps.velocity_scale_sq * axes);
+}
+
+double GeometricBlend::entry_bound(const KnotCaps& caps, double exit_bound) const {
+  const BlendKnots whole;
+  if (leg() == 0) return std::min(knot_cap(whole, 0, caps), exit_bound);  // collinear: no curve
+  double bound = std::min(knot_cap(whole, kBlendPieces, caps), exit_bound);
+  for (int m = kBlendPieces - 1; m >= 0; --m)
+    bound = largest_start(whole, m, knot_cap(whole, m, caps), bound);
+  return bound;
+}
+
+BlendKnots GeometricBlend::plan(double entry, const KnotCaps& caps, double exit_bound,
+                                double u_start) const {
+  BlendKnots knots;
+  knots.u_start = u_start;
+  if (leg() == 0) {
+    for (double& y : knots.y) y = entry;
+    return knots;
+  }
+  double bounds[kBlendPieces + 1];
+  bounds[kBlendPieces] = std::min(knot_cap(knots, kBlendPieces, caps), exit_bound);
+  for (int m = kBlendPieces - 1; m >= 1; --m)
+    bounds[m] = largest_start(knots, m, knot_cap(knots, m, caps), bounds[m + 1]);
+  knots.y[0] = entry;
+  for (int m = 0; m < kBlendPieces; ++m) {
+    const Ends ends = allowed_ends(knots, m, knots.y[m]);
+    const double lo = ends.lo, hi = ends.hi;
+    // The largest allowed within the bound; below the lowest allowed, that one (braking as hard as
+    // the axes let it). Lower above upper happens only by rounding, or from an entry no plan
+    // within the limits reaches. Rounding is amplified where a bound comes from a half-plane with
+    // a small coefficient of y_b (an axis whose velocity passes 0 near the knot), but so little
+    // of it reaches that axis's acceleration: the two accelerations are broken alike when each
+    // excess is weighted by its coefficient. Never below 0, which rounding can reach where a
+    // piece must slow the parameter to rest; every bound inside the curve is > 0 unless the caps
+    // are (a stop), so a knot at rest inside it is where a stop ends the traversal (last()).
+    double y =
+        lo <= hi ? std::clamp(bounds[m + 1], lo, hi)
+                 : (ends.lo_weight * lo + ends.hi_weight * hi) / (ends.lo_weight + ends.hi_weight);
+    // An entry at its bound (largest_start) reaches the next bound only up to rounding: a lowest
+    // value above the bound by a rounding relative to the speeds is the bound (a knot planned at
+    // rest stays exactly at rest).
+    if (bounds[m + 1] < lo && lo - bounds[m + 1] <= 1e-12 * (knots.y[m] + lo)) y = bounds[m + 1];
+    knots.y[m + 1] = std::max(y, 0.0);
+  }
+  return knots;
+}
+
+double GeometricBlend::piece_duration(const BlendKnots& knots, int m) const {
+  const double mean_twice = std::sqrt(knots.y[m]) + std::sqrt(knots.y[m + 1]);
+  return mean_twice > 0 ? 4 * leg() * (knots.u(m + 1) - knots.u(m)) / mean_twice : 0.0;
+}
+
+double GeometricBlend::duration(const BlendKnots& knots) const {
+  if (leg() == 0) return 0;
+  double total = 0;
+  for (int m = 0; m < knots.last(); ++m) total += piece_duration(knots, m);
+  return total;
+}
+
+GeometricBlend::State GeometricBlend::state_at(const BlendKnots& knots, double tau) const {
+  const double l = leg();
+  const int last = knots.last();
+  int m = 0;
+  double start = 0;
+  for (; m < last - 1; ++m) {
+    const double piece = piece_duration(knots, m);
+    if (tau < start + piece) break;
+    start += piece;
+  }
+  const double t = std::clamp(tau - start, 0.0, piece_duration(knots, m));
+  const double y_a = knots.y[m], y_b = knots.y[m + 1];
+  const double u_a = knots.u(m), u_b = knots.u(m + 1);
+  const double rate_a = std::sqrt(y_a) / (2 * l);                      // sqrt(z_a)
+  const double rate_change = (y_b - y_a) / (8 * l * l * (u_b - u_a));  // (G2)
+  const double u = std::clamp(u_a + rate_a * t + 0.5 * rate_change * t * t, u_a, u_b);
+  return {u, std::max(rate_a + rate_change * t, 0.0), rate_change};
+}
+
+void GeometricBlend::position(const Eigen::Ref<const Eigen::VectorXd>& corner_point, const State& s,
+                              Eigen::Ref<Eigen::VectorXd> out) const {
+  const double l = leg();
+  // (G1) with dR = dDR ||dR||.
+  out = corner_point + in_.direction * (l * (2 * s.u - 1)) +
+        corner_.accel_direction * (corner_.dr_norm * l * s.u * s.u);
+}
+
+double GeometricBlend::axis_velocity(const State& s, Eigen::Index j) const {
+  return 2 * leg() * (in_.direction[j] + dr(j) * s.u) * s.rate;
+}
+
+double GeometricBlend::axis_acceleration(const State& s, Eigen::Index j) const {
+  return 2 * leg() * ((in_.direction[j] + dr(j) * s.u) * s.rate_change + dr(j) * s.rate * s.rate);
+}
+
+double GeometricBlend::path_speed(const State& s) const {
+  double g_sq = 0;
+  for (Eigen::Index j = 0; j < in_.direction.size(); ++j) {
+    const double g = in_.direction[j] + dr(j) * s.u;
+    g_sq += g * g;
+  }
+  return 2 * leg() * std::sqrt(g_sq) * s.rate;
+}
+
+}  // namespace mrtsltp::planner
