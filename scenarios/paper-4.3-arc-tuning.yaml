@@ -7,6 +7,7 @@ description: |
 path:
   paper_case: 4.3-arc
 planner:
+  blend: paper          # the paper's constant-speed parabola, as its experiments (docs/planner.md)
   lookahead: 100
   filter_taps: 50
 events:

@@ -11,6 +11,7 @@ plant:
 path:
   paper_case: 5.2-arc
 planner:
+  blend: paper          # the paper's constant-speed parabola, as its experiments (docs/planner.md)
   lookahead: 100
   filter_taps: 50
 thresholds:
