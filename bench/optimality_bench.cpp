@@ -10,7 +10,8 @@
 //     corners it takes slowly).
 // Counters: median and max per family, and deviation_max_mrad: the largest corner deviation of
 // any of its runs (the widened optimum of that run uses its own). The families run at the default
-// options (no corner tolerance: the paper's L_s <= L_i / 2 alone bounds each corner);
+// options (no corner tolerance: the paper's L_s <= L_i / 2 alone bounds each corner), each with
+// the geometric blend (the default) and the paper's (/paper);
 // .../CornerTolerance/MRAD plans the same with PlannerOptions::corner_tolerance = MRAD / 1000 rad,
 // as a user bounding the path's deviation would. Run: build/bin/optimality_bench (README.md,
 // "Performance").
@@ -93,7 +94,7 @@ std::vector<Waypoints> paper_cases() {
 }
 
 void report(benchmark::State& state, const std::vector<Waypoints>& paths,
-            const PlannerOptions& options = {}) {
+            const PlannerOptions& options) {
   std::vector<double> same, wide;
   double largest_deviation = 0;
   for (auto _ : state) {
@@ -116,20 +117,42 @@ void report(benchmark::State& state, const std::vector<Waypoints>& paths,
   state.counters["deviation_max_mrad"] = 1000 * largest_deviation;
 }
 
-void BM_TimeOptimalitySharpPolylines(benchmark::State& state) {
-  report(state, sharp_polylines(20));
-}
-void BM_TimeOptimalityPaperCases(benchmark::State& state) { report(state, paper_cases()); }
-void BM_TimeOptimalitySharpPolylinesCornerTolerance(benchmark::State& state) {
+PlannerOptions with_blend(Blend blend) {
   PlannerOptions options;
+  options.blend = blend;
+  return options;
+}
+
+void BM_TimeOptimalitySharpPolylines(benchmark::State& state, Blend blend) {
+  report(state, sharp_polylines(20), with_blend(blend));
+}
+void BM_TimeOptimalityPaperCases(benchmark::State& state, Blend blend) {
+  report(state, paper_cases(), with_blend(blend));
+}
+void BM_TimeOptimalityDenseCurves(benchmark::State& state, Blend blend) {
+  report(state, dense_curves(), with_blend(blend));
+}
+void BM_TimeOptimalitySharpPolylinesCornerTolerance(benchmark::State& state, Blend blend) {
+  PlannerOptions options = with_blend(blend);
   options.corner_tolerance = static_cast<double>(state.range(0)) / 1000;
   report(state, sharp_polylines(20), options);
 }
-void BM_TimeOptimalityDenseCurves(benchmark::State& state) { report(state, dense_curves()); }
-BENCHMARK(BM_TimeOptimalitySharpPolylines)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_TimeOptimalityPaperCases)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_TimeOptimalityDenseCurves)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_TimeOptimalitySharpPolylinesCornerTolerance)
+// Each family with the default blend (geometric) and with the paper's.
+#define MRTSLTP_OPTIMALITY(family)                                                                 \
+  BENCHMARK_CAPTURE(family, geometric, Blend::Geometric)->Unit(benchmark::kSecond)->Iterations(1); \
+  BENCHMARK_CAPTURE(family, paper, Blend::Paper)->Unit(benchmark::kSecond)->Iterations(1)
+MRTSLTP_OPTIMALITY(BM_TimeOptimalitySharpPolylines);
+MRTSLTP_OPTIMALITY(BM_TimeOptimalityPaperCases);
+MRTSLTP_OPTIMALITY(BM_TimeOptimalityDenseCurves);
+#undef MRTSLTP_OPTIMALITY
+BENCHMARK_CAPTURE(BM_TimeOptimalitySharpPolylinesCornerTolerance, geometric, Blend::Geometric)
+    ->ArgName("CornerTolerance")
+    ->Arg(10)
+    ->Arg(30)
+    ->Arg(100)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_TimeOptimalitySharpPolylinesCornerTolerance, paper, Blend::Paper)
     ->ArgName("CornerTolerance")
     ->Arg(10)
     ->Arg(30)

@@ -94,11 +94,13 @@ void BM_MsltpWindow100FromPositions(benchmark::State& state) {
 }
 BENCHMARK(BM_MsltpWindow100FromPositions);
 
-// (b) Planning and sampling a 1000-point dense 6-axis curve end to end with MRTSLTP (k = 100,
-// T = 1 ms, the paper's limits): every position appended, every sample produced.
-void BM_Mrtsltp1000PointDenseCurve(benchmark::State& state) {
+// (b) Planning and sampling a 1000-point dense 6-axis curve end to end with MRTSLTP (the default
+// adaptive window, T = 1 ms, the paper's limits), with each blend: every position appended, every
+// sample produced.
+void BM_Mrtsltp1000PointDenseCurve(benchmark::State& state, Blend blend) {
   const Waypoints curve{dense_curve(1000), {}, {}};
   PlannerOptions options;
+  options.blend = blend;
   Eigen::VectorXd out(6);
   std::int64_t samples = 0;
   for (auto _ : state) {
@@ -114,6 +116,9 @@ void BM_Mrtsltp1000PointDenseCurve(benchmark::State& state) {
   }
   state.counters["samples"] = static_cast<double>(samples);
 }
-BENCHMARK(BM_Mrtsltp1000PointDenseCurve)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Mrtsltp1000PointDenseCurve, geometric, Blend::Geometric)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Mrtsltp1000PointDenseCurve, paper, Blend::Paper)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

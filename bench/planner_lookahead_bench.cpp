@@ -30,11 +30,13 @@ Waypoints dense_curve(int points) {
   return w;
 }
 
-// state.range(0): the fixed k, or 0 for the adaptive window.
+// state.range(0): the fixed k, or 0 for the adaptive window; state.range(1): 1 for the paper's
+// blend, 0 for the geometric one (the default).
 void BM_DenseCurve6000Periods(benchmark::State& state) {
   static const Waypoints curve = dense_curve(6000);
   PlannerOptions options;
   options.lookahead = static_cast<int>(state.range(0));
+  options.blend = state.range(1) == 1 ? Blend::Paper : Blend::Geometric;
   Eigen::VectorXd out(6);
   double first_us = 0, worst_us = 0, total_us = 0;
   std::int64_t samples = 0;
@@ -71,9 +73,8 @@ void BM_DenseCurve6000Periods(benchmark::State& state) {
   state.counters["mean_period_us"] = total_us / static_cast<double>(samples);
 }
 BENCHMARK(BM_DenseCurve6000Periods)
-    ->Arg(kAdaptiveLookahead)
-    ->Arg(100)
-    ->Arg(2000)
+    ->ArgNames({"lookahead", "paper_blend"})
+    ->ArgsProduct({{kAdaptiveLookahead, 100, 2000}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
