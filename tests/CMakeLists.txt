@@ -63,6 +63,10 @@ target_include_directories(alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/alloc
                            ${CMAKE_CURRENT_SOURCE_DIR}/sim/ethercat)  # the fake axis
 if(TARGET mrtsltp)
   mrtsltp_add_test_suite(cli_tests DIRS cli LIBS mrtsltp_cli_test_support mrtsltp::planner)
+  if(MRTSLTP_BUILD_SIM)
+    # `mrtsltp check` exists only with the scenario loader (app/CMakeLists.txt).
+    target_compile_definitions(cli_tests PRIVATE MRTSLTP_WITH_SIM=1)
+  endif()
 endif()
 if(MRTSLTP_BUILD_SIM)
   # The drives and the scenario loader without MuJoCo, then the MuJoCo robot and the simulation.

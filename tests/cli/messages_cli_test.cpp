@@ -82,8 +82,10 @@ const ErrorCase kCases[] = {
      "The following argument was not expected: -x; see mrtsltp ik --help"},
     {"PathUnknownOption", kLine, "path 5.2-line -o OUT --bogus",
      "The following argument was not expected: --bogus; see mrtsltp path --help"},
+#ifdef MRTSLTP_WITH_SIM
     {"CheckUnknownOption", kLine, "check --bogus IN",
      "The following argument was not expected: --bogus; see mrtsltp check --help"},
+#endif
     // ... and so is one where a file name belongs: CLI11 would take it as the name.
     {"OutputIsAnOption", kLine, "plan IN -o --json --vmax 1 --amax 1",
      "--output: expected a value, got the option '--json'; see mrtsltp plan --help"},
