@@ -137,27 +137,21 @@ void BM_TimeOptimalitySharpPolylinesCornerTolerance(benchmark::State& state, Ble
   options.corner_tolerance = static_cast<double>(state.range(0)) / 1000;
   report(state, sharp_polylines(20), options);
 }
-// Each family with the default blend (geometric) and with the paper's.
-#define MRTSLTP_OPTIMALITY(family)                                                                 \
-  BENCHMARK_CAPTURE(family, geometric, Blend::Geometric)->Unit(benchmark::kSecond)->Iterations(1); \
-  BENCHMARK_CAPTURE(family, paper, Blend::Paper)->Unit(benchmark::kSecond)->Iterations(1)
-MRTSLTP_OPTIMALITY(BM_TimeOptimalitySharpPolylines);
-MRTSLTP_OPTIMALITY(BM_TimeOptimalityPaperCases);
-MRTSLTP_OPTIMALITY(BM_TimeOptimalityDenseCurves);
+// Each family with the geometric blend and with the paper's (the default).
+void once_in_seconds(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kSecond)->Iterations(1);
+}
+void at_each_tolerance(benchmark::internal::Benchmark* b) {
+  b->ArgName("CornerTolerance")->Arg(10)->Arg(30)->Arg(100);
+  once_in_seconds(b);
+}
+#define MRTSLTP_OPTIMALITY(family, arguments)                               \
+  BENCHMARK_CAPTURE(family, geometric, Blend::Geometric)->Apply(arguments); \
+  BENCHMARK_CAPTURE(family, paper, Blend::Paper)->Apply(arguments)
+MRTSLTP_OPTIMALITY(BM_TimeOptimalitySharpPolylines, once_in_seconds);
+MRTSLTP_OPTIMALITY(BM_TimeOptimalityPaperCases, once_in_seconds);
+MRTSLTP_OPTIMALITY(BM_TimeOptimalityDenseCurves, once_in_seconds);
+MRTSLTP_OPTIMALITY(BM_TimeOptimalitySharpPolylinesCornerTolerance, at_each_tolerance);
 #undef MRTSLTP_OPTIMALITY
-BENCHMARK_CAPTURE(BM_TimeOptimalitySharpPolylinesCornerTolerance, geometric, Blend::Geometric)
-    ->ArgName("CornerTolerance")
-    ->Arg(10)
-    ->Arg(30)
-    ->Arg(100)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_TimeOptimalitySharpPolylinesCornerTolerance, paper, Blend::Paper)
-    ->ArgName("CornerTolerance")
-    ->Arg(10)
-    ->Arg(30)
-    ->Arg(100)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
 
 }  // namespace
