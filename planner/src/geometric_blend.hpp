@@ -86,6 +86,8 @@ class GeometricBlend {
   // U_0: the largest y_0 from which the curve can be traversed with every knot within `caps` and
   // y_M <= exit_bound (infinity: no bound).
   double entry_bound(const KnotCaps& caps, double exit_bound) const;
+  // The cap on the last knot: no exit bound above it changes entry_bound.
+  double exit_cap(const KnotCaps& caps) const { return knot_cap(BlendKnots{}, kBlendPieces, caps); }
   // The knots from the entry y_0 = entry already reached at u_start: each the largest its piece
   // allows within its bound (U_m of the reverse step). When the entry is above U_0 (a command
   // lowered the caps; a stop's caps are 0), each knot takes the lowest value its piece allows,

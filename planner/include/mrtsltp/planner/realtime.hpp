@@ -75,7 +75,7 @@ struct PlannerOptions {
   // kAdaptiveLookahead: as many as the plan's front depends on, at most max_lookahead.
   int lookahead = kAdaptiveLookahead;
   // The adaptive window's memory cap in segments (>= 2); its ring is allocated to it once, about
-  // 24 n + 170 bytes per segment for n axes (2.6 MB for 6 axes). Ignored with a fixed k.
+  // 24 n + 266 bytes per segment for n axes (3.4 MB for 6 axes). Ignored with a fixed k.
   int max_lookahead = 8192;
   double period = 0.001;  // interpolation period T, seconds (> 0)
   // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
