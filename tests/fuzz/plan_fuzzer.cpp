@@ -149,6 +149,7 @@ void make_arguments(FuzzedDataProvider& bytes, Case& c) {
             std::to_string(kMaxSamples)};
   // The window: mostly the paper's fixed k, small; the adaptive default (which reserves 8192
   // segments, milliseconds under the sanitizers) one time in eight; a raw value one in sixteen.
+  // The blend: the default (the paper's) but one time in four, the geometric one.
   const int k = bytes.ConsumeIntegralInRange(0, 31);
   if (k < 20) {
     c.args.insert(c.args.end(), {"--lookahead", std::to_string(k + 1)});
@@ -157,6 +158,7 @@ void make_arguments(FuzzedDataProvider& bytes, Case& c) {
   } else if (k < 26) {
     c.args.insert(c.args.end(), {"--lookahead", bytes.ConsumeRandomLengthString(12)});
   }
+  if (k % 4 == 3) c.args.insert(c.args.end(), {"--blend", "geometric"});
   while (bytes.remaining_bytes() > 0 && c.args.size() < 40) {
     // Command times from 0, on and off the sample grid, inside the first second or so.
     const auto time = [&] { return value(bytes, 0, bytes.ConsumeBool() ? 4 * c.period : 1.5); };
