@@ -42,6 +42,8 @@ struct Block {
   }
 
   bool geometric() const { return end_leg > 0; }
+  // A geometric blend whose knots, planned under a stop, come to rest inside the curve.
+  bool rests_inside_blend() const { return geometric() && knots.last() < kBlendPieces; }
   // The position at the block's local time (on the straight part, or on the transition that ends
   // the front segment at `corner_point`) into `out`, and the generalized path speed there.
   double position(const SegmentWindow::Slot& front, const Eigen::VectorXd& corner_point,

@@ -485,8 +485,9 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
   // Re-plan the straight part being executed when more of the path became known than when it was
   // planned (the window's end moved), or a command arrived and can change it.
   if (b.on_straight() && b.clock.local_time(sample) < b.straight.duration()) {
-    const bool stopping = b.state == BlockState::StraightToRest && caps_.stop;  // more positions
-    if ((window_.grew_since_short_plan() && !stopping) ||                       // do not change it
+    // More positions do not change a block braking to rest for a stop.
+    const bool stopping = b.state == BlockState::StraightToRest && caps_.stop;
+    if ((window_.grew_since_short_plan() && !stopping) ||
         (command_pending_ && !forced_to_rest(b.clock.local_time(sample)))) {
       replan_straight_at(sample);
     } else if (command_pending_) {
@@ -517,7 +518,7 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
       command_answered(t);
       const ScaledTransition::End end = advance_scaled(local);
       if (end == ScaledTransition::End::Transition) {
-        if (b.geometric() && b.knots.last() < kBlendPieces) {
+        if (b.rests_inside_blend()) {
           rest_inside_blend(sample);
         } else {
           advance_block(b.scaled.local(), b.exit_speed() * b.scaled.sigma(),
@@ -531,7 +532,7 @@ PlannerStatus RealtimePlanner::Impl::next_sample(Eigen::Ref<Eigen::VectorXd> out
       }
     }
     if (b.state == BlockState::Transition && local >= transition_end) {
-      if (b.geometric() && b.knots.last() < kBlendPieces) {
+      if (b.rests_inside_blend()) {
         rest_inside_blend(sample);
       } else {
         advance_block();

@@ -31,7 +31,6 @@ bool SegmentWindow::append(const Eigen::Ref<const Eigen::VectorXd>& position, do
 
   Slot& added = mutable_slot(count_);
   added.start = last_point_;
-  added.entry_bounds.caps = {-1, -1};
   describe_segment(last_point_, position, limits_, added.geometry);
   added.feed = feed;
   if (count_ > 0) {
