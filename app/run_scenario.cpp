@@ -1,5 +1,6 @@
 #include "run_scenario.hpp"
 
+#include <cmath>
 #include <csignal>
 
 #include "mrtsltp/report/files/run_output.hpp"
@@ -30,8 +31,10 @@ class SignalsHeld {
   sigset_t before_;
 };
 
-// Six instants evenly over the run, or the scenario's own.
+// Six instants evenly over the run, or the scenario's own; none for a run that recorded no cycle
+// (its duration not measured: NaN), which has nothing to show.
 std::vector<double> frame_times(const sim::Scenario& scenario, double duration) {
+  if (std::isnan(duration)) return {};
   if (!scenario.render.frame_times_s.empty()) return scenario.render.frame_times_s;
   std::vector<double> t;
   for (int i = 0; i < 6; ++i) t.push_back(duration * i / 5);

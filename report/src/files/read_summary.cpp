@@ -281,7 +281,8 @@ RunSummary read_run_summary(const std::string& path) {
     s.model = (std::filesystem::path(path).parent_path() / s.model).lexically_normal().string();
   }
   s.passed = f.boolean("passed");
-  s.duration_s = f.number("duration_s");
+  f.required("duration_s");  // null: not measured (no cycle recorded)
+  s.duration_s = f.optional_number("duration_s");
   s.demand_rest_s = f.optional_number("demand_rest_s");
   s.end = f.optional_text("end");
   read_per_axis(f, "max_joint_error_rad", &s.max_joint_error_rad, &s.max_joint_error_per_axis);

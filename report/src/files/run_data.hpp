@@ -62,7 +62,7 @@ struct RunSummary {
   std::string description;
   std::string model;  // absolute, or resolved against the run directory by the reader
   bool passed = false;
-  double duration_s = 0.0;
+  std::optional<double> duration_s;     // null: not measured (the run recorded no cycle)
   std::optional<double> demand_rest_s;  // the motion's own end; null: the run did not end at rest
   std::string end;
   std::optional<double> max_joint_error_rad;

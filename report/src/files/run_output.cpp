@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -30,7 +31,8 @@ json vector_json(const Eigen::VectorXd& v) {
 // NaN and infinity are not JSON: null.
 json maybe(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-// A figure per axis, null when not measured (NaN: the run ended before its first cycle).
+// A figure per axis, null when not measured (NaN: the run ended before its first cycle, or
+// before its drives were read).
 json per_axis_or_null(const Eigen::VectorXd& v) {
   return v.hasNaN() ? json(nullptr) : vector_json(v);
 }
@@ -146,7 +148,7 @@ std::string summary_json(const RunOutput& run) {
   s["passed"] = m.passed;
   s["end"] = sim::run_end_name(r.end);
   if (r.end == sim::RunEnd::Error) s["error"] = r.error;
-  s["duration_s"] = r.duration_s;
+  s["duration_s"] = maybe(r.duration_s);
   s["max_joint_error_rad"] =
       overall_and_per_axis(m.max_joint_error_overall_rad, m.max_joint_error_rad);
   s["max_cartesian_error_mm"] = maybe(m.max_cartesian_error_mm);
@@ -166,7 +168,7 @@ std::string summary_json(const RunOutput& run) {
   s["ended_at_rest"] = r.ended_at_rest;
   s["limits"] = {{"max_velocity", vector_json(run.scenario.limits.max_velocity)},
                  {"max_acceleration", vector_json(run.scenario.limits.max_acceleration)},
-                 {"max_torque_nm", vector_json(r.torque_limit)}};
+                 {"max_torque_nm", per_axis_or_null(r.torque_limit)}};
   json thresholds = json::array();
   for (const auto& t : m.thresholds) {
     thresholds.push_back({{"name", t.name},
@@ -198,13 +200,17 @@ std::string summary_json(const RunOutput& run) {
   }
   s["faults"] = faults;
   s["wall_s"] = r.wall_s;
-  s["realtime_factor"] =
-      r.wall_s > 0 ? r.t.size() * run.scenario.planner.options.period / r.wall_s : 0.0;
+  // Not measured (null) without a cycle: 0 would claim the loop ran infinitely slowly.
+  s["realtime_factor"] = maybe(r.t.empty() || r.wall_s <= 0
+                                   ? std::numeric_limits<double>::quiet_NaN()
+                                   : r.t.size() * run.scenario.planner.options.period / r.wall_s);
   s["planner"] = {{"replans", r.replans.count()},
                   {"plan_us_median", r.replans.quantile_seconds(0.5) * 1e6},
                   {"plan_us_max", r.replans.max_seconds() * 1e6}};
   s["bus"] = {{"round_trip_cycles", r.round_trip_cycles}, {"lost_frames", r.lost_frames}};
-  s["render"] = {{"frame_times_s", run.frame_times_s}};
+  // A run without a cycle has no frames to place (null), not frames at 0.
+  s["render"] = {
+      {"frame_times_s", run.frame_times_s.empty() ? json(nullptr) : json(run.frame_times_s)}};
   return s.dump(2) + "\n";
 }
 

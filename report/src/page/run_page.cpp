@@ -72,7 +72,7 @@ std::vector<std::pair<std::string, std::string>> facts(const RunSummary& s) {
   }
   f.emplace_back("model", s.model);
   f.emplace_back("end", s.end.empty() ? "-" : s.end);
-  f.emplace_back("duration", fixed(s.duration_s, 3) + " s");
+  f.emplace_back("duration", s.duration_s ? fixed(*s.duration_s, 3) + " s" : "-");
   // Beside the duration, which runs on while the arm settles: when the motion itself ended. A
   // summary with the settling figures and no rest row (null) shows "-".
   const bool extended = !s.max_torque_ratio.empty();  // a summary written with these figures

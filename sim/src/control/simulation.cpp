@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -42,6 +43,9 @@ void check_model(const Scenario& scenario) {
 
 namespace {
 
+// A figure of a run that recorded no cycle (docs/run-output.md).
+constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
 // The calling thread's CPU time: on a machine shared with other work the loop's own cost, which
 // its wall time is not.
 double thread_cpu_s() {
@@ -75,7 +79,7 @@ void run_cycles(const Scenario& scenario, const planner::Waypoints& input, RunRe
     if (k == max_cycles) {
       // The end was not reached: the run lasted at least until its last cycle.
       record.end = RunEnd::Timeout;
-      record.duration_s = record.t.empty() ? 0.0 : record.t.back();
+      record.duration_s = record.t.empty() ? kNotMeasured : record.t.back();
       break;
     }
     faults.inject_due(t, bench);
@@ -137,7 +141,7 @@ RunRecord simulate(const Scenario& scenario, const planner::Waypoints& input) {
     record.end = RunEnd::Error;
     record.error = e.what();
     record.error_is_defect = dynamic_cast<const std::runtime_error*>(&e) == nullptr;
-    record.duration_s = record.t.empty() ? 0.0 : record.t.back();
+    record.duration_s = record.t.empty() ? kNotMeasured : record.t.back();
     record.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   }

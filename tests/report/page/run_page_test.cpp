@@ -50,5 +50,12 @@ TEST(RunPage, DemandAtRestNullShowsADashAndAbsentIsLeftOut) {
   EXPECT_THAT(run_page(summary(), {}).facts, Not(Contains(Key("demand at rest"))));
 }
 
+// Null in summary.json: a run that recorded no cycle did not measure its duration.
+TEST(RunPage, ADurationNotMeasuredShowsADash) {
+  RunSummary s = summary();
+  s.duration_s.reset();
+  EXPECT_THAT(run_page(s, {}).facts, Contains(Pair("duration", "-")));
+}
+
 }  // namespace
 }  // namespace mrtsltp::report::detail

@@ -294,6 +294,12 @@ TEST_F(BadRunFiles, SummaryFieldsAreChecked) {
   expect_refused({"summary.json: field 'model': missing"});
 }
 
+// Null is "not measured"; absent is not a run's summary.
+TEST_F(BadRunFiles, SummaryWithoutADurationIsRefused) {
+  replace("summary.json", "\"duration_s\": ", "\"duration\": ");
+  expect_refused({"summary.json: field 'duration_s': missing"});
+}
+
 TEST_F(BadRunFiles, SummaryArraysHaveOneEntryPerAxis) {
   replace("summary.json", "\"max_velocity\": [", "\"max_velocity\": [1.0, ");
   expect_refused(

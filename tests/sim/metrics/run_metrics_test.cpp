@@ -206,8 +206,11 @@ TEST(RunMetrics, AFigureTheRunCannotGiveFailsItsThreshold) {
 
 // A run that ended before its first cycle (an error while starting) has no figure: each is NaN,
 // "not measured", and fails its threshold however wide, where the 0 it starts from would pass.
+// Its record's duration is not measured either (simulate leaves it NaN).
 TEST(RunMetrics, ARunWithoutACycleMeasuredNothing) {
   RunRecord r;
+  EXPECT_TRUE(std::isnan(r.duration_s));
+  EXPECT_TRUE(r.torque_limit.array().isNaN().all()) << "not read from a drive";
   r.end = RunEnd::Error;
   r.error = "the EtherCAT slaves did not reach Op";
   Scenario s = scenario_without_path();
@@ -219,7 +222,7 @@ TEST(RunMetrics, ARunWithoutACycleMeasuredNothing) {
         &Thresholds::max_controller_frame_cartesian_error_mm,
         &Thresholds::max_load_side_cartesian_error_mm, &Thresholds::max_preset_contour_error_mm,
         &Thresholds::max_contour_error_mm, &Thresholds::max_torque_ratio,
-        &Thresholds::max_vel_ratio, &Thresholds::max_acc_ratio})
+        &Thresholds::max_vel_ratio, &Thresholds::max_acc_ratio, &Thresholds::max_duration_s})
     s.thresholds.*limit = 1e9;
   const RunMetrics m = evaluate(s, r);
   for (const robot::Vector6d& v :
@@ -233,8 +236,8 @@ TEST(RunMetrics, ARunWithoutACycleMeasuredNothing) {
         m.settling_time_s, m.residual_vibration_mm, m.demand_rest_s})
     EXPECT_TRUE(std::isnan(x)) << x;
   EXPECT_FALSE(m.passed);
-  ASSERT_EQ(m.thresholds.size(), 13u);  // the ten limits, expected_fault, completes, at rest
-  for (std::size_t i = 0; i < 10; ++i) {
+  ASSERT_EQ(m.thresholds.size(), 14u);  // the eleven limits, expected_fault, completes, at rest
+  for (std::size_t i = 0; i < 11; ++i) {
     EXPECT_FALSE(m.thresholds[i].passed) << m.thresholds[i].name;
     EXPECT_EQ(m.thresholds[i].detail.rfind("not measured in this run (", 0), 0u)
         << m.thresholds[i].detail;

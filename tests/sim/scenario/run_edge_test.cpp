@@ -169,11 +169,11 @@ TEST_F(ScenarioRunEdges, ABusThatNeverStartsIsAFailedRunThatSaysWhy) {
 // No control cycle runs when the bus never starts (dead) or the physics diverges with the robot
 // braked at its start (stiff): every figure of the run is "not measured" (null in summary.json,
 // absent from runs.json, blank on the suite page), never the 0 it starts from, which would pass
-// its threshold.
+// its threshold; so are its duration, real-time factor, drives' torque limits and frame times.
 TEST_F(ScenarioRunEdges, ARunThatEndsBeforeItsFirstCycleMeasuredNothing) {
   const std::string suite = root() + "/suite";
   fs::create_directories(suite);
-  const std::string thresholds = "thresholds: {max_joint_error_rad: 0.01}\n";
+  const std::string thresholds = "thresholds: {max_joint_error_rad: 0.01, max_duration_s: 100}\n";
   std::ofstream(suite + "/dead.yaml") << kPath + "bus: {loss_probability: 1}\n" + thresholds;
   std::ofstream(suite + "/stiff.yaml")
       << kPath + "plant: {joint_stiffness_nm_rad: 1e12, rotor_inertia_kgm2: 1e-9}\n" + thresholds;
@@ -189,14 +189,16 @@ TEST_F(ScenarioRunEdges, ARunThatEndsBeforeItsFirstCycleMeasuredNothing) {
     SCOPED_TRACE(name);
     expect_complete_record(directory + "/" + name, "error");
     const std::size_t line = r.out.find("FAIL " + name + " ");
-    EXPECT_EQ(r.out.find("joint - mrad  tcp - mm", line), r.out.find("joint", line)) << r.out;
+    EXPECT_EQ(r.out.find("joint - mrad  tcp - mm  - s  error  x- real time", line),
+              r.out.find("joint", line))
+        << r.out;
     const std::string summary = slurp(directory + "/" + name + "/summary.json");
     for (const char* figure :
          {"max_joint_error_rad", "max_cartesian_error_mm", "max_controller_frame_joint_error_rad",
           "max_controller_frame_cartesian_error_mm", "max_load_side_cartesian_error_mm",
           "max_preset_contour_error_mm", "max_contour_error_mm", "max_torque_ratio",
           "max_vel_ratio", "max_acc_ratio", "residual_vibration_mm", "settling_time_s",
-          "demand_rest_s"})
+          "demand_rest_s", "duration_s", "realtime_factor", "max_torque_nm", "frame_times_s"})
       EXPECT_NE(summary.find("\"" + std::string(figure) + "\": null"), std::string::npos)
           << figure << "\n"
           << summary;
@@ -204,14 +206,19 @@ TEST_F(ScenarioRunEdges, ARunThatEndsBeforeItsFirstCycleMeasuredNothing) {
                            "0.01 rad cannot be shown)\""),
               std::string::npos)
         << summary;
+    EXPECT_NE(summary.find("\"detail\": \"not measured in this run (max_duration_s <= 100 s "
+                           "cannot be shown)\""),
+              std::string::npos)
+        << summary;
     EXPECT_NE(summary.find("\"detail\": \"not measured: the run ended (error) before its first "
                            "cycle\""),
               std::string::npos)
         << summary;
-    // The suite page's joint and tool columns, empty as for any figure a run does not have.
-    EXPECT_NE(page.find("<td data-v=\"" + name + "\">" + name +
-                        "</td><td class=\"num\" data-v=\"\"></td><td class=\"num\" "
-                        "data-v=\"\"></td>"),
+    // The suite page's joint, tool, duration and real-time factor columns, empty as for any
+    // figure a run does not have.
+    std::string blank;
+    for (int column = 0; column < 4; ++column) blank += "<td class=\"num\" data-v=\"\"></td>";
+    EXPECT_NE(page.find("<td data-v=\"" + name + "\">" + name + "</td>" + blank),
               std::string::npos);
   }
   // Its null figures read back; what a report lacks is the cycles to plot.
@@ -220,9 +227,9 @@ TEST_F(ScenarioRunEdges, ARunThatEndsBeforeItsFirstCycleMeasuredNothing) {
   EXPECT_EQ(report.err,
             "mrtsltp: error: " + directory +
                 "/dead/trajectory.csv: needs at least 2 rows (control cycles), has 0\n");
-  EXPECT_NE(runs.find("\"duration_s\""), std::string::npos) << runs;
-  for (const char* figure : {"max_joint_error_rad.overall", "max_cartesian_error_mm",
-                             "max_torque_ratio", "max_vel_ratio", "max_contour_error_mm"})
+  for (const char* figure :
+       {"max_joint_error_rad.overall", "max_cartesian_error_mm", "max_torque_ratio",
+        "max_vel_ratio", "max_contour_error_mm", "duration_s", "realtime_factor"})
     EXPECT_EQ(runs.find(std::string("\"") + figure + "\""), std::string::npos) << figure;
 }
 

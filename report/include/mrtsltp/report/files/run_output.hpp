@@ -15,7 +15,7 @@ struct RunOutput {
   const planner::Waypoints& input;
   const sim::RunRecord& record;
   const sim::RunMetrics& metrics;
-  std::vector<double> frame_times_s;  // when the report renders frames
+  std::vector<double> frame_times_s;  // when the report renders frames; empty: the run has none
 };
 
 // Creates `directory` if needed. Throws std::runtime_error naming the file on an I/O error.

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,9 +49,11 @@ struct RunRecord {
   // motors: there is no load).
   std::vector<robot::Vector6d> load;
   // The total motor torque of each axis in the cycle's last servo step (the drive's saturated
-  // demand, which its limit bounds), Nm at the joint, and each drive's torque limit (0x6072).
+  // demand, which its limit bounds), Nm at the joint, and each drive's torque limit (0x6072):
+  // NaN until the drives are read, so that a run that ended while starting does not report 0.
   std::vector<robot::Vector6d> torque;
-  robot::Vector6d torque_limit = robot::Vector6d::Zero();
+  robot::Vector6d torque_limit =
+      robot::Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
   // The rows whose preset came from the planner: all of them, or those before the first fault.
   std::size_t planned_cycles = 0;
   bool ended_at_rest = false;  // every joint was at rest when the run ended
@@ -61,9 +64,10 @@ struct RunRecord {
   std::vector<FaultRecord> faults;
   std::vector<io::CommandResponse> events;
   RunEnd end = RunEnd::Timeout;
-  double duration_s = 0;  // time at which the end was reached (at rest)
-  double wall_s = 0;      // wall time of the cycle loop (no rendering)
-  double cpu_s = 0;       // CPU time of the calling thread in the cycle loop (benchmarks)
+  // Time at which the end was reached (at rest); NaN, not measured, when no cycle was recorded.
+  double duration_s = std::numeric_limits<double>::quiet_NaN();
+  double wall_s = 0;  // wall time of the cycle loop (no rendering)
+  double cpu_s = 0;   // CPU time of the calling thread in the cycle loop (benchmarks)
   planner::DurationStats replans;
   int round_trip_cycles = 0;  // the bus's output + input delay
   std::uint64_t lost_frames = 0;
