@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/io/message_text.hpp"
+#include "options.hpp"
 
 namespace mrtsltp::app {
 
@@ -40,6 +41,7 @@ int run_command_line(CLI::App& root, int argc, char** argv) {
     print_error(std::string(argv[1]) + ": unknown command" + help_hint(root));
     return 2;
   }
+  refuse_options_as_values(root);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

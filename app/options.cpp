@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -132,14 +133,22 @@ CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
-CLI::Option* refuse_option_as_value(CLI::Option* option) {
-  return option->check(CLI::Validator(
+void refuse_options_as_values(CLI::App& app) {
+  const CLI::Validator not_an_option(
       [](const std::string& value) -> std::string {
-        if (value.size() > 1 && value[0] == '-')
-          return "expected a value, got the option " + io::quoted(value);
-        return "";
+        const bool option_spelling = value.size() > 1 && value[0] == '-' &&
+                                     !std::isdigit(static_cast<unsigned char>(value[1])) &&
+                                     value[1] != '.';
+        return option_spelling ? "expected a value, got the option " + io::quoted(value) : "";
       },
-      ""));
+      "");
+  // Named options that take values: not the positionals (CLI11 does not give them a token that
+  // looks like an option) nor the flags.
+  for (CLI::Option* option : app.get_options(
+           [](CLI::Option* o) { return o->nonpositional() && o->get_items_expected_max() > 0; }))
+    option->check(not_an_option);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    refuse_options_as_values(*sub);
 }
 
 }  // namespace mrtsltp::app

@@ -49,10 +49,14 @@ CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
                                     std::vector<double>& values, NumberRange range,
                                     const std::string& description);
 
-// A text option (a file name) whose value may not be spelt like an option: CLI11 takes the token
-// after "-o" as its value whatever it is, so "-o --bogus" (a forgotten value, or an option after
-// it) would write a file named --bogus. Refused as "--output: expected a value, got the option
-// '--bogus'"; ./--bogus still names such a file.
-CLI::Option* refuse_option_as_value(CLI::Option* option);
+// Every value-taking option of `app` and its subcommands, at any depth, refuses a value spelt like
+// an option: CLI11 takes the token after "-o" or "--stop-at" as its value whatever it is, so
+// "-o --bogus" (a forgotten value, or an option after it) would write a file named --bogus and
+// "--stop-at --json" report a bad number. Spelt like an option is '-' then anything but a digit
+// or '.': "--bogus", "-x", "--"; "-" (standard input or output) and negative numbers ("-1",
+// "-0.5", "-.5") are values, left to the option's own check. Refused as "--output: expected a
+// value, got the option '--bogus'"; ./--bogus still names such a file. Call once, after every
+// option is added and before parsing.
+void refuse_options_as_values(CLI::App& app);
 
 }  // namespace mrtsltp::app

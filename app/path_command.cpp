@@ -9,7 +9,6 @@
 #include "mrtsltp/io/atomic_file.hpp"
 #include "mrtsltp/io/csv_rows.hpp"
 #include "mrtsltp/robot/path.hpp"
-#include "options.hpp"
 
 namespace mrtsltp::app {
 
@@ -42,8 +41,7 @@ void add_path_command(CLI::App& root) {
       "Write one of the paper's cases as joint positions (IK of the rough interpolation): " +
           cases);
   cmd->add_option("case", *name, "case name: " + cases)->required();
-  refuse_option_as_value(cmd->add_option("-o,--output", *output,
-                                         "output CSV t,q1..q6 (radians), input of `mrtsltp plan`"))
+  cmd->add_option("-o,--output", *output, "output CSV t,q1..q6 (radians), input of `mrtsltp plan`")
       ->required();
   cmd->callback([name, output] { run_path(*name, *output); });
 }

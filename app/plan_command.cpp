@@ -313,11 +313,10 @@ void add_plan_command(CLI::App& root) {
                   "L_i/(t_{i+1}-t_i)) or vf (feed of the segment starting on that row); neither:\n"
                   "unlimited feed")
       ->required();
-  refuse_option_as_value(
-      cmd->add_option("-o,--output", args->output,
-                      "output CSV (- : standard output), a file written completely or not at all; "
-                      "not\n"
-                      "the input"))
+  cmd->add_option("-o,--output", args->output,
+                  "output CSV (- : standard output), a file written completely or not at all; "
+                  "not\n"
+                  "the input")
       ->required();
   cmd->add_option("--vmax", args->vmax, "max velocity per axis, rad/s: one value or V1,...,VN")
       ->required();

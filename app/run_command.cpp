@@ -292,8 +292,7 @@ void add_run_command(CLI::App& root) {
       "A folder runs every *.yaml in it, each into OUTDIR/NAME/ in its own worker process, and\n"
       "writes OUTDIR/runs.json and OUTDIR/junit.xml (docs/scale.md). Exit 1 if a threshold fails.");
   cmd->add_option("scenarios", args->inputs, "scenario files or folders of them")->required();
-  refuse_option_as_value(cmd->add_option("-o,--output", args->output, "output directory"))
-      ->required();
+  cmd->add_option("-o,--output", args->output, "output directory")->required();
   cmd->add_flag("--no-render", args->no_render, "skip the plots, frames and HTML (fast CI)");
   cmd->add_option("-j,--jobs", args->jobs,
                   "worker processes for a suite, 0 or more (0, the default: the processors)");
@@ -301,10 +300,9 @@ void add_run_command(CLI::App& root) {
       "--shard", args->shard,
       "run only part I of N (1 <= I <= N) of the suite, by a hash of each name;\n"
       "without it, a Kubernetes Indexed Job or Slurm job array is used (docs/scale.md)");
-  refuse_option_as_value(
-      cmd->add_option("--baseline", args->baseline,
-                      "compare each scenario's figures with the same-named run in this earlier\n"
-                      "suite output (its runs.json); worse by more than the tolerance fails"));
+  cmd->add_option("--baseline", args->baseline,
+                  "compare each scenario's figures with the same-named run in this earlier\n"
+                  "suite output (its runs.json); worse by more than the tolerance fails");
   cmd->add_option("--tolerance", args->tolerances,
                   "FIGURE=RELATIVE[,FLOOR]: how much worse FIGURE may get than the baseline\n"
                   "(default 0.1, with a floor per figure; docs/scale.md); repeatable");

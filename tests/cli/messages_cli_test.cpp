@@ -91,6 +91,25 @@ const ErrorCase kCases[] = {
      "--output: expected a value, got the option '--json'; see mrtsltp plan --help"},
     {"PathOutputIsAnOption", kLine, "path 5.2-line -o --bogus",
      "--output: expected a value, got the option '--bogus'; see mrtsltp path --help"},
+    // One rule for every option that takes a value, a number's too: a value spelt like an option
+    // (a long one, a short one, the end of options "--") is a missing value, not a bad number.
+    {"StopAtIsAnOption", kLine, "plan IN -o OUT --vmax 1 --amax 1 --stop-at --bogus",
+     "--stop-at: expected a value, got the option '--bogus'; see mrtsltp plan --help"},
+    {"VmaxIsAShortOption", kLine, "plan IN -o OUT --amax 1 --vmax -o",
+     "--vmax: expected a value, got the option '-o'; see mrtsltp plan --help"},
+    {"PeriodIsAnOption", kLine, "plan IN -o OUT --vmax 1 --amax 1 --period --filter-taps 2",
+     "--period: expected a value, got the option '--filter-taps'; see mrtsltp plan --help"},
+    {"OverrideIsAnOptionAfterEquals", kLine, "plan IN -o OUT --vmax 1 --amax 1 --override=--json",
+     "--override: expected a value, got the option '--json'; see mrtsltp plan --help"},
+    {"LookaheadIsTheEndOfOptions", kLine, "plan IN -o OUT --vmax 1 --amax 1 --lookahead --",
+     "--lookahead: expected a value, got the option '--'; see mrtsltp plan --help"},
+    // A negative number is a value, refused (or taken) by the option's own range.
+    {"StopAtNegative", kLine, "plan IN -o OUT --vmax 1 --amax 1 --stop-at -1",
+     "--stop-at: '-1' is not a finite number >= 0"},
+    {"ResumeAtNegativeFraction", kLine, "plan IN -o OUT --vmax 1 --amax 1 --resume-at -.5",
+     "--resume-at: '-.5' is not a finite number >= 0"},
+    {"VmaxNegative", kLine, "plan IN -o OUT --vmax -1 --amax 1",
+     "--vmax: '-1' is not a finite number > 0"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, OneLineErrors, ::testing::ValuesIn(kCases),

@@ -272,6 +272,14 @@ TEST(RunShards, BadShardsAndJobCountsAreRefusedNamingTheOptionOrVariable) {
             "mrtsltp: error: --baseline: expected a value, got the option '--no-render'; see "
             "mrtsltp run --help\n");
   EXPECT_FALSE(file_exists(dir + "/--no-render"));
+  // Nor does any other of its options, a number's included.
+  for (const char* option : {"-j", "--jobs", "--shard", "--tolerance"}) {
+    r = run_cli_in(dir, "run a.yaml -o out --baseline b " + std::string(option) + " --no-render");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err,
+              "mrtsltp: error: " + std::string(option == std::string("-j") ? "--jobs" : option) +
+                  ": expected a value, got the option '--no-render'; see mrtsltp run --help\n");
+  }
   EXPECT_FALSE(file_exists(dir + "/out"));
 }
 
