@@ -12,7 +12,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "commands.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
@@ -126,9 +125,11 @@ planner::Blend parse_blend(const std::string& text) {
 Eigen::VectorXd parse_per_axis(const std::string& option, const std::string& text, int axes,
                                bool speed_like = false) {
   std::vector<double> values;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
+  // Every field between commas, the last one too: "1,2," is a value missing, not "1,2" (getline
+  // would drop the empty field after the last comma).
+  for (std::size_t begin = 0, comma = 0; comma != std::string::npos; begin = comma + 1) {
+    comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? comma : comma - begin);
     double v = 0;
     const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
     if (item.empty() || error != std::errc() || end != item.data() + item.size() ||

@@ -110,6 +110,11 @@ const ErrorCase kCases[] = {
      "--resume-at: '-.5' is not a finite number >= 0"},
     {"VmaxNegative", kLine, "plan IN -o OUT --vmax -1 --amax 1",
      "--vmax: '-1' is not a finite number > 0"},
+    // A list's last value may not be left out: "1,2," is not "1,2".
+    {"VmaxTrailingComma", kLine, "plan IN -o OUT --vmax 1,2, --amax 1",
+     "--vmax: '' is not a finite number > 0"},
+    {"MaxJerkTrailingComma", kLine, "plan IN -o OUT --vmax 1 --amax 1 --max-jerk 5,",
+     "--max-jerk: '' is not a finite number > 0"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, OneLineErrors, ::testing::ValuesIn(kCases),
