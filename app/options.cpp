@@ -22,25 +22,6 @@ std::string number_text(double v) {
   return std::string(buffer, result.ptr);
 }
 
-// The double `text` spells (an optional leading '+' allowed), or NaN when it is not exactly one
-// decimal number; +-inf for a magnitude beyond the largest double.
-double read_decimal(const std::string& text) {
-  const char* first = text.data();
-  const char* last = first + text.size();
-  if (first != last && *first == '+') ++first;
-  double v = 0;
-  const auto [end, error] = std::from_chars(first, last, v, std::chars_format::general);
-  if (first == last || end != last) return std::numeric_limits<double>::quiet_NaN();
-  if (error == std::errc::result_out_of_range) {
-    // Too large is out of every range; too small (underflow) reads as the 0 it nearly is.
-    // from_chars does not say which: strtod (the C locale's '.', as this program never sets one)
-    // does.
-    const double rounded = std::strtod(text.c_str(), nullptr);
-    return std::isinf(rounded) ? rounded : std::copysign(0.0, rounded);
-  }
-  return error == std::errc() ? v : std::numeric_limits<double>::quiet_NaN();
-}
-
 [[noreturn]] void refuse(const std::string& option, const std::string& text,
                          const std::string& expected) {
   throw UsageError(option + ": " + io::quoted(text) + " is not " + expected);
@@ -67,6 +48,23 @@ CLI::Option* add_integer(CLI::App& cmd, const std::string& name, Integer& value,
 }
 
 }  // namespace
+
+double read_decimal(const std::string& text) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  double v = 0;
+  const auto [end, error] = std::from_chars(first, last, v, std::chars_format::general);
+  if (first == last || end != last) return std::numeric_limits<double>::quiet_NaN();
+  if (error == std::errc::result_out_of_range) {
+    // Too large is out of every range; too small (underflow) reads as the 0 it nearly is.
+    // from_chars does not say which: strtod (the C locale's '.', as this program never sets one)
+    // does.
+    const double rounded = std::strtod(text.c_str(), nullptr);
+    return std::isinf(rounded) ? rounded : std::copysign(0.0, rounded);
+  }
+  return error == std::errc() ? v : std::numeric_limits<double>::quiet_NaN();
+}
 
 std::string describe(const IntegerRange& range) {
   return "a whole number from " + std::to_string(range.min) + " to " + std::to_string(range.max);

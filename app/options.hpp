@@ -27,6 +27,10 @@ struct NumberRange {
   double max;
 };
 
+// The double `text` spells in decimal (an optional leading '+'), or NaN when it is not exactly
+// one such number (no spaces, no hexadecimal); +-inf for a magnitude beyond the largest double.
+double read_decimal(const std::string& text);
+
 // "from 1 to 1048576", "> 0 and <= 1", ">= 0": as the help and the messages say it.
 std::string describe(const IntegerRange& range);
 std::string describe(const NumberRange& range);
