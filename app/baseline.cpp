@@ -1,12 +1,12 @@
 #include "baseline.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 
 #include "commands.hpp"
 #include "mrtsltp/io/suggestion.hpp"
+#include "options.hpp"
 
 namespace mrtsltp::app {
 
@@ -27,11 +27,11 @@ const std::map<std::string, double> kFloors = {{"max_joint_error_rad.overall", 1
                                                {"max_cartesian_error_mm", 0.001},
                                                {"duration_s", 0.002}};
 
-bool parse_number(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value) && value >= 0;
+// A relative tolerance or a floor: a finite number >= 0, spelt as every number of the command
+// line (read_decimal).
+bool read_non_negative(const std::string& text, double& value) {
+  value = read_decimal(text);
+  return std::isfinite(value) && value >= 0;
 }
 
 }  // namespace
@@ -55,10 +55,10 @@ void Baseline::set_tolerance(const std::string& option) {
   Tolerance t;
   const bool good =
       equals != std::string::npos && equals > 0 &&
-      parse_number(option.substr(equals + 1, comma == std::string::npos ? std::string::npos
-                                                                        : comma - equals - 1),
-                   t.relative) &&
-      (comma == std::string::npos || parse_number(option.substr(comma + 1), t.floor));
+      read_non_negative(option.substr(equals + 1, comma == std::string::npos ? std::string::npos
+                                                                             : comma - equals - 1),
+                        t.relative) &&
+      (comma == std::string::npos || read_non_negative(option.substr(comma + 1), t.floor));
   if (!good)
     throw UsageError(
         "--tolerance: '" + option +

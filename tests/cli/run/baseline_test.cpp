@@ -106,8 +106,11 @@ TEST(Baseline, BadBaselinesAndTolerancesAreRefusedBeforeRunning) {
             std::string::npos)
       << r.err;
   write_file(dir + "/empty.json", "[]");
+  // A number as everywhere on the command line: decimal, nothing around it (strtod would take
+  // hexadecimal and leading spaces).
   for (const char* bad : {"x", "duration_s", "=0.1", "duration_s=x", "duration_s=-1", "a=0.1,",
-                          "a=0.1,nan", "a=0.1,1,2"}) {
+                          "a=0.1,nan", "a=0.1,1,2", "duration_s=0x10", "duration_s= 0.1",
+                          "duration_s=0.1, 0.002", "duration_s=inf"}) {
     r = run_cli("run " + a + " -o " + dir + "/out --baseline " + dir + "/empty.json" +
                 " --tolerance '" + bad + "'");
     EXPECT_EQ(r.status, 2) << bad;
