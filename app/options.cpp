@@ -34,13 +34,17 @@ std::string with_range(const std::string& description, const std::string& range,
   return out + ")";
 }
 
+// The name an option's messages use: the last of its names, the long one ("-j,--jobs": "--jobs"),
+// as CLI11's own messages say it.
+std::string message_name(const std::string& names) { return names.substr(names.rfind(',') + 1); }
+
 template <typename Integer>
-CLI::Option* add_integer(CLI::App& cmd, const std::string& name, Integer& value, IntegerRange range,
-                         const std::string& description) {
+CLI::Option* add_integer(CLI::App& cmd, const std::string& names, Integer& value,
+                         IntegerRange range, const std::string& description) {
   return cmd
       .add_option_function<std::string>(
-          name,
-          [&value, name, range](const std::string& text) {
+          names,
+          [&value, name = message_name(names), range](const std::string& text) {
             value = static_cast<Integer>(parse_integer(name, text, range));
           },
           with_range(description, describe(range), std::to_string(value)))
@@ -94,35 +98,35 @@ double parse_number(const std::string& option, const std::string& text, NumberRa
   return v;
 }
 
-CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, int& value,
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, int& value,
                                 IntegerRange range, const std::string& description) {
-  return add_integer(cmd, name, value, range, description);
+  return add_integer(cmd, names, value, range, description);
 }
 
-CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, long long& value,
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, long long& value,
                                 IntegerRange range, const std::string& description) {
-  return add_integer(cmd, name, value, range, description);
+  return add_integer(cmd, names, value, range, description);
 }
 
-CLI::Option* add_number_option(CLI::App& cmd, const std::string& name, double& value,
+CLI::Option* add_number_option(CLI::App& cmd, const std::string& names, double& value,
                                NumberRange range, const std::string& description) {
   return cmd
       .add_option_function<std::string>(
-          name,
-          [&value, name, range](const std::string& text) {
+          names,
+          [&value, name = message_name(names), range](const std::string& text) {
             value = parse_number(name, text, range);
           },
           with_range(description, describe(range), std::isfinite(value) ? number_text(value) : ""))
       ->type_name("NUM");
 }
 
-CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
+CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& names,
                                     std::vector<double>& values, NumberRange range,
                                     const std::string& description) {
   return cmd
       .add_option_function<std::vector<std::string>>(
-          name,
-          [&values, name, range](const std::vector<std::string>& texts) {
+          names,
+          [&values, name = message_name(names), range](const std::vector<std::string>& texts) {
             for (const std::string& text : texts) values.push_back(parse_number(name, text, range));
           },
           with_range(description, describe(range), ""))

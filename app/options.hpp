@@ -41,15 +41,16 @@ long long parse_integer(const std::string& option, const std::string& text, Inte
 double parse_number(const std::string& option, const std::string& text, NumberRange range);
 
 // An option whose value is checked as above when it is given; the description gets the range
-// and, unless `value` starts infinite, the default appended.
-CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, int& value,
+// and, unless `value` starts infinite, the default appended. `names` as CLI11 takes them
+// ("-j,--jobs"); the messages name the last.
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, int& value,
                                 IntegerRange range, const std::string& description);
-CLI::Option* add_integer_option(CLI::App& cmd, const std::string& name, long long& value,
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, long long& value,
                                 IntegerRange range, const std::string& description);
-CLI::Option* add_number_option(CLI::App& cmd, const std::string& name, double& value,
+CLI::Option* add_number_option(CLI::App& cmd, const std::string& names, double& value,
                                NumberRange range, const std::string& description);
 // Repeatable, one value per occurrence, in the order given.
-CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& name,
+CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& names,
                                     std::vector<double>& values, NumberRange range,
                                     const std::string& description);
 

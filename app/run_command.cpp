@@ -35,6 +35,10 @@ namespace mrtsltp::app {
 
 namespace {
 
+// Far above the processors of any machine this runs on; a suite never starts more workers than it
+// has runs, so a large N costs nothing.
+constexpr IntegerRange kJobsRange{0, 4096};
+
 struct RunArguments {
   std::vector<std::string> inputs;
   std::string output;
@@ -230,9 +234,6 @@ void run(const RunArguments& args) {
   // A signal removes the temporary file of any output being written (docs/run-output.md,
   // "Interrupted runs"); a suite's parent takes the signals itself while its workers run.
   io::remove_temporaries_on_signal();
-  if (args.jobs < 0)
-    throw UsageError("--jobs: " + std::to_string(args.jobs) +
-                     " must be 0 (all processors) or more");
   if (args.worker) {  // one variant of one file, which the suite has checked already
     sim::Scenario scenario;
     try {
@@ -294,8 +295,8 @@ void add_run_command(CLI::App& root) {
   cmd->add_option("scenarios", args->inputs, "scenario files or folders of them")->required();
   cmd->add_option("-o,--output", args->output, "output directory")->required();
   cmd->add_flag("--no-render", args->no_render, "skip the plots, frames and HTML (fast CI)");
-  cmd->add_option("-j,--jobs", args->jobs,
-                  "worker processes for a suite, 0 or more (0, the default: the processors)");
+  add_integer_option(*cmd, "-j,--jobs", args->jobs, kJobsRange,
+                     "worker processes for a suite (0: the processors)");
   cmd->add_option(
       "--shard", args->shard,
       "run only part I of N (1 <= I <= N) of the suite, by a hash of each name;\n"

@@ -254,11 +254,13 @@ TEST(RunShards, BadShardsAndJobCountsAreRefusedNamingTheOptionOrVariable) {
   r = run_cli_with_environment("JOB_COMPLETION_INDEX=0", "run " + dir + " -o " + dir + "/out");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("MRTSLTP_SHARD_COUNT"), std::string::npos) << r.err;
-  r = run_cli("run " + dir + " -o " + dir + "/out -j -1");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("mrtsltp: error: --jobs: -1 must be 0 (all processors) or more"),
-            std::string::npos)
-      << r.err;
+  // A job count as every other whole number of the command line: its range, in one line.
+  for (const char* jobs : {"-1", "4097", "1.5", "abc", "1e10"}) {
+    r = run_cli("run " + dir + " -o " + dir + "/out -j " + jobs);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "mrtsltp: error: --jobs: '" + std::string(jobs) +
+                         "' is not a whole number from 0 to 4096\n");
+  }
   EXPECT_FALSE(file_exists(dir + "/out"));
   // A folder's option does not take an option as its name (CLI11 would: a folder --no-render).
   r = run_cli_in(dir, "run a.yaml -o --no-render");
