@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -80,18 +81,21 @@ nlohmann::ordered_json matrix_json(const Eigen::Matrix4d& m) {
 
 // The numbers come from CLI11's extra arguments, where an option it does not know also lands: a
 // token spelt like one ("--jsn", "-x"; a number starts with a digit, '.' or a sign before one) is
-// refused as CLI11 refuses an unknown option of any other subcommand.
-void refuse_options(const std::vector<std::string>& tokens) {
-  for (const std::string& t : tokens) {
+// refused as CLI11 refuses an unknown option of any other subcommand; after "--", the end of the
+// options, every token is a value. The numbers are the tokens less that "--".
+std::vector<std::string> values_of(std::vector<std::string> tokens) {
+  const auto end_of_options = std::find(tokens.begin(), tokens.end(), "--");
+  for (auto t = tokens.begin(); t != end_of_options; ++t) {
     const bool numeric =
-        t.size() > 1 && (std::isdigit(static_cast<unsigned char>(t[1])) || t[1] == '.');
-    if (t.size() > 1 && t[0] == '-' && !numeric) throw CLI::ExtrasError({t});
+        t->size() > 1 && (std::isdigit(static_cast<unsigned char>((*t)[1])) || (*t)[1] == '.');
+    if (t->size() > 1 && (*t)[0] == '-' && !numeric) throw CLI::ExtrasError({*t});
   }
+  if (end_of_options != tokens.end()) tokens.erase(end_of_options);
+  return tokens;
 }
 
 void run_fk(const std::vector<std::string>& tokens, bool json) {
-  refuse_options(tokens);
-  const std::vector<double> values = parse_numbers("fk", tokens);
+  const std::vector<double> values = parse_numbers("fk", values_of(tokens));
   if (values.size() != 6) {
     throw UsageError("fk: expected 6 joint values Q1,...,Q6 in radians, got " +
                      std::to_string(values.size()));
@@ -125,8 +129,7 @@ Eigen::Matrix3d rpy_rotation(double roll, double pitch, double yaw) {
 }
 
 void run_ik(const std::vector<std::string>& tokens, bool json) {
-  refuse_options(tokens);
-  const std::vector<double> v = parse_numbers("ik", tokens);
+  const std::vector<double> v = parse_numbers("ik", values_of(tokens));
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   if (v.size() == 12) {
     Eigen::Matrix3d r;
@@ -171,6 +174,17 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
   for (const robot::Vector6d& q : solutions) std::cout << joined(q.data(), 6, ",") << "\n";
 }
 
+// CLI11 keeps "--" (and what follows it) for a subcommand only while one of its positionals still
+// wants a value; otherwise it hands them to the parent, which refuses them. So each command has
+// a positional that wants values and takes none: its check refuses every token, which goes on
+// to the unparsed arguments as before (validate_positionals), and "--" stays with the command.
+void keep_end_of_options(CLI::App& cmd, std::vector<std::string>& never_filled) {
+  cmd.validate_positionals();
+  cmd.add_option("values", never_filled)
+      ->check([](const std::string&) { return std::string("taken from the unparsed arguments"); })
+      ->group("");
+}
+
 }  // namespace
 
 // The numbers are taken from the subcommand's unparsed arguments rather than a positional option:
@@ -179,6 +193,7 @@ void run_ik(const std::vector<std::string>& tokens, bool json) {
 void add_kinematics_commands(CLI::App& root) {
   struct Arguments {
     bool fk_json = false, ik_json = false;
+    std::vector<std::string> never_filled;  // keep_end_of_options
   };
   auto args = std::make_shared<Arguments>();
 
@@ -189,6 +204,7 @@ void add_kinematics_commands(CLI::App& root) {
       "Usage: mrtsltp fk Q1,...,Q6 [--json]: six joint values in radians within table 1's ranges\n"
       "(separated by commas, or given as separate arguments).");
   fk->allow_extras(true);
+  keep_end_of_options(*fk, args->never_filled);
   fk->add_flag("--json", args->fk_json, "print {\"q_rad\": [...], \"pose_mm\": 4x4} instead");
   fk->callback([args, fk] { run_fk(fk->remaining(), args->fk_json); });
 
@@ -205,6 +221,7 @@ void add_kinematics_commands(CLI::App& root) {
       "At a singularity one member of the continuum is printed (q1 = 0 or q4 = 0 for the free "
       "angle).");
   ik->allow_extras(true);
+  keep_end_of_options(*ik, args->never_filled);
   ik->add_flag("--json", args->ik_json,
                "print {\"pose_mm\": 4x4, \"count\": N, \"solutions_rad\": [[...], ...]} instead");
   ik->callback([args, ik] { run_ik(ik->remaining(), args->ik_json); });

@@ -131,6 +131,28 @@ TEST(KinematicsArguments, NegativeNumbersAreValues) {
   EXPECT_FALSE(r.out.empty());
 }
 
+// "--" ends the options, as everywhere: what follows is values, the same as without it, and a
+// value however it is spelt ("--json" there is not a number, not the flag).
+TEST(KinematicsArguments, AfterTheEndOfOptionsEverythingIsAValue) {
+  const auto plain = run_cli("fk -0.5 -.5 0 0,0 -0");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  for (const char* command : {"fk -- -0.5 -.5 0 0,0 -0", "fk -0.5 -.5 -- 0 0,0 -0"}) {
+    const auto r = run_cli(command);
+    EXPECT_EQ(r.status, 0) << command << ": " << r.err;
+    EXPECT_EQ(r.out, plain.out) << command;
+  }
+  auto r = run_cli("fk --json -- -0.5,-.5,0,0,0,-0");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\"q_rad\":[-0.5,-0.5,0.0,0.0,0.0,", 0), 0u) << r.out;
+  const auto ik = run_cli("ik 0 0 1 595 0 -1 0 0 1 0 0 465");
+  r = run_cli("ik -- 0 0 1 595 0 -1 0 0 1 0 0 465");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, ik.out);
+  r = run_cli("fk -- --json 0 0 0 0 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "mrtsltp: error: fk: value 1 '--json' is not a finite number\n");
+}
+
 // What the user wrote reaches the terminal escaped and cut: no control character, one short line.
 TEST(MessagesShowUserText, EscapedAndCutNeverRaw) {
   const std::string dir = temporary_directory("messages-raw");
