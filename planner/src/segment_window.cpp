@@ -47,7 +47,7 @@ bool SegmentWindow::append(const Eigen::Ref<const Eigen::VectorXd>& position, do
 }
 
 void SegmentWindow::drop_front() {
-  front_ = (front_ + 1) % capacity();
+  front_ = static_cast<int>(ring_index(1));
   --count_;
   ++segments_completed_;
 }

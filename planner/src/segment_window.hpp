@@ -72,9 +72,7 @@ class SegmentWindow {
   int window_size() const { return adaptive_ ? count_ : std::min(count_, lookahead_); }
   bool finished() const { return finished_; }
   // Segment i from the front (0: the one being executed), i < count().
-  const Slot& slot(int i) const {
-    return slots_[static_cast<std::size_t>((front_ + i) % capacity())];
-  }
+  const Slot& slot(int i) const { return slots_[ring_index(i)]; }
   // Where segment i ends.
   const Eigen::VectorXd& end_point(int i) const {
     return i + 1 < count_ ? slot(i + 1).start : last_point_;
@@ -141,6 +139,13 @@ class SegmentWindow {
   enum class SincePass { Full, Short, ShortThenGrown };
 
   int capacity() const { return static_cast<int>(slots_.size()); }
+  // Where segment i from the front is in the ring (i <= count() <= capacity()): front_ + i wraps
+  // at most once, and a subtraction is several times cheaper than the division of %, which the
+  // reverse pass would pay at every corner it visits.
+  std::size_t ring_index(int i) const {
+    const int index = front_ + i;
+    return static_cast<std::size_t>(index < capacity() ? index : index - capacity());
+  }
   // The reverse step of 2.4: the bound at the end corner of segment j - 1 from `bound` at the end
   // corner of segment j, for either blend (before, after: window_segment of j - 1 and j, which
   // the paper's step reads), and the largest bound the end corner of segment j can have whatever
@@ -152,7 +157,7 @@ class SegmentWindow {
   double tabulated_entry_bound(int j, const KnotCaps& caps, double exit_bound);
   // The reverse pass over the first k segments, without changing since_pass_ (see reverse_pass).
   double propagate(int k, const SpeedCaps& caps);
-  Slot& mutable_slot(int i) { return slots_[static_cast<std::size_t>((front_ + i) % capacity())]; }
+  Slot& mutable_slot(int i) { return slots_[ring_index(i)]; }
 
   AxisLimits limits_;
   bool adaptive_;
