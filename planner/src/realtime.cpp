@@ -170,9 +170,9 @@ void RealtimePlanner::Impl::append(const Eigen::Ref<const Eigen::VectorXd>& posi
   if (!std::isfinite(length)) throw std::invalid_argument("segment length overflows");
   if (!is_repeated_point(position, window_.last_point()))
     check_representable(position, length, feed);
-  // An adaptive window learns at once whether it needs more: the reverse pass runs as each
-  // segment arrives (incrementally, a few steps each once the window covers what it needs).
-  if (window_.append(position, feed) && window_.adaptive()) window_.update_bounds(caps_);
+  // An adaptive window learns whether it needs more from the reverse pass, which runs as segments
+  // arrive (in batches, incrementally).
+  if (window_.append(position, feed) && window_.adaptive()) window_.update_bounds_after_append(caps_);
 }
 
 // A segment the plan can represent (issue 11: --vmax 1e-300 planned nothing). Its lowest speed

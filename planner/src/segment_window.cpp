@@ -140,7 +140,10 @@ double SegmentWindow::reverse_pass(int k, const SpeedCaps& caps) {
   return bound;
 }
 
-void SegmentWindow::update_bounds(const SpeedCaps& caps) { propagate(count_, caps); }
+void SegmentWindow::update_bounds_after_append(const SpeedCaps& caps) {
+  if (++appends_since_pass_ <= count_ / 8) return;
+  propagate(count_, caps);
+}
 
 // The reverse pass of lookahead.hpp, from the window's end towards the front. U at corner a
 // depends only on segment a + 1, corner a and U at corner a + 1; since the previous window, only
@@ -149,6 +152,7 @@ void SegmentWindow::update_bounds(const SpeedCaps& caps) { propagate(count_, cap
 // it is unchanged too, and the pass stops (grbl's planner makes the same observation): a re-plan
 // per segment then costs a few steps instead of k, with bit-identical results.
 double SegmentWindow::propagate(int k, const SpeedCaps& caps) {
+  appends_since_pass_ = 0;
   const std::int64_t previous_end = previous_window_end_;
   previous_window_end_ = segments_completed_ + k - 1;
   bool seek_final = adaptive_;  // the first final corner met from the end is the last one
@@ -162,7 +166,7 @@ double SegmentWindow::propagate(int k, const SpeedCaps& caps) {
     if (seek_final && (bound == ceiling(j - 1, caps, before) ||
                        (j + 1 < k && bound == bound_before(j, k, caps, before, after,
                                                            ceiling(j, caps, after))))) {
-      final_corner_ = corner;  // see update_bounds
+      final_corner_ = corner;  // see update_bounds_after_append
       seek_final = false;
     }
     Slot& corner_slot = mutable_slot(j - 1);

@@ -9,7 +9,7 @@
 //
 // Adaptive (kAdaptiveLookahead), the window is the whole ring, allocated to max_lookahead, and it
 // is full as soon as the bounds of the front segment's end corner and of the one after it are
-// final: the same whatever segments follow (see update_bounds). Memory is bounded by the ring, not
+// final: the same whatever segments follow (see update_bounds_after_append). Memory is bounded by the ring, not
 // by the stream.
 #pragma once
 
@@ -118,13 +118,19 @@ class SegmentWindow {
   // end corner. Remembers the window, for the next pass and for grew_since_short_plan().
   double reverse_pass(int k, const SpeedCaps& caps);
   // The adaptive window after an append: the reverse pass over the whole ring, which also finds
-  // the last corner whose bound is final. More segments only raise bounds (lookahead.hpp: U is
+  // the last corner whose bound is final, once in every count() / 8 + 1 appends. While the window
+  // grows, each new segment changes the bound of every corner within braking distance of its end,
+  // so a pass per append would cost a step per corner per append: O(count * m) for m appends in a
+  // period, tens of ms for the geometric blend's long windows on a dense curve. In batches the
+  // period costs O(count log m), and the window takes up to an eighth more segments than its
+  // front depends on; final bounds do not change with more segments, so the plan is the same. A
+  // block planned meanwhile runs its own pass (reverse_pass), which leaves the bounds current. More segments only raise bounds (lookahead.hpp: U is
   // monotone in the bound at the window's end), so a bound U_a is final when it equals its cap W_a,
   // or when it is the same for every bound the corner after it can still take: U_a = f(U_{a+1})
   // with f monotone and U_{a+1} <= W_{a+1}, so f(U_{a+1}) == f(W_{a+1}) proves it (the window's
   // last segment has no end corner yet: only the first test applies before it). Every bound
   // before a final one is final too; a finished stream is final throughout.
-  void update_bounds(const SpeedCaps& caps);
+  void update_bounds_after_append(const SpeedCaps& caps);
   // Every cap may have changed (a command): the next reverse pass runs in full, and no bound is
   // known to be final.
   void forget_previous_window() {
@@ -181,6 +187,7 @@ class SegmentWindow {
   // the current caps (-1: none known); adaptive windows only.
   std::int64_t final_corner_ = -1;
   SincePass since_pass_ = SincePass::Full;
+  int appends_since_pass_ = 0;  // see update_bounds_after_append
 };
 
 }  // namespace mrtsltp::planner

@@ -72,7 +72,8 @@ std::optional<Blend> blend_named(const std::string& name);
 
 struct PlannerOptions {
   // k: the look-ahead window in segments, the one being executed included (>= 1), or
-  // kAdaptiveLookahead: as many as the plan's front depends on, at most max_lookahead.
+  // kAdaptiveLookahead: as many as the plan's front depends on, taken in batches (up to an eighth
+  // more, so that the reverse pass runs once per batch), at most max_lookahead.
   int lookahead = kAdaptiveLookahead;
   // The adaptive window's memory cap in segments (>= 2); its ring is allocated to it once, about
   // 24 n + 266 bytes per segment for n axes (3.4 MB for 6 axes). Ignored with a fixed k.
