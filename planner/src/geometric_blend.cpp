@@ -86,6 +86,10 @@ double GeometricBlend::largest_start(const BlendKnots& at, int m, double cap_a,
 }
 
 double GeometricBlend::knot_cap(const BlendKnots& at, int m, const KnotCaps& caps) const {
+  return std::min(caps.path_speed_sq, caps.velocity_scale_sq * velocity_cap(at, m));
+}
+
+double GeometricBlend::velocity_cap(const BlendKnots& at, int m) const {
   double axes = kInfinity;
   for (Eigen::Index j = 0; j < in_.direction.size(); ++j) {
     double largest = 0;  // G_jm
@@ -96,15 +100,119 @@ double GeometricBlend::knot_cap(const BlendKnots& at, int m, const KnotCaps& cap
       axes = std::min(axes, v * v);
     }
   }
-  return std::min(caps.path_speed_sq, caps.velocity_scale_sq * axes);
+  return axes;
 }
 
-double GeometricBlend::entry_bound(const KnotCaps& caps, double exit_bound) const {
+void ConcavePolyline::add(double b, double value) {
+  if (points_ == kPoints) {
+    exact_ = false;
+    int drop = 1;
+    double least = std::numeric_limits<double>::infinity();
+    for (int i = 1; i < points_; ++i) {
+      const double b0 = b_[i - 1], v0 = value_[i - 1];
+      const double b1 = i + 1 < points_ ? b_[i + 1] : b;
+      const double v1 = i + 1 < points_ ? value_[i + 1] : value;
+      const double above_chord = value_[i] - (v0 + (v1 - v0) * (b_[i] - b0) / (b1 - b0));
+      if (above_chord < least) least = above_chord, drop = i;
+    }
+    for (int i = drop; i + 1 < points_; ++i) b_[i] = b_[i + 1], value_[i] = value_[i + 1];
+    --points_;
+  }
+  b_[points_] = b;
+  value_[points_] = value;
+  ++points_;
+}
+
+double ConcavePolyline::at(double b) const {
+  int i = points_ - 1;
+  while (i > 0 && b < b_[i]) --i;
+  const double slope =
+      i + 1 < points_ ? (value_[i + 1] - value_[i]) / (b_[i + 1] - b_[i]) : last_slope_;
+  return value_[i] + slope * (b - b_[i]);
+}
+
+// The lower envelope of the lines (c - q b) / p (BlendReach), walked from b = 0: at each
+// breakpoint the line that takes over is the one with a smaller slope that meets the current one
+// first. It ends at largest_bound, or where the current line reaches `reach` (above which the step
+// is R_m whatever E_m is). One pass over the half-planes per breakpoint: nothing is allocated.
+void GeometricBlend::lower_envelope(int m, double largest_bound, double reach,
+                                    ConcavePolyline& envelope) const {
   const BlendKnots whole;
-  if (leg() == 0) return std::min(knot_cap(whole, 0, caps), exit_bound);  // collinear: no curve
-  double bound = std::min(knot_cap(whole, kBlendPieces, caps), exit_bound);
-  for (int m = kBlendPieces - 1; m >= 0; --m)
-    bound = largest_start(whole, m, knot_cap(whole, m, caps), bound);
+  double slope = 0, value = kInfinity;  // the current line: its value at b, and its slope
+  for_each_half_plane(whole, m, [&](double p, double q, double c) {
+    if (!(q < 0 && p > 0)) return;
+    const double at_zero = c / p, line_slope = -q / p;
+    if (at_zero < value || (at_zero == value && line_slope < slope))
+      value = at_zero, slope = line_slope;
+  });
+  envelope.clear();
+  if (value == kInfinity) return;  // no lower bound on y_b binds: E_m = infinity
+  double b = 0;
+  envelope.add(0, value);
+  while (true) {
+    const double end =
+        slope > 0 ? std::min(largest_bound, b + (reach - value) / slope) : largest_bound;
+    double next = kInfinity, next_slope = slope;
+    for_each_half_plane(whole, m, [&](double p, double q, double c) {
+      if (!(q < 0 && p > 0)) return;
+      const double line_slope = -q / p;
+      if (!(line_slope < slope)) return;
+      // Where it meets the current line; at b already when it is there (or below it, by
+      // rounding). Each step takes a smaller slope, so the walk ends.
+      const double meets =
+          b + std::max(c / p + line_slope * b - value, 0.0) / (slope - line_slope);
+      if (meets < next || (meets == next && line_slope < next_slope))
+        next = meets, next_slope = line_slope;
+    });
+    if (!(next < end)) break;
+    if (next > b) {
+      value += slope * (next - b);
+      b = next;
+      envelope.add(b, value);
+    }
+    slope = next_slope;
+  }
+  envelope.end_with_slope(slope);
+}
+
+BlendReach GeometricBlend::reach() const {
+  const BlendKnots whole;
+  BlendReach reach;
+  reach.exit_velocity_cap_ = velocity_cap(whole, kBlendPieces);
+  double largest_bound = reach.exit_velocity_cap_;  // on the knot after piece m
+  for (int m = kBlendPieces - 1; m >= 0; --m) {
+    BlendReach::Piece& piece = reach.pieces_[m];
+    piece.velocity_cap = velocity_cap(whole, m);
+    if (leg() == 0) {  // collinear: no curve, the step is the identity within the caps
+      piece.reach = kInfinity;
+      piece.envelope.clear();
+      piece.envelope.add(0, 0);
+      piece.envelope.end_with_slope(1);
+      continue;
+    }
+    piece.reach = largest_start(whole, m, piece.velocity_cap, kInfinity);
+    lower_envelope(m, largest_bound, piece.reach, piece.envelope);
+    largest_bound = std::min(piece.velocity_cap, piece.reach);
+  }
+  return reach;
+}
+
+bool BlendReach::exact() const {
+  for (const Piece& piece : pieces_)
+    if (!piece.envelope.exact()) return false;
+  return true;
+}
+
+double BlendReach::entry_bound(const KnotCaps& caps, double exit_bound) const {
+  auto cap = [&caps](double velocity_cap) {
+    return std::min(caps.path_speed_sq, caps.velocity_scale_sq * velocity_cap);
+  };
+  double bound = std::min(exit_bound, cap(exit_velocity_cap_));
+  for (int m = kBlendPieces - 1; m >= 0; --m) {
+    const Piece& piece = pieces_[m];
+    const double envelope = piece.envelope.empty() ? kInfinity : piece.envelope.at(bound);
+    bound = std::min({cap(piece.velocity_cap), piece.reach, envelope});
+  }
   return bound;
 }
 

@@ -76,6 +76,70 @@ struct KnotCaps {
   double velocity_scale_sq;
 };
 
+// A concave, increasing, piecewise-linear function of b >= 0 by at most kPoints breakpoints,
+// added from left to right, and after the last one the line it ends on. When one more is added
+// to a full set, the interior breakpoint that stands least above the chord of its neighbours is
+// dropped: the chord lies below a concave function, so the polyline stays a lower bound of it,
+// concave and increasing, and exact at its first and last breakpoints and beyond.
+class ConcavePolyline {
+ public:
+  static constexpr int kPoints = 5;
+  bool empty() const { return points_ == 0; }
+  bool exact() const { return exact_; }
+  void clear() {
+    points_ = 0;
+    exact_ = true;
+  }
+  // At b, above the last breakpoint; the last one's slope is set by end_with_slope.
+  void add(double b, double value);
+  void end_with_slope(double slope) { last_slope_ = slope; }
+  double at(double b) const;  // b >= 0, the polyline not empty
+
+ private:
+  int points_ = 0;
+  bool exact_ = true;
+  double b_[kPoints] = {}, value_[kPoints] = {};
+  double last_slope_ = 0;
+};
+
+// The reverse step through a whole blend, in closed form: the largest entry y_0 from which the
+// curve can be traversed with every knot within the caps and y_M <= X. Piece m's step from a bound
+// b on y_{m+1} (GeometricBlend::largest_start) is
+//   U_m(b) = min(cap_m, R_m, E_m(b)).
+// A y_a is allowed iff some y_b in [0, b] lies between the highest lower bound on y_b and the
+// lowest upper one; that splits into conditions on y_a alone, which hold on an interval [0, R_m]
+// (lower bounds <= upper bounds, upper bounds >= 0, the half-planes on y_a alone: concave tests
+// that 0 passes), and "every lower bound is <= b". A lower bound from p y_a + q y_b <= c with
+// q < 0 is <= b iff y_a <= (c - q b) / p when p > 0 (and always when p <= 0, as c >= 0), so
+//   E_m(b) = min over those half-planes of (c - q b) / p,
+// a lower envelope of increasing lines: concave, increasing and piecewise linear. R_m, E_m and
+// the axes' velocity caps depend on the geometry alone, so each corner computes them once; the
+// operator's commands enter only through cap_m = min(feed cap, F^2 V-cap_m), and
+//   U_0(X) = U_0(U_1(U_2(U_3(min(X, cap_M))))),
+// a few multiply-adds per piece instead of four linear programs. Each E_m is kept as its
+// breakpoints over the bounds b that can reach it (up to where it reaches R_m), and beyond the
+// last one the line it ends on (ConcavePolyline): exact, but for envelopes with more breakpoints
+// than it keeps, where the step is lower than the exact one, never above it, and still monotone
+// in X (lookahead.hpp: the sliding window's safety needs no more).
+class BlendReach {
+ public:
+  double entry_bound(const KnotCaps& caps, double exit_bound) const;
+  // False when an envelope had more breakpoints than ConcavePolyline keeps: entry_bound is then
+  // below the linear programs' value near the dropped ones (5 is the most seen on the random
+  // corners of the tests, of 1 to 32 axes, and on dense curves).
+  bool exact() const;
+
+ private:
+  friend class GeometricBlend;
+  struct Piece {
+    double velocity_cap = 0;  // the axes' cap on its first knot at F = 1 (V_max^j^2 / G_jm^2)
+    double reach = 0;         // R_m (within velocity_cap)
+    ConcavePolyline envelope;  // E_m (empty: no lower bound binds, E_m = infinity)
+  };
+  Piece pieces_[kBlendPieces];
+  double exit_velocity_cap_ = 0;  // the axes' cap on knot M at F = 1
+};
+
 // The blend at the corner at the end of `in` (a view: nothing is copied or allocated).
 class GeometricBlend {
  public:
@@ -83,11 +147,8 @@ class GeometricBlend {
       : in_(in), corner_(corner), limits_(limits) {}
 
   double leg() const { return corner_.leg; }
-  // U_0: the largest y_0 from which the curve can be traversed with every knot within `caps` and
-  // y_M <= exit_bound (infinity: no bound).
-  double entry_bound(const KnotCaps& caps, double exit_bound) const;
-  // The cap on the last knot: no exit bound above it changes entry_bound.
-  double exit_cap(const KnotCaps& caps) const { return knot_cap(BlendKnots{}, kBlendPieces, caps); }
+  // The reverse step through this blend (BlendReach::entry_bound: U_0 from the bound on y_M).
+  BlendReach reach() const;
   // The knots from the entry y_0 = entry already reached at u_start: each the largest its piece
   // allows within its bound (U_m of the reverse step). When the entry is above U_0 (a command
   // lowered the caps; a stop's caps are 0), each knot takes the lowest value its piece allows,
@@ -110,8 +171,12 @@ class GeometricBlend {
 
  private:
   double dr(Eigen::Index j) const { return corner_.accel_direction[j] * corner_.dr_norm; }
-  // The cap on knot m of the knots at `at`.
+  // The cap on knot m of the knots at `at`, and the axes' part of it (at F = 1).
   double knot_cap(const BlendKnots& at, int m, const KnotCaps& caps) const;
+  double velocity_cap(const BlendKnots& at, int m) const;
+  // E_m of piece m of the whole curve (BlendReach) over bounds in [0, largest_bound], up to where
+  // it reaches `reach`.
+  void lower_envelope(int m, double largest_bound, double reach, ConcavePolyline& envelope) const;
   double piece_duration(const BlendKnots& knots, int m) const;
   // The largest y_a <= cap_a of piece m for which some y_b in [0, bound_b] is allowed.
   double largest_start(const BlendKnots& at, int m, double cap_a, double bound_b) const;

@@ -36,7 +36,9 @@ bool SegmentWindow::append(const Eigen::Ref<const Eigen::VectorXd>& position, do
   if (count_ > 0) {
     Slot& before = mutable_slot(count_ - 1);
     describe_corner(before.geometry, added.geometry, limits_, corner_tolerance_, before.end_corner);
-    before.entry_bounds.caps = {-1, -1};  // its corner is new
+    if (blend_ == Blend::Geometric) {
+      before.end_blend_reach = GeometricBlend(before.geometry, before.end_corner, limits_).reach();
+    }
   }
   last_point_ = position;
   ++count_;
@@ -98,36 +100,17 @@ double SegmentWindow::blend_exit_bound(int j, int k, double next_bound) const {
 }
 
 double SegmentWindow::bound_before(int j, int k, const SpeedCaps& caps, const WindowSegment& before,
-                                   const WindowSegment& after, double bound) {
+                                   const WindowSegment& after, double bound) const {
   if (blend_ == Blend::Paper) {
     return reverse_bound(after, before.end_radius_per_speed_sq, before.end_speed_sq_cap, bound);
   }
-  return tabulated_entry_bound(j - 1, knot_caps(j - 1, caps), blend_exit_bound(j - 1, k, bound));
+  return blend_entry_bound(j - 1, knot_caps(j - 1, caps), blend_exit_bound(j - 1, k, bound));
 }
 
-double SegmentWindow::ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment) {
+double SegmentWindow::ceiling(int j, const SpeedCaps& caps,
+                              const WindowSegment& segment) const {
   if (blend_ == Blend::Paper) return segment.end_speed_sq_cap;
-  return tabulated_entry_bound(j, knot_caps(j, caps), std::numeric_limits<double>::infinity());
-}
-
-double SegmentWindow::tabulated_entry_bound(int j, const KnotCaps& caps, double exit_bound) {
-  Slot& s = mutable_slot(j);
-  const GeometricBlend blend(s.geometry, s.end_corner, limits_);
-  if (s.end_corner.leg == 0) return blend.entry_bound(caps, exit_bound);  // min(cap, X): exact
-  EntryBoundTable& table = s.entry_bounds;
-  constexpr int last = EntryBoundTable::kPoints - 1;
-  if (table.caps.path_speed_sq != caps.path_speed_sq ||
-      table.caps.velocity_scale_sq != caps.velocity_scale_sq) {
-    table.exit_cap = blend.exit_cap(caps);
-    for (int i = 0; i <= last; ++i)
-      table.bound[i] =
-          blend.entry_bound(caps, i == last ? table.exit_cap : table.exit_cap * i / last);
-    table.caps = caps;
-  }
-  if (!(exit_bound < table.exit_cap)) return table.bound[last];
-  const double position = exit_bound / table.exit_cap * last;
-  const int i = std::min(static_cast<int>(position), last - 1);
-  return table.bound[i] + (position - i) * (table.bound[i + 1] - table.bound[i]);  // a chord
+  return blend_entry_bound(j, knot_caps(j, caps), std::numeric_limits<double>::infinity());
 }
 
 double SegmentWindow::reverse_pass(int k, const SpeedCaps& caps) {

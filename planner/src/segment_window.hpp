@@ -27,22 +27,6 @@
 
 namespace mrtsltp::planner {
 
-// The geometric blend's entry bound at a corner as a function of its exit bound X, tabulated at
-// kPoints exits evenly spaced over [0, X_cap] (X_cap: the last knot's cap, above which the bound
-// no longer changes) for the caps it was computed under. The function is concave, nondecreasing
-// and piecewise linear (the value of a linear program whose right-hand side grows with X), so
-// its chords lie below it: the interpolation is a bound from which the blend can still be
-// traversed (GeometricBlend::plan, exact, runs when the blend is planned), monotone as the
-// sliding window's safety needs, and exact from X_cap on, so the tests of finality still see the
-// corner's cap. Each reverse step is then an interpolation instead of four linear programs
-// (docs/planner.md, "Cost").
-struct EntryBoundTable {
-  static constexpr int kPoints = 9;
-  KnotCaps caps{-1, -1};  // the caps it holds for (-1: none)
-  double exit_cap = 0;
-  double bound[kPoints] = {};
-};
-
 class SegmentWindow {
  public:
   struct Slot {
@@ -51,7 +35,7 @@ class SegmentWindow {
     double feed = 0;               // V_F
     Corner end_corner;             // the corner with the next segment (valid if there is one)
     double end_bound = 0;          // U at end_corner from the last reverse pass that reached it
-    EntryBoundTable entry_bounds;  // the geometric blend's reverse step at end_corner
+    BlendReach end_blend_reach;    // the geometric blend's reverse step at end_corner
   };
 
   // Allocates the ring; `options` must be valid.
@@ -157,10 +141,12 @@ class SegmentWindow {
   // the paper's step reads), and the largest bound the end corner of segment j can have whatever
   // follows (`segment`'s cap for the paper's blend).
   double bound_before(int j, int k, const SpeedCaps& caps, const WindowSegment& before,
-                      const WindowSegment& after, double bound);
-  double ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment);
-  // The geometric blend's entry bound at segment j's end corner from its exit bound, by its table.
-  double tabulated_entry_bound(int j, const KnotCaps& caps, double exit_bound);
+                      const WindowSegment& after, double bound) const;
+  double ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment) const;
+  // The geometric blend's entry bound at segment j's end corner from its exit bound.
+  double blend_entry_bound(int j, const KnotCaps& caps, double exit_bound) const {
+    return slot(j).end_blend_reach.entry_bound(caps, exit_bound);
+  }
   // The reverse pass over the first k segments, without changing since_pass_ (see reverse_pass).
   double propagate(int k, const SpeedCaps& caps);
   Slot& mutable_slot(int i) { return slots_[ring_index(i)]; }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "segment.hpp"
 #include "transition.hpp"
@@ -21,9 +22,9 @@ struct RandomCorner {
   Eigen::VectorXd corner_point;
 };
 
-RandomCorner random_corner(std::mt19937_64& rng) {
+RandomCorner random_corner(std::mt19937_64& rng, int max_axes = 6) {
   std::uniform_real_distribution<double> u(0, 1);
-  const int n = 1 + static_cast<int>(u(rng) * 6);
+  const int n = 1 + static_cast<int>(u(rng) * max_axes);
   RandomCorner c;
   c.limits.max_velocity = Eigen::VectorXd(n);
   c.limits.max_acceleration = Eigen::VectorXd(n);
@@ -100,7 +101,7 @@ TEST(GeometricBlend, TraversalsFromAnyFeasibleEntryKeepEveryLimit) {
     const KnotCaps caps{u(rng) < 0.5 ? std::numeric_limits<double>::infinity() : 10 * u(rng),
                         scale * scale};
     const double exit_bound = u(rng) < 0.2 ? 0.0 : 20 * u(rng);
-    const double bound = blend.entry_bound(caps, exit_bound);
+    const double bound = blend.reach().entry_bound(caps, exit_bound);
     const double entry = u(rng) < 0.3 ? bound : bound * u(rng);
     const BlendKnots knots = blend.plan(entry, caps, exit_bound);
     EXPECT_EQ(knots.y[0], entry);
@@ -112,9 +113,75 @@ TEST(GeometricBlend, TraversalsFromAnyFeasibleEntryKeepEveryLimit) {
   EXPECT_GT(tested, 1000);
 }
 
+TEST(GeometricBlend, OnCornersOfUpTo32AxesTheReverseStepIsExactAndSafe) {
+  // More axes, more lower bounds per piece: the envelopes still fit ConcavePolyline, and the
+  // traversal from the bound keeps every limit.
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::uint64_t seed = 1; seed <= 500; ++seed) {
+    const RandomCorner c = random_corner(rng, 32);
+    if (c.corner.leg == 0) continue;
+    const GeometricBlend blend(c.in, c.corner, c.limits);
+    const BlendReach reach = blend.reach();
+    EXPECT_TRUE(reach.exact()) << "seed " << seed;
+    const KnotCaps caps{std::numeric_limits<double>::infinity(), 1};
+    const double exit_bound = 20 * u(rng);
+    const BlendKnots knots = blend.plan(reach.entry_bound(caps, exit_bound), caps, exit_bound);
+    EXPECT_LE(knots.y[kBlendPieces], exit_bound * (1 + 1e-12)) << "seed " << seed;
+    expect_within_limits(c, blend, knots, 1, seed);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(ConcavePolyline, WithMoreBreakpointsThanItKeepsItStaysBelowAndExactAtItsEnds) {
+  // Random concave increasing functions of 1 to 12 pieces, as the reverse step adds them.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  int inexact = 0;
+  for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
+    const int pieces = 1 + static_cast<int>(u(rng) * 12);
+    std::vector<double> starts{0}, values{u(rng)}, slopes;
+    double slope = 1 + 10 * u(rng);
+    for (int i = 0; i < pieces; ++i) {
+      slopes.push_back(slope);
+      if (i + 1 < pieces) {
+        starts.push_back(starts.back() + 0.01 + u(rng));
+        values.push_back(values.back() + slope * (starts.back() - starts[starts.size() - 2]));
+        slope *= 0.1 + 0.85 * u(rng);  // decreasing slopes: concave
+      }
+    }
+    auto exact = [&](double b) {
+      std::size_t i = starts.size() - 1;
+      while (i > 0 && b < starts[i]) --i;
+      return values[i] + slopes[i] * (b - starts[i]);
+    };
+    ConcavePolyline line;
+    for (std::size_t i = 0; i < starts.size(); ++i) line.add(starts[i], values[i]);
+    line.end_with_slope(slopes.back());
+    EXPECT_EQ(line.exact(), pieces <= ConcavePolyline::kPoints) << "seed " << seed;
+    inexact += !line.exact();
+    const double last = starts.back();
+    double before = -1;
+    for (int i = 0; i <= 400; ++i) {
+      const double b = (last + 1) * i / 400;
+      const double at = line.at(b);
+      const double tolerance = 1e-12 * (1 + exact(b));
+      EXPECT_LE(at, exact(b) + tolerance) << "seed " << seed << " at " << b;
+      if (line.exact() || b >= last) {
+        EXPECT_NEAR(at, exact(b), tolerance) << "seed " << seed;
+      }
+      EXPECT_GE(at, before) << "seed " << seed << " at " << b;  // increasing
+      before = at;
+    }
+    EXPECT_NEAR(line.at(0), values[0], 1e-12) << "seed " << seed;
+  }
+  EXPECT_GT(inexact, 500);
+}
+
 TEST(GeometricBlend, AboveItsEntryBoundSomeBoundBreaks) {
-  // The entry bound is the largest: 1 % above it, the knots that brake hardest still end above
-  // the exit bound or break a knot's cap.
+  // The entry bound (BlendReach, in closed form) is the largest, the linear programs' value:
+  // 1e-6 above it, the knots that brake hardest still end above the exit bound or break a
+  // knot's cap or an acceleration limit.
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> u(0, 1);
   for (std::uint64_t seed = 1; seed <= 1000; ++seed) {
@@ -123,27 +190,28 @@ TEST(GeometricBlend, AboveItsEntryBoundSomeBoundBreaks) {
     const GeometricBlend blend(c.in, c.corner, c.limits);
     const KnotCaps caps{std::numeric_limits<double>::infinity(), 1};
     const double exit_bound = 5 * u(rng);
-    const double bound = blend.entry_bound(caps, exit_bound);
+    const double bound = blend.reach().entry_bound(caps, exit_bound);
     ASSERT_GT(bound, 0) << "seed " << seed;
-    const BlendKnots knots = blend.plan(bound * 1.01, caps, exit_bound);
+    const double above = bound * (1 + 1e-6);
+    const BlendKnots knots = blend.plan(above, caps, exit_bound);
     double vmax_ratio = 0;  // the knots' own path speed against the segments' V_max
     for (double y : knots.y) {
       vmax_ratio =
           std::max(vmax_ratio, std::sqrt(y) / std::min(c.in.max_velocity, c.out.max_velocity));
     }
-    const bool above_exit = knots.y[kBlendPieces] > exit_bound * (1 + 1e-9);
+    const bool above_exit = knots.y[kBlendPieces] > exit_bound * (1 + 1e-12);
     bool over_acceleration = false;
     const double duration = blend.duration(knots);
-    for (int i = 0; i <= 200 && !over_acceleration; ++i) {
-      const GeometricBlend::State s = blend.state_at(knots, duration * i / 200);
+    for (int i = 0; i <= 2000 && !over_acceleration; ++i) {
+      const GeometricBlend::State s = blend.state_at(knots, duration * i / 2000);
       for (Eigen::Index j = 0; j < c.limits.axes(); ++j)
         over_acceleration |=
-            std::abs(blend.axis_acceleration(s, j)) > c.limits.max_acceleration[j] * (1 + 1e-9);
+            std::abs(blend.axis_acceleration(s, j)) > c.limits.max_acceleration[j] * (1 + 1e-12);
     }
     // A knot above its velocity cap: the interior caps are at least min(V_max,i, V_max,i+1)^2.
-    const bool over_velocity = knots.y[0] > blend.entry_bound(caps, 1e300) * (1 + 1e-12);
+    const bool over_velocity = knots.y[0] > blend.reach().entry_bound(caps, 1e300) * (1 + 1e-12);
     EXPECT_TRUE(above_exit || over_acceleration || over_velocity || vmax_ratio > 1)
-        << "seed " << seed << ": entry " << bound * 1.01 << " above its bound " << bound;
+        << "seed " << seed << ": entry " << above << " above its bound " << bound;
   }
 }
 
@@ -156,7 +224,7 @@ TEST(GeometricBlend, EntryBoundGrowsWithTheExitBound) {
     const GeometricBlend blend(c.in, c.corner, c.limits);
     const KnotCaps caps{std::numeric_limits<double>::infinity(), 1};
     const double low = 10 * u(rng), high = low + 10 * u(rng);
-    EXPECT_LE(blend.entry_bound(caps, low), blend.entry_bound(caps, high)) << "seed " << seed;
+    EXPECT_LE(blend.reach().entry_bound(caps, low), blend.reach().entry_bound(caps, high)) << "seed " << seed;
   }
 }
 
@@ -199,7 +267,7 @@ TEST(GeometricBlend, UnderAStopTheKnotsBrakeToRestAndStay) {
     if (c.corner.leg == 0) continue;
     const GeometricBlend blend(c.in, c.corner, c.limits);
     const KnotCaps running{std::numeric_limits<double>::infinity(), 1};
-    const double entry = blend.entry_bound(running, 1e300) * u(rng);
+    const double entry = blend.reach().entry_bound(running, 1e300) * u(rng);
     const BlendKnots knots = blend.plan(entry, KnotCaps{0, 0}, 0);
     for (int m = 1; m <= kBlendPieces; ++m) {
       ASSERT_LE(knots.y[m], std::max(knots.y[m - 1], entry)) << "seed " << seed;
