@@ -29,7 +29,7 @@ TEST_F(ScenarioValues, AMinimalFileGetsTheDocumentedDefaults) {
   const PlannerConfig planner;
   EXPECT_EQ(s.planner.options.lookahead, planner.options.lookahead);
   EXPECT_EQ(s.planner.options.lookahead, planner::kAdaptiveLookahead);  // docs/scenarios.md: auto
-  EXPECT_EQ(s.planner.options.blend, planner::Blend::Paper);            // docs/scenarios.md: paper
+  EXPECT_EQ(s.planner.options.blend, planner::Blend::Geometric);  // docs/scenarios.md: geometric
   EXPECT_EQ(s.planner.options.period, planner.options.period);
   EXPECT_EQ(s.planner.planning_period_s, planner.planning_period_s);
   EXPECT_EQ(s.planner.buffer_samples, planner.buffer_samples);

@@ -82,7 +82,7 @@ struct PlannerOptions {
   // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
   // paper's bound L_s <= min(L_i, L_{i+1}) / 2 applies.
   double corner_tolerance = std::numeric_limits<double>::infinity();
-  Blend blend = Blend::Paper;
+  Blend blend = Blend::Geometric;
   bool measure_replan_time = false;  // record the wall time of every window re-plan
   // Stop each reverse pass where it reproduces the previous window's bounds (exact, much faster);
   // false runs the full pass every time, which the tests use to check that both agree bit for bit.
