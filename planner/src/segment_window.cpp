@@ -23,6 +23,7 @@ SegmentWindow::SegmentWindow(const AxisLimits& limits, const PlannerOptions& opt
     s.geometry.direction.resize(n);
     s.end_corner.accel_direction.resize(n);
   }
+  if (blend_ == Blend::Geometric) blend_reaches_.resize(slots_.size());
 }
 
 bool SegmentWindow::append(const Eigen::Ref<const Eigen::VectorXd>& position, double feed) {
@@ -37,7 +38,8 @@ bool SegmentWindow::append(const Eigen::Ref<const Eigen::VectorXd>& position, do
     Slot& before = mutable_slot(count_ - 1);
     describe_corner(before.geometry, added.geometry, limits_, corner_tolerance_, before.end_corner);
     if (blend_ == Blend::Geometric) {
-      before.end_blend_reach = GeometricBlend(before.geometry, before.end_corner, limits_).reach();
+      blend_reaches_[ring_index(count_ - 1)] =
+          GeometricBlend(before.geometry, before.end_corner, limits_).reach();
     }
   }
   last_point_ = position;

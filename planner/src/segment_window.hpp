@@ -33,9 +33,8 @@ class SegmentWindow {
     Eigen::VectorXd start;  // position at the segment's start
     Segment geometry;
     double feed = 0;               // V_F
-    Corner end_corner;             // the corner with the next segment (valid if there is one)
-    double end_bound = 0;          // U at end_corner from the last reverse pass that reached it
-    BlendReach end_blend_reach;    // the geometric blend's reverse step at end_corner
+    Corner end_corner;     // the corner with the next segment (valid if there is one)
+    double end_bound = 0;  // U at end_corner from the last reverse pass that reached it
   };
 
   // Allocates the ring; `options` must be valid.
@@ -145,7 +144,7 @@ class SegmentWindow {
   double ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment) const;
   // The geometric blend's entry bound at segment j's end corner from its exit bound.
   double blend_entry_bound(int j, const KnotCaps& caps, double exit_bound) const {
-    return slot(j).end_blend_reach.entry_bound(caps, exit_bound);
+    return blend_reaches_[ring_index(j)].entry_bound(caps, exit_bound);
   }
   // The reverse pass over the first k segments, without changing since_pass_ (see reverse_pass).
   double propagate(int k, const SpeedCaps& caps);
@@ -158,6 +157,9 @@ class SegmentWindow {
   Blend blend_;
   bool incremental_reverse_pass_;
   std::vector<Slot> slots_;  // the ring, k + 1 slots
+  // The geometric blend's reverse step at each slot's end corner, beside the ring (456 bytes per
+  // slot, which the paper's blend does not need).
+  std::vector<BlendReach> blend_reaches_;
   int front_ = 0;
   int count_ = 0;
   Eigen::VectorXd last_point_;

@@ -76,7 +76,8 @@ struct PlannerOptions {
   // more, so that the reverse pass runs once per batch), at most max_lookahead.
   int lookahead = kAdaptiveLookahead;
   // The adaptive window's memory cap in segments (>= 2); its ring is allocated to it once, about
-  // 24 n + 266 bytes per segment for n axes (3.4 MB for 6 axes). Ignored with a fixed k.
+  // 24 n + 626 bytes per segment for n axes with the geometric blend (6.3 MB for 6 axes), 24 n + 170
+  // with the paper's (2.6 MB). Ignored with a fixed k.
   int max_lookahead = 8192;
   double period = 0.001;  // interpolation period T, seconds (> 0)
   // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
