@@ -203,32 +203,55 @@ bool BlendReach::exact() const {
   return true;
 }
 
-double BlendReach::entry_bound(const KnotCaps& caps, double exit_bound) const {
+void BlendReach::knot_bounds(const KnotCaps& caps, double exit_bound,
+                             double (&bounds)[kBlendPieces + 1]) const {
   auto cap = [&caps](double velocity_cap) {
     return std::min(caps.path_speed_sq, caps.velocity_scale_sq * velocity_cap);
   };
-  double bound = std::min(exit_bound, cap(exit_velocity_cap_));
+  bounds[kBlendPieces] = std::min(exit_bound, cap(exit_velocity_cap_));
   for (int m = kBlendPieces - 1; m >= 0; --m) {
     const Piece& piece = pieces_[m];
-    const double envelope = piece.envelope.empty() ? kInfinity : piece.envelope.at(bound);
-    bound = std::min({cap(piece.velocity_cap), piece.reach, envelope});
+    const double envelope =
+        piece.envelope.empty() ? kInfinity : piece.envelope.at(bounds[m + 1]);
+    bounds[m] = std::min({cap(piece.velocity_cap), piece.reach, envelope});
   }
-  return bound;
+}
+
+double BlendReach::entry_bound(const KnotCaps& caps, double exit_bound) const {
+  double bounds[kBlendPieces + 1];
+  knot_bounds(caps, exit_bound, bounds);
+  return bounds[0];
 }
 
 BlendKnots GeometricBlend::plan(double entry, const KnotCaps& caps, double exit_bound,
-                                double u_start) const {
+                                const BlendReach& reach) const {
   BlendKnots knots;
-  knots.u_start = u_start;
   if (leg() == 0) {
     for (double& y : knots.y) y = entry;
     return knots;
   }
   double bounds[kBlendPieces + 1];
+  reach.knot_bounds(caps, exit_bound, bounds);
+  knots.y[0] = entry;
+  plan_forward(knots, bounds);
+  return knots;
+}
+
+BlendKnots GeometricBlend::plan_from_rest(double u_start, const KnotCaps& caps,
+                                          double exit_bound) const {
+  BlendKnots knots;
+  knots.u_start = u_start;
+  if (leg() == 0) return knots;
+  double bounds[kBlendPieces + 1];
   bounds[kBlendPieces] = std::min(knot_cap(knots, kBlendPieces, caps), exit_bound);
   for (int m = kBlendPieces - 1; m >= 1; --m)
     bounds[m] = largest_start(knots, m, knot_cap(knots, m, caps), bounds[m + 1]);
-  knots.y[0] = entry;
+  plan_forward(knots, bounds);  // bounds[0] is not read: the entry is at rest
+  return knots;
+}
+
+void GeometricBlend::plan_forward(BlendKnots& knots,
+                                  const double (&bounds)[kBlendPieces + 1]) const {
   for (int m = 0; m < kBlendPieces; ++m) {
     const Ends ends = allowed_ends(knots, m, knots.y[m]);
     const double lo = ends.lo, hi = ends.hi;
@@ -249,7 +272,6 @@ BlendKnots GeometricBlend::plan(double entry, const KnotCaps& caps, double exit_
     if (bounds[m + 1] < lo && lo - bounds[m + 1] <= 1e-12 * (knots.y[m] + lo)) y = bounds[m + 1];
     knots.y[m + 1] = std::max(y, 0.0);
   }
-  return knots;
 }
 
 double GeometricBlend::piece_duration(const BlendKnots& knots, int m) const {

@@ -124,6 +124,9 @@ class ConcavePolyline {
 class BlendReach {
  public:
   double entry_bound(const KnotCaps& caps, double exit_bound) const;
+  // The bound on every knot, U_M .. U_0, from exit_bound (bounds[0] is entry_bound).
+  void knot_bounds(const KnotCaps& caps, double exit_bound,
+                   double (&bounds)[kBlendPieces + 1]) const;
   // False when an envelope had more breakpoints than ConcavePolyline keeps: entry_bound is then
   // below the linear programs' value near the dropped ones (5 is the most seen on the random
   // corners of the tests, of 1 to 32 axes, and on dense curves).
@@ -149,11 +152,15 @@ class GeometricBlend {
   double leg() const { return corner_.leg; }
   // The reverse step through this blend (BlendReach::entry_bound: U_0 from the bound on y_M).
   BlendReach reach() const;
-  // The knots from the entry y_0 = entry already reached at u_start: each the largest its piece
-  // allows within its bound (U_m of the reverse step). When the entry is above U_0 (a command
+  // The knots from the entry y_0 = entry: each the largest its piece allows within its bound (U_m
+  // of the reverse step, by `reach`, this blend's). When the entry is above U_0 (a command
   // lowered the caps; a stop's caps are 0), each knot takes the lowest value its piece allows,
   // braking as hard as the axes let it, and the traversal ends at the first knot at rest.
-  BlendKnots plan(double entry, const KnotCaps& caps, double exit_bound, double u_start = 0) const;
+  BlendKnots plan(double entry, const KnotCaps& caps, double exit_bound,
+                  const BlendReach& reach) const;
+  // The same for a traversal from rest at u_start (a resume after a stop inside the curve), whose
+  // pieces are not the whole curve's: its bounds by the pieces' linear programs.
+  BlendKnots plan_from_rest(double u_start, const KnotCaps& caps, double exit_bound) const;
 
   // The traversal with those knots: its duration, and at time tau in [0, duration] its parameter
   // u, u-dot and u-ddot; the position (G1), and one axis's velocity and acceleration.
@@ -178,6 +185,8 @@ class GeometricBlend {
   // it reaches `reach`.
   void lower_envelope(int m, double largest_bound, double reach, ConcavePolyline& envelope) const;
   double piece_duration(const BlendKnots& knots, int m) const;
+  // The knots after knots.y[0], within `bounds` (plan).
+  void plan_forward(BlendKnots& knots, const double (&bounds)[kBlendPieces + 1]) const;
   // The largest y_a <= cap_a of piece m for which some y_b in [0, bound_b] is allowed.
   double largest_start(const BlendKnots& at, int m, double cap_a, double bound_b) const;
   // The interval [lo, hi] of y_b that piece m allows from y_a (lo > hi: none), and the

@@ -317,8 +317,10 @@ void RealtimePlanner::Impl::plan_blend(double entry_speed_sq, int k, double u_st
   const double next_bound = k > 2 ? window_.slot(1).end_bound : 0.0;
   const GeometricBlend blend(front.geometry, front.end_corner, limits_);
   block_.end_leg = front.end_corner.leg;
-  block_.knots = blend.plan(entry_speed_sq, window_.knot_caps(0, caps_),
-                            window_.blend_exit_bound(0, k, next_bound), u_start);
+  const KnotCaps caps = window_.knot_caps(0, caps_);
+  const double exit_bound = window_.blend_exit_bound(0, k, next_bound);
+  block_.knots = u_start == 0 ? blend.plan(entry_speed_sq, caps, exit_bound, window_.blend_reach(0))
+                              : blend.plan_from_rest(u_start, caps, exit_bound);
   block_.transition_time = blend.duration(block_.knots);
 }
 

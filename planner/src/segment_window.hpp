@@ -82,6 +82,8 @@ class SegmentWindow {
   // and the geometric blend's caps there.
   double corner_speed_sq_cap(int j, const SpeedCaps& caps) const;
   KnotCaps knot_caps(int j, const SpeedCaps& caps) const;
+  // Geometric blend: the reverse step through the blend at segment j's end corner.
+  const BlendReach& blend_reach(int j) const { return blend_reaches_[ring_index(j)]; }
   // Geometric blend: the length of segment j's straight part in a window of k segments, between
   // the legs of its two corners (the first segment's start corner included: the block's offset).
   double straight_length(int j, int k) const;
@@ -144,7 +146,7 @@ class SegmentWindow {
   double ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment) const;
   // The geometric blend's entry bound at segment j's end corner from its exit bound.
   double blend_entry_bound(int j, const KnotCaps& caps, double exit_bound) const {
-    return blend_reaches_[ring_index(j)].entry_bound(caps, exit_bound);
+    return blend_reach(j).entry_bound(caps, exit_bound);
   }
   // The reverse pass over the first k segments, without changing since_pass_ (see reverse_pass).
   double propagate(int k, const SpeedCaps& caps);

@@ -103,7 +103,7 @@ TEST(GeometricBlend, TraversalsFromAnyFeasibleEntryKeepEveryLimit) {
     const double exit_bound = u(rng) < 0.2 ? 0.0 : 20 * u(rng);
     const double bound = blend.reach().entry_bound(caps, exit_bound);
     const double entry = u(rng) < 0.3 ? bound : bound * u(rng);
-    const BlendKnots knots = blend.plan(entry, caps, exit_bound);
+    const BlendKnots knots = blend.plan(entry, caps, exit_bound, blend.reach());
     EXPECT_EQ(knots.y[0], entry);
     EXPECT_LE(knots.y[kBlendPieces], exit_bound * (1 + 1e-12) + 1e-300) << "seed " << seed;
     expect_within_limits(c, blend, knots, scale, seed);
@@ -126,7 +126,8 @@ TEST(GeometricBlend, OnCornersOfUpTo32AxesTheReverseStepIsExactAndSafe) {
     EXPECT_TRUE(reach.exact()) << "seed " << seed;
     const KnotCaps caps{std::numeric_limits<double>::infinity(), 1};
     const double exit_bound = 20 * u(rng);
-    const BlendKnots knots = blend.plan(reach.entry_bound(caps, exit_bound), caps, exit_bound);
+    const BlendKnots knots =
+        blend.plan(reach.entry_bound(caps, exit_bound), caps, exit_bound, reach);
     EXPECT_LE(knots.y[kBlendPieces], exit_bound * (1 + 1e-12)) << "seed " << seed;
     expect_within_limits(c, blend, knots, 1, seed);
     if (HasFatalFailure()) return;
@@ -193,7 +194,7 @@ TEST(GeometricBlend, AboveItsEntryBoundSomeBoundBreaks) {
     const double bound = blend.reach().entry_bound(caps, exit_bound);
     ASSERT_GT(bound, 0) << "seed " << seed;
     const double above = bound * (1 + 1e-6);
-    const BlendKnots knots = blend.plan(above, caps, exit_bound);
+    const BlendKnots knots = blend.plan(above, caps, exit_bound, blend.reach());
     double vmax_ratio = 0;  // the knots' own path speed against the segments' V_max
     for (double y : knots.y) {
       vmax_ratio =
@@ -268,7 +269,7 @@ TEST(GeometricBlend, UnderAStopTheKnotsBrakeToRestAndStay) {
     const GeometricBlend blend(c.in, c.corner, c.limits);
     const KnotCaps running{std::numeric_limits<double>::infinity(), 1};
     const double entry = blend.reach().entry_bound(running, 1e300) * u(rng);
-    const BlendKnots knots = blend.plan(entry, KnotCaps{0, 0}, 0);
+    const BlendKnots knots = blend.plan(entry, KnotCaps{0, 0}, 0, blend.reach());
     for (int m = 1; m <= kBlendPieces; ++m) {
       ASSERT_LE(knots.y[m], std::max(knots.y[m - 1], entry)) << "seed " << seed;
       if (knots.y[m - 1] == 0 && m > 1) {
