@@ -159,8 +159,7 @@ void GeometricBlend::lower_envelope(int m, double largest_bound, double reach,
       if (!(line_slope < slope)) return;
       // Where it meets the current line; at b already when it is there (or below it, by
       // rounding). Each step takes a smaller slope, so the walk ends.
-      const double meets =
-          b + std::max(c / p + line_slope * b - value, 0.0) / (slope - line_slope);
+      const double meets = b + std::max(c / p + line_slope * b - value, 0.0) / (slope - line_slope);
       if (meets < next || (meets == next && line_slope < next_slope))
         next = meets, next_slope = line_slope;
     });
@@ -211,8 +210,7 @@ void BlendReach::knot_bounds(const KnotCaps& caps, double exit_bound,
   bounds[kBlendPieces] = std::min(exit_bound, cap(exit_velocity_cap_));
   for (int m = kBlendPieces - 1; m >= 0; --m) {
     const Piece& piece = pieces_[m];
-    const double envelope =
-        piece.envelope.empty() ? kInfinity : piece.envelope.at(bounds[m + 1]);
+    const double envelope = piece.envelope.empty() ? kInfinity : piece.envelope.at(bounds[m + 1]);
     bounds[m] = std::min({cap(piece.velocity_cap), piece.reach, envelope});
   }
 }

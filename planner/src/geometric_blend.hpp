@@ -135,8 +135,8 @@ class BlendReach {
  private:
   friend class GeometricBlend;
   struct Piece {
-    double velocity_cap = 0;  // the axes' cap on its first knot at F = 1 (V_max^j^2 / G_jm^2)
-    double reach = 0;         // R_m (within velocity_cap)
+    double velocity_cap = 0;   // the axes' cap on its first knot at F = 1 (V_max^j^2 / G_jm^2)
+    double reach = 0;          // R_m (within velocity_cap)
     ConcavePolyline envelope;  // E_m (empty: no lower bound binds, E_m = infinity)
   };
   Piece pieces_[kBlendPieces];

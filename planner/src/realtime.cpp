@@ -172,7 +172,8 @@ void RealtimePlanner::Impl::append(const Eigen::Ref<const Eigen::VectorXd>& posi
     check_representable(position, length, feed);
   // An adaptive window learns whether it needs more from the reverse pass, which runs as segments
   // arrive (in batches, incrementally).
-  if (window_.append(position, feed) && window_.adaptive()) window_.update_bounds_after_append(caps_);
+  if (window_.append(position, feed) && window_.adaptive())
+    window_.update_bounds_after_append(caps_);
 }
 
 // A segment the plan can represent (issue 11: --vmax 1e-300 planned nothing). Its lowest speed

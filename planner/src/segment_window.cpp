@@ -109,8 +109,7 @@ double SegmentWindow::bound_before(int j, int k, const SpeedCaps& caps, const Wi
   return blend_entry_bound(j - 1, knot_caps(j - 1, caps), blend_exit_bound(j - 1, k, bound));
 }
 
-double SegmentWindow::ceiling(int j, const SpeedCaps& caps,
-                              const WindowSegment& segment) const {
+double SegmentWindow::ceiling(int j, const SpeedCaps& caps, const WindowSegment& segment) const {
   if (blend_ == Blend::Paper) return segment.end_speed_sq_cap;
   return blend_entry_bound(j, knot_caps(j, caps), std::numeric_limits<double>::infinity());
 }

@@ -9,8 +9,8 @@
 //
 // Adaptive (kAdaptiveLookahead), the window is the whole ring, allocated to max_lookahead, and it
 // is full as soon as the bounds of the front segment's end corner and of the one after it are
-// final: the same whatever segments follow (see update_bounds_after_append). Memory is bounded by the ring, not
-// by the stream.
+// final: the same whatever segments follow (see update_bounds_after_append). Memory is bounded by
+// the ring, not by the stream.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,7 +32,7 @@ class SegmentWindow {
   struct Slot {
     Eigen::VectorXd start;  // position at the segment's start
     Segment geometry;
-    double feed = 0;               // V_F
+    double feed = 0;       // V_F
     Corner end_corner;     // the corner with the next segment (valid if there is one)
     double end_bound = 0;  // U at end_corner from the last reverse pass that reached it
   };
@@ -109,12 +109,13 @@ class SegmentWindow {
   // period, tens of ms for the geometric blend's long windows on a dense curve. In batches the
   // period costs O(count log m), and the window takes up to an eighth more segments than its
   // front depends on; final bounds do not change with more segments, so the plan is the same. A
-  // block planned meanwhile runs its own pass (reverse_pass), which leaves the bounds current. More segments only raise bounds (lookahead.hpp: U is
-  // monotone in the bound at the window's end), so a bound U_a is final when it equals its cap W_a,
-  // or when it is the same for every bound the corner after it can still take: U_a = f(U_{a+1})
-  // with f monotone and U_{a+1} <= W_{a+1}, so f(U_{a+1}) == f(W_{a+1}) proves it (the window's
-  // last segment has no end corner yet: only the first test applies before it). Every bound
-  // before a final one is final too; a finished stream is final throughout.
+  // block planned meanwhile runs its own pass (reverse_pass), which leaves the bounds current. More
+  // segments only raise bounds (lookahead.hpp: U is monotone in the bound at the window's end), so
+  // a bound U_a is final when it equals its cap W_a, or when it is the same for every bound the
+  // corner after it can still take: U_a = f(U_{a+1}) with f monotone and U_{a+1} <= W_{a+1}, so
+  // f(U_{a+1}) == f(W_{a+1}) proves it (the window's last segment has no end corner yet: only the
+  // first test applies before it). Every bound before a final one is final too; a finished stream
+  // is final throughout.
   void update_bounds_after_append(const SpeedCaps& caps);
   // Every cap may have changed (a command): the next reverse pass runs in full, and no bound is
   // known to be final.

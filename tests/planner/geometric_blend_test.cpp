@@ -225,7 +225,8 @@ TEST(GeometricBlend, EntryBoundGrowsWithTheExitBound) {
     const GeometricBlend blend(c.in, c.corner, c.limits);
     const KnotCaps caps{std::numeric_limits<double>::infinity(), 1};
     const double low = 10 * u(rng), high = low + 10 * u(rng);
-    EXPECT_LE(blend.reach().entry_bound(caps, low), blend.reach().entry_bound(caps, high)) << "seed " << seed;
+    EXPECT_LE(blend.reach().entry_bound(caps, low), blend.reach().entry_bound(caps, high))
+        << "seed " << seed;
   }
 }
 

@@ -27,10 +27,12 @@
 //   - resume (feed hold / cycle start, beyond the paper): re-plan from rest where it stopped, to
 //     the same end.
 // A command takes effect at the next sample. In a straight part the rest of it is re-planned; in a
-// transition under way the parabola's geometry is kept and, when the command lowers the speed,
-// traversed with a time scale that brakes (or, on resume, speeds up again) as fast as every axis
-// allows; where the lateral acceleration of the parabola leaves an axis no room (a symmetric
-// 90-degree corner taken at its limit) braking starts when the transition ends.
+// transition under way its curve is kept and, when the command lowers the speed, traversed with a
+// time scale that brakes (or, on resume, speeds up again) as fast as every axis allows; where the
+// lateral acceleration of the curve leaves an axis no room (a symmetric 90-degree corner taken at
+// its limit) braking starts when the transition ends. The geometric blend (Blend::Geometric, the
+// default) brakes its own knots under a stop and may come to rest inside its curve, whence a
+// resume goes on; an override that raises the speed takes effect when its blend ends.
 //
 // The caller drives it one sample per interpolation period (Ruckig-style): next_sample() returns
 // the position at t = i T for i = 0, 1, 2, ... The first sample is the first position; once the
@@ -76,8 +78,8 @@ struct PlannerOptions {
   // more, so that the reverse pass runs once per batch), at most max_lookahead.
   int lookahead = kAdaptiveLookahead;
   // The adaptive window's memory cap in segments (>= 2); its ring is allocated to it once, about
-  // 24 n + 626 bytes per segment for n axes with the geometric blend (6.3 MB for 6 axes), 24 n + 170
-  // with the paper's (2.6 MB). Ignored with a fixed k.
+  // 24 n + 626 bytes per segment for n axes with the geometric blend (6.3 MB for 6 axes), 24 n +
+  // 170 with the paper's (2.6 MB). Ignored with a fixed k.
   int max_lookahead = 8192;
   double period = 0.001;  // interpolation period T, seconds (> 0)
   // Largest distance (joint-space norm) of the path from a corner point; infinity: only the
