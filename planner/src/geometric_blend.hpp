@@ -36,10 +36,11 @@
 // (G3) is the constant dR v_t^2 / (2 l) = A_t of eq. 4.
 //
 // The passes. Reverse (2.4): from a bound on y_M, the largest y_m from which some y_{m+1} within
-// its bound is reachable is, piece by piece, a two-variable linear program, solved exactly
-// (largest_start); the set of such y_m is an interval [0, U_m], monotone in the bound at the end,
-// so the sliding window stays safe as for the paper's blend. Forward (2.5): from the y_0 reached,
-// each knot takes the largest value its piece allows within its bound.
+// its bound is reachable is, piece by piece, a two-variable linear program (largest_start), whose
+// value each corner has in closed form (BlendReach); the set of such y_m is an interval [0, U_m],
+// monotone in the bound at the end, so the sliding window stays safe as for the paper's blend.
+// Forward (2.5): from the y_0 reached, each knot takes the largest value its piece allows within
+// its bound.
 #pragma once
 
 #include <Eigen/Core>
