@@ -205,11 +205,6 @@ void run_plan(const PlanArguments& args) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--max-jerk: ") + e.what());
     }
-    if (filter_taps > kFilterTapsRange.max) {
-      throw UsageError("--max-jerk: needs " + std::to_string(filter_taps) +
-                       " S-filter taps (m = ceil(2 A_max / (J T))), more than " +
-                       std::to_string(kFilterTapsRange.max));
-    }
   }
 
   io::CommandSchedule schedule = parse_commands(args);

@@ -1,6 +1,7 @@
 #include "mrtsltp/planner/s_filter.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -61,7 +62,13 @@ int s_filter_taps_for_jerk(const Eigen::VectorXd& max_acceleration, const Eigen:
     }
     taps = std::max(taps, std::ceil(2 * max_acceleration[j] / (max_jerk[j] * period)));
   }
-  if (taps > 1e6) throw std::invalid_argument("the jerk limit needs more than 1e6 filter taps");
+  if (taps > kMaxSFilterTaps) {
+    char needed[32];
+    std::snprintf(needed, sizeof needed, taps < 1e15 ? "%.0f" : "%.3g", taps);
+    throw std::invalid_argument(std::string("the jerk limit needs ") + needed +
+                                " S-filter taps (m = ceil(2 A_max / (J T))), more than " +
+                                std::to_string(kMaxSFilterTaps));
+  }
   return static_cast<int>(taps);
 }
 

@@ -96,6 +96,17 @@ TEST(OptionRanges, AJerkLimitThatNeedsTooManyFilterTapsIsRefused) {
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_EQ(r.err.rfind("mrtsltp: error: --max-jerk: ", 0), 0u) << bad << ": " << r.err;
   }
+  // Too many taps is said with the one bound, however many are needed (1e-4 needed more than 1e6,
+  // and was reported against that instead).
+  for (const auto& [bad, needed] : {std::pair<const char*, const char*>{"1.9999", "10001"},
+                                    {"1e-4", "200000000"},
+                                    {"1e-300", "2e+304"}}) {
+    const auto r = run_cli(plan_arguments(dir, std::string("--max-jerk ") + bad));
+    EXPECT_NE(r.err.find(std::string("needs ") + needed +
+                         " S-filter taps (m = ceil(2 A_max / (J T))), more than 10000"),
+              std::string::npos)
+        << bad << ": " << r.err;
+  }
 }
 
 TEST(OptionRanges, TheLimitsMustBeFiniteAndPositive) {

@@ -20,7 +20,7 @@
 
 namespace mrtsltp::planner {
 
-// The most taps per stage the tools accept (`plan --filter-taps`, a scenario's
+// The most taps per stage the tools accept (`plan --filter-taps` and `--max-jerk`, a scenario's
 // planner.filter_taps): each tap delays the trajectory by one period, and 10000 of them (10 s at
 // 1 ms) is no filter any more.
 constexpr int kMaxSFilterTaps = 10'000;
@@ -53,7 +53,9 @@ class SFilter {
 // Per-axis jerk bound of the filtered trajectory: 2 A_max^j / (m T).
 Eigen::VectorXd s_filter_jerk_bound(const Eigen::VectorXd& max_acceleration, int taps,
                                     double period);
-// The smallest m whose jerk bound is within `max_jerk` on every axis.
+// The smallest m whose jerk bound is within `max_jerk` on every axis; std::invalid_argument when a
+// jerk limit is not a finite number > 0, or when m would be above kMaxSFilterTaps (saying how
+// many it would be).
 int s_filter_taps_for_jerk(const Eigen::VectorXd& max_acceleration, const Eigen::VectorXd& max_jerk,
                            double period);
 // Per-axis bound of |filtered - input delayed by m - 1 samples|: A_max^j T^2 (m^2 - 1) / 12.
