@@ -1,6 +1,7 @@
-// Typed reading of the JSON run files (summary.json). nlohmann::json keeps no source positions, so
-// a value of the wrong type is named by its field path ("limits.max_velocity[2]"); a syntax error
-// has its line and column. Errors are RunReportErrors (fail_at).
+// Typed reading of the JSON run files (a run's summary.json, a suite's runs.json). nlohmann::json
+// keeps no source positions, so a missing key or a value of the wrong type is named by its field
+// path ("limits.max_velocity[2]", "runs[3].figures.duration_s") with what was expected and what
+// was found; a syntax error has its line and column. Errors are RunReportErrors (fail_at).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,27 @@ class JsonFields {
     }
   }
 
+  // The entries of `array`, NAME[0], NAME[1], ..., each an object.
+  static std::vector<JsonFields> entries(const std::string& path, const json& array,
+                                         const std::string& name) {
+    if (!array.is_array()) {
+      fail_at(path, 0, 0, name, "expected an array, got " + json_type_name(array));
+    }
+    std::vector<JsonFields> out;
+    for (std::size_t i = 0; i < array.size(); ++i) {
+      out.emplace_back(path, array[i], name + "[" + std::to_string(i) + "]");
+    }
+    return out;
+  }
+
+  // The object's keys, in its order.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> out;
+    for (auto it = object_.begin(); it != object_.end(); ++it) {
+      out.push_back(it.key());
+    }
+    return out;
+  }
   const json* get(const std::string& key) const {
     const auto it = object_.find(key);
     return it == object_.end() ? nullptr : &*it;
@@ -56,14 +78,16 @@ class JsonFields {
     const json* v = get(key);
     return v == nullptr || v->is_null() ? "" : as_text(key, *v);
   }
-  double number(const std::string& key) const { return as_number(field(key), required(key)); }
+  double number(const std::string& key) const {
+    return as_number(field(key), required(key), "a number");
+  }
   // Absent or null: not known (e.g. an event whose response never came).
   std::optional<double> optional_number(const std::string& key) const {
     const json* v = get(key);
     if (v == nullptr || v->is_null()) {
       return std::nullopt;
     }
-    return as_number(field(key), *v);
+    return as_number(field(key), *v, "a number or null");
   }
   bool boolean(const std::string& key) const {
     const json& v = required(key);
@@ -86,7 +110,7 @@ class JsonFields {
     }
     std::vector<double> out;
     for (std::size_t i = 0; i < v->size(); ++i) {
-      out.push_back(as_number(field(key) + "[" + std::to_string(i) + "]", (*v)[i]));
+      out.push_back(as_number(field(key) + "[" + std::to_string(i) + "]", (*v)[i], "a number"));
     }
     return out;
   }
@@ -96,14 +120,7 @@ class JsonFields {
     if (v == nullptr) {
       return {};
     }
-    if (!v->is_array()) {
-      fail(key, "expected an array, got " + json_type_name(*v));
-    }
-    std::vector<JsonFields> out;
-    for (std::size_t i = 0; i < v->size(); ++i) {
-      out.emplace_back(path_, (*v)[i], field(key) + "[" + std::to_string(i) + "]");
-    }
-    return out;
+    return entries(path_, *v, field(key));
   }
   std::optional<JsonFields> object(const std::string& key) const {
     const json* v = get(key);
@@ -114,9 +131,9 @@ class JsonFields {
   }
 
  private:
-  double as_number(const std::string& name, const json& v) const {
+  double as_number(const std::string& name, const json& v, const std::string& expected) const {
     if (!v.is_number()) {
-      fail_at(path_, 0, 0, name, "expected a number, got " + json_type_name(v));
+      fail_at(path_, 0, 0, name, "expected " + expected + ", got " + json_type_name(v));
     }
     return v.get<double>();
   }

@@ -2,19 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "json_fields.hpp"
 #include "mrtsltp/io/atomic_file.hpp"
+#include "mrtsltp/io/message_text.hpp"
+#include "mrtsltp/report/page/run_report.hpp"
 #include "xml_text.hpp"
 
 namespace mrtsltp::report {
 
 namespace {
 
+using detail::JsonFields;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
@@ -42,17 +45,34 @@ void collect_figures(const json& object, const std::string& prefix,
   }
 }
 
-double number_or_nan(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json parse_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SuiteError(path + ": cannot be read");
+// The readers share the run report's typed fields, whose errors are the report's; a suite's callers
+// take a SuiteError.
+template <typename Read>
+auto as_suite_error(Read read) -> decltype(read()) {
   try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw SuiteError(path + ": not valid JSON: " + e.what());
+    return read();
+  } catch (const RunReportError& e) {
+    throw SuiteError(e.what());
   }
+}
+
+// A threshold's value or limit: a number, or null when not measured (NaN here); a run's own
+// summary.json may also have text there (an expected fault, as the report reads it: NaN here).
+double threshold_number(const JsonFields& t, const std::string& key, bool text_allowed) {
+  const json& v = t.required(key);
+  if (v.is_number()) return v.get<double>();
+  if (v.is_null() || (text_allowed && v.is_string())) return kNaN;
+  t.fail(key, std::string(text_allowed ? "expected a number, a string or null"
+                                       : "expected a number or null") +
+                  ", got " + detail::json_type_name(v));
+}
+
+ThresholdOutcome read_threshold(const JsonFields& t, bool text_allowed) {
+  return {t.text("name"), threshold_number(t, "value", text_allowed),
+          threshold_number(t, "limit", text_allowed), t.boolean("passed"),
+          t.optional_text("detail")};
 }
 
 std::string shortest(double v) {
@@ -71,11 +91,12 @@ const char* verdict_name(FigureComparison::Verdict v) {
   return "";
 }
 
-FigureComparison::Verdict verdict_from(const std::string& path, const std::string& name) {
+FigureComparison::Verdict read_verdict(const JsonFields& f) {
+  const std::string name = f.text("verdict");
   if (name == "worse") return FigureComparison::Verdict::Worse;
   if (name == "better") return FigureComparison::Verdict::Better;
   if (name == "same") return FigureComparison::Verdict::Same;
-  throw SuiteError(path + ": baseline verdict '" + name + "' is not worse, better or same");
+  f.fail("verdict", "expected worse, better or same, got " + io::quoted(name));
 }
 
 }  // namespace
@@ -94,32 +115,28 @@ double figure(const ScenarioResult& result, const std::string& key) {
 
 ScenarioResult read_scenario_result(const std::string& run_dir, const std::string& directory) {
   const std::string path = run_dir + "/summary.json";
-  const json s = parse_file(path);
-  if (!s.is_object() || !s.contains("scenario") || !s["scenario"].is_string() ||
-      !s.contains("passed") || !s["passed"].is_boolean())
-    throw SuiteError(path + ": not a run's summary (no scenario name or verdict)");
-  ScenarioResult r;
-  r.scenario = s["scenario"].get<std::string>();
-  r.directory = directory;
-  r.passed = s["passed"].get<bool>();
-  r.end = s.value("end", std::string());
-  r.error = s.value("error", std::string());
-  if (s.contains("variant") && s["variant"].is_object()) {
-    for (auto it = s["variant"].begin(); it != s["variant"].end(); ++it)
-      r.variant.emplace_back(it.key(), it->is_string() ? it->get<std::string>() : it->dump());
-    r.sweep = s.value("sweep", std::string());
-  }
-  collect_figures(s, "", r.figures);
-  if (s.contains("thresholds") && s["thresholds"].is_array()) {
-    for (const json& t : s["thresholds"]) {
-      if (!t.is_object()) continue;
-      r.thresholds.push_back({t.value("name", std::string()),
-                              number_or_nan(t.value("value", json())),
-                              number_or_nan(t.value("limit", json())), t.value("passed", false),
-                              t.value("detail", std::string())});
+  return as_suite_error([&] {
+    const json s = detail::parse_json_file(path);
+    const JsonFields f(path, s, "");
+    ScenarioResult r;
+    r.scenario = f.text("scenario");
+    r.directory = directory;
+    r.passed = f.boolean("passed");
+    r.end = f.optional_text("end");
+    r.error = f.optional_text("error");
+    if (const std::optional<JsonFields> variant = f.object("variant")) {
+      // The values are YAML text; anything else is shown as its JSON.
+      for (const std::string& key : variant->keys()) {
+        const json& v = variant->required(key);
+        r.variant.emplace_back(key, v.is_string() ? v.get<std::string>() : v.dump());
+      }
+      r.sweep = f.optional_text("sweep");
     }
-  }
-  return r;
+    collect_figures(s, "", r.figures);
+    for (const JsonFields& t : f.objects("thresholds"))
+      r.thresholds.push_back(read_threshold(t, true));
+    return r;
+  });
 }
 
 void write_error_summary(const std::string& run_dir, const std::string& scenario,
@@ -182,53 +199,45 @@ std::string runs_json(const std::vector<ScenarioResult>& results) {
 }
 
 std::vector<ScenarioResult> read_runs_json(const std::string& path) {
-  const json list = parse_file(path);
-  if (!list.is_array()) throw SuiteError(path + ": expected a list of runs");
-  std::vector<ScenarioResult> results;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const json& e = list[i];
-    const std::string where = path + ": run " + std::to_string(i + 1);
-    try {
+  return as_suite_error([&] {
+    const json list = detail::parse_json_file(path);
+    if (!list.is_array())
+      detail::fail_at(path, 0, 0, "",
+                      "expected an array of runs, got " + detail::json_type_name(list));
+    std::vector<ScenarioResult> results;
+    for (const JsonFields& e : JsonFields::entries(path, list, "runs")) {
       ScenarioResult r;
-      r.scenario = e.at("scenario").get<std::string>();
-      r.passed = e.at("passed").get<bool>();
-      r.directory = e.at("directory").get<std::string>();
-      r.end = e.value("end", std::string());
-      r.error = e.value("error", std::string());
-      if (e.contains("variant")) {
-        for (auto it = e["variant"].begin(); it != e["variant"].end(); ++it)
-          r.variant.emplace_back(it.key(), it->get<std::string>());
-        r.sweep = e.value("sweep", std::string());
+      r.scenario = e.text("scenario");
+      r.passed = e.boolean("passed");
+      r.directory = e.text("directory");
+      r.end = e.optional_text("end");
+      r.error = e.optional_text("error");
+      if (const std::optional<JsonFields> variant = e.object("variant")) {
+        for (const std::string& key : variant->keys())
+          r.variant.emplace_back(key, variant->text(key));
+        r.sweep = e.optional_text("sweep");
       }
-      if (e.contains("figures")) {
-        for (auto it = e["figures"].begin(); it != e["figures"].end(); ++it)
-          r.figures[it.key()] = number_or_nan(*it);
+      // Null: not measured in that run.
+      if (const std::optional<JsonFields> figures = e.object("figures")) {
+        for (const std::string& key : figures->keys())
+          r.figures[key] = figures->optional_number(key).value_or(kNaN);
       }
-      if (e.contains("thresholds")) {
-        for (const json& t : e["thresholds"]) {
-          r.thresholds.push_back({t.at("name").get<std::string>(), number_or_nan(t.at("value")),
-                                  number_or_nan(t.at("limit")), t.at("passed").get<bool>(),
-                                  t.value("detail", std::string())});
-        }
-      }
-      if (e.contains("baseline")) {
-        const json& b = e["baseline"];
-        r.baseline.with = b.at("with").get<std::string>();
-        r.baseline.missing = b.at("missing").get<bool>();
+      for (const JsonFields& t : e.objects("thresholds"))
+        r.thresholds.push_back(read_threshold(t, false));
+      if (const std::optional<JsonFields> b = e.object("baseline")) {
+        r.baseline.with = b->text("with");
+        r.baseline.missing = b->boolean("missing");
         r.baseline.compared = !r.baseline.missing;
-        for (const json& f : b.at("figures")) {
-          r.baseline.figures.push_back({f.at("figure").get<std::string>(),
-                                        f.at("baseline").get<double>(), f.at("value").get<double>(),
-                                        f.at("allowed").get<double>(),
-                                        verdict_from(path, f.at("verdict").get<std::string>())});
+        b->required("figures");
+        for (const JsonFields& f : b->objects("figures")) {
+          r.baseline.figures.push_back({f.text("figure"), f.number("baseline"), f.number("value"),
+                                        f.number("allowed"), read_verdict(f)});
         }
       }
       results.push_back(std::move(r));
-    } catch (const json::exception& x) {
-      throw SuiteError(where + ": " + x.what());
     }
-  }
-  return results;
+    return results;
+  });
 }
 
 std::string suite_junit_xml(const std::string& suite_name,

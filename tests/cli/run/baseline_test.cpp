@@ -102,9 +102,18 @@ TEST(Baseline, BadBaselinesAndTolerancesAreRefusedBeforeRunning) {
   write_file(dir + "/broken.json", "{");
   r = run_cli("run " + a + " -o " + dir + "/out --baseline " + dir + "/broken.json");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("mrtsltp: error: --baseline: " + dir + "/broken.json: not valid JSON"),
+  EXPECT_NE(r.err.find("mrtsltp: error: --baseline: " + dir + "/broken.json:1:2: not valid JSON"),
             std::string::npos)
       << r.err;
+  // Valid JSON of the wrong shape: the field's path, what it takes and what it got.
+  write_file(dir + "/shape.json",
+             R"([{"scenario": "arc", "passed": true, "directory": "arc", "figures": {}, )"
+             R"("thresholds": {"name": "max_duration_s"}}])");
+  r = run_cli("run " + a + " -o " + dir + "/out --baseline " + dir + "/shape.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "mrtsltp: error: --baseline: " + dir +
+                       "/shape.json: field 'runs[0].thresholds': expected an array, got an "
+                       "object\n");
   write_file(dir + "/empty.json", "[]");
   // A number as everywhere on the command line: decimal, nothing around it (strtod would take
   // hexadecimal and leading spaces).

@@ -79,10 +79,23 @@ TEST(Merge, OverlappingOrRepeatedRunsAndFoldersWithoutRunsAreRefused) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("is OUT itself"), std::string::npos) << r.err;
   EXPECT_FALSE(file_exists(dir + "/all"));
+  // Valid JSON of the wrong shape: one line naming the file and the field's path, what it takes
+  // and what it got (every field: tests/report/files/suite_reader_test.cpp).
+  nlohmann::json runs = read_json(dir + "/one/runs.json");
+  runs[1]["figures"]["duration_s"] = "0.9";
+  write_file(dir + "/one/runs.json", runs.dump());
+  r = run_cli("merge " + dir + "/all " + dir + "/one");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "mrtsltp: error: " + dir +
+                       "/one/runs.json: field 'runs[1].figures.duration_s': expected a number or "
+                       "null, got a string\n");
   write_file(dir + "/one/runs.json", "[{\"scenario\": 1}]");
   r = run_cli("merge " + dir + "/all " + dir + "/one");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find(dir + "/one/runs.json: run 1: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "mrtsltp: error: " + dir +
+                       "/one/runs.json: field 'runs[0].scenario': expected a string, got a "
+                       "number\n");
+  EXPECT_FALSE(file_exists(dir + "/all"));
 }
 
 }  // namespace
