@@ -42,6 +42,7 @@ int run_command_line(CLI::App& root, int argc, char** argv) {
     return 2;
   }
   refuse_options_as_values(root);
+  refuse_values_of_flags(root);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -108,6 +108,11 @@ CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, long lo
   return add_integer(cmd, names, value, range, description);
 }
 
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, std::size_t& value,
+                                IntegerRange range, const std::string& description) {
+  return add_integer(cmd, names, value, range, description);
+}
+
 CLI::Option* add_number_option(CLI::App& cmd, const std::string& names, double& value,
                                NumberRange range, const std::string& description) {
   return cmd
@@ -151,6 +156,21 @@ void refuse_options_as_values(CLI::App& app) {
     option->check(not_an_option);
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     refuse_options_as_values(*sub);
+}
+
+void refuse_values_of_flags(CLI::App& app) {
+  // A flag given alone reads as "true" (CLI11's spelling of it); anything else was written after
+  // "=", which CLI11 would refuse as "Could not convert: --json = x".
+  const CLI::Validator no_value(
+      [](const std::string& value) -> std::string {
+        return value == "true" ? "" : "takes no value (a flag), got " + io::quoted(value);
+      },
+      "");
+  for (CLI::Option* option : app.get_options(
+           [](CLI::Option* o) { return o->nonpositional() && o->get_items_expected_max() == 0; }))
+    option->check(no_value);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    refuse_values_of_flags(*sub);
 }
 
 }  // namespace mrtsltp::app

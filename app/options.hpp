@@ -4,6 +4,7 @@
 // naming the option (UsageError, exit 2), and a double is read exactly (correctly rounded, once).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, int& va
                                 IntegerRange range, const std::string& description);
 CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, long long& value,
                                 IntegerRange range, const std::string& description);
+CLI::Option* add_integer_option(CLI::App& cmd, const std::string& names, std::size_t& value,
+                                IntegerRange range, const std::string& description);
 CLI::Option* add_number_option(CLI::App& cmd, const std::string& names, double& value,
                                NumberRange range, const std::string& description);
 // Repeatable, one value per occurrence, in the order given.
@@ -63,5 +66,10 @@ CLI::Option* add_number_list_option(CLI::App& cmd, const std::string& names,
 // value, got the option '--bogus'"; ./--bogus still names such a file. Call once, after every
 // option is added and before parsing.
 void refuse_options_as_values(CLI::App& app);
+
+// Every flag of `app` and its subcommands, at any depth, refuses a value given to it: "--json=x"
+// is "--json: takes no value (a flag), got 'x'" (UsageError wording, exit 2), not CLI11's "Could
+// not convert". Call once, after every option is added and before parsing.
+void refuse_values_of_flags(CLI::App& app);
 
 }  // namespace mrtsltp::app

@@ -38,6 +38,8 @@ namespace {
 // Far above the processors of any machine this runs on; a suite never starts more workers than it
 // has runs, so a large N costs nothing.
 constexpr IntegerRange kJobsRange{0, 4096};
+// 0-based; a sweep has at most 100 000 variants (docs/scenarios.md, "Sweeps").
+constexpr IntegerRange kVariantRange{0, 99'999};
 
 struct RunArguments {
   std::vector<std::string> inputs;
@@ -308,7 +310,8 @@ void add_run_command(CLI::App& root) {
                   "FIGURE=RELATIVE[,FLOOR]: how much worse FIGURE may get than the baseline\n"
                   "(default 0.1, with a floor per figure; docs/scale.md); repeatable");
   cmd->add_flag("--worker", args->worker, "internal: one scenario of a suite")->group("");
-  cmd->add_option("--variant", args->variant, "internal: with --worker, the sweep variant")
+  add_integer_option(*cmd, "--variant", args->variant, kVariantRange,
+                     "internal: with --worker, the sweep variant")
       ->group("");
   cmd->callback([args] { run(*args); });
 }

@@ -103,6 +103,18 @@ const ErrorCase kCases[] = {
      "--override: expected a value, got the option '--json'; see mrtsltp plan --help"},
     {"LookaheadIsTheEndOfOptions", kLine, "plan IN -o OUT --vmax 1 --amax 1 --lookahead --",
      "--lookahead: expected a value, got the option '--'; see mrtsltp plan --help"},
+    // A flag takes no value: CLI11 would say "Could not convert: --json = x".
+    {"FkFlagWithAValue", kLine, "fk 0,0,0,0,0,0 --json=x",
+     "--json: takes no value (a flag), got 'x'; see mrtsltp fk --help"},
+    {"PlanFlagWithAValue", kLine, "plan IN -o OUT --vmax 1 --amax 1 --json=false",
+     "--json: takes no value (a flag), got 'false'; see mrtsltp plan --help"},
+#ifdef MRTSLTP_WITH_SIM
+    {"RunFlagWithAValue", kLine, "run IN -o DIR/run --no-render=1",
+     "--no-render: takes no value (a flag), got '1'; see mrtsltp run --help"},
+    // The suite's internal option to its workers, as every number of the command line.
+    {"RunVariantNotANumber", kLine, "run IN -o DIR/run --worker --variant abc",
+     "--variant: 'abc' is not a whole number from 0 to 99999"},
+#endif
     // A negative number is a value, refused (or taken) by the option's own range.
     {"StopAtNegative", kLine, "plan IN -o OUT --vmax 1 --amax 1 --stop-at -1",
      "--stop-at: '-1' is not a finite number >= 0"},
