@@ -78,9 +78,7 @@ class SegmentWindow {
   // The scalars MSLTP needs of segment j of a window of k segments under the caps (for the paper's
   // blend; the geometric blend's straight parts are what its fixed legs leave, straight_length).
   WindowSegment window_segment(int j, int k, const SpeedCaps& caps) const;
-  // The cap on the speed^2 at segment j's end corner under the caps (2.3: both segments' caps),
-  // and the geometric blend's caps there.
-  double corner_speed_sq_cap(int j, const SpeedCaps& caps) const;
+  // The geometric blend's caps at segment j's end corner under the caps (both segments' feeds).
   KnotCaps knot_caps(int j, const SpeedCaps& caps) const;
   // Geometric blend: the reverse step through the blend at segment j's end corner.
   const BlendReach& blend_reach(int j) const { return blend_reaches_[ring_index(j)]; }
@@ -131,6 +129,8 @@ class SegmentWindow {
   enum class SincePass { Full, Short, ShortThenGrown };
 
   int capacity() const { return static_cast<int>(slots_.size()); }
+  // The cap on the speed^2 at segment j's end corner under the caps (2.3: both segments' caps).
+  double corner_speed_sq_cap(int j, const SpeedCaps& caps) const;
   // Where segment i from the front is in the ring (i <= count() <= capacity()): front_ + i wraps
   // at most once, and a subtraction is several times cheaper than the division of %, which the
   // reverse pass would pay at every corner it visits.
