@@ -134,17 +134,23 @@ double ConcavePolyline::at(double b) const {
 // The lower envelope of the lines (c - q b) / p (BlendReach), walked from b = 0: at each
 // breakpoint the line that takes over is the one with a smaller slope that meets the current one
 // first. It ends at largest_bound, or where the current line reaches `reach` (above which the step
-// is R_m whatever E_m is). One pass over the half-planes per breakpoint: nothing is allocated.
+// is R_m whatever E_m is). One pass over the lines per breakpoint.
 void GeometricBlend::lower_envelope(int m, double largest_bound, double reach,
                                     ConcavePolyline& envelope) const {
-  const BlendKnots whole;
-  double slope = 0, value = kInfinity;  // the current line: its value at b, and its slope
-  for_each_half_plane(whole, m, [&](double p, double q, double c) {
+  // The lines, once: two lower bounds per axis at most.
+  double at_zero[2 * kMaxAxes], slopes[2 * kMaxAxes];
+  int lines = 0;
+  for_each_half_plane(BlendKnots{}, m, [&](double p, double q, double c) {
     if (!(q < 0 && p > 0)) return;
-    const double at_zero = c / p, line_slope = -q / p;
-    if (at_zero < value || (at_zero == value && line_slope < slope))
-      value = at_zero, slope = line_slope;
+    at_zero[lines] = c / p;
+    slopes[lines] = -q / p;
+    ++lines;
   });
+  double slope = 0, value = kInfinity;  // the current line: its value at b, and its slope
+  for (int i = 0; i < lines; ++i) {
+    if (at_zero[i] < value || (at_zero[i] == value && slopes[i] < slope))
+      value = at_zero[i], slope = slopes[i];
+  }
   envelope.clear();
   if (value == kInfinity) return;  // no lower bound on y_b binds: E_m = infinity
   double b = 0;
@@ -153,16 +159,15 @@ void GeometricBlend::lower_envelope(int m, double largest_bound, double reach,
     const double end =
         slope > 0 ? std::min(largest_bound, b + (reach - value) / slope) : largest_bound;
     double next = kInfinity, next_slope = slope;
-    for_each_half_plane(whole, m, [&](double p, double q, double c) {
-      if (!(q < 0 && p > 0)) return;
-      const double line_slope = -q / p;
-      if (!(line_slope < slope)) return;
+    for (int i = 0; i < lines; ++i) {
+      if (!(slopes[i] < slope)) continue;
       // Where it meets the current line; at b already when it is there (or below it, by
       // rounding). Each step takes a smaller slope, so the walk ends.
-      const double meets = b + std::max(c / p + line_slope * b - value, 0.0) / (slope - line_slope);
-      if (meets < next || (meets == next && line_slope < next_slope))
-        next = meets, next_slope = line_slope;
-    });
+      const double meets =
+          b + std::max(at_zero[i] + slopes[i] * b - value, 0.0) / (slope - slopes[i]);
+      if (meets < next || (meets == next && slopes[i] < next_slope))
+        next = meets, next_slope = slopes[i];
+    }
     if (!(next < end)) break;
     if (next > b) {
       value += slope * (next - b);
