@@ -239,6 +239,13 @@ void run(const RunArguments& args) {
   if (args.worker) {  // one variant of one file, which the suite has checked already
     sim::Scenario scenario;
     try {
+      // load_scenario takes a variant the file has (a caller's error otherwise, not the file's).
+      const std::size_t variants = sim::scenario_variant_count(args.inputs.at(0));
+      if (args.variant >= variants) {
+        throw UsageError("--variant: " + std::to_string(args.variant) + " is not a variant of " +
+                         args.inputs.at(0) + ", which has " + std::to_string(variants) + " (0 to " +
+                         std::to_string(variants - 1) + ")");
+      }
       scenario = sim::load_scenario(args.inputs.at(0), args.variant);
     } catch (const sim::ScenarioError& e) {
       throw UsageError(e.what());

@@ -182,6 +182,20 @@ TEST(Sweep, ShardsSplitTheVariants) {
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), 6u);
 }
 
+TEST(Sweep, AWorkerAskedForAVariantTheFileDoesNotHaveIsRefused) {
+  // The suite's internal option, which a user can type too: exit 2 naming it, not exit 3.
+  const std::string dir = temporary_directory("sweep-variant");
+  const std::string in = scenario_folder(dir, "in", {{"arc", kGrid}});
+  const CliResult r =
+      run_cli("run " + in + "/arc.yaml -o " + dir + "/out --no-render --worker --variant 6");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("mrtsltp: error: --variant: 6 is not a variant of " + in +
+                       "/arc.yaml, which has 6 (0 to 5)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(file_exists(dir + "/out"));
+}
+
 TEST(Sweep, ABadValueIsReportedAtItsListElement) {
   const std::string dir = temporary_directory("sweep-bad");
   write_file(dir + "/arc.yaml", arc_scenario("arc",
