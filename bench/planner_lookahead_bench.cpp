@@ -1,7 +1,8 @@
 // The adaptive look-ahead window against fixed ones on a dense path (a 6000-point 6-axis curve,
-// the paper's limits, T = 1 ms): the whole plan, and the cost of one interpolation period (filling
-// the window, then next_sample()) as a real-time caller sees it, with its worst case. The first
-// period, from rest, fills the window and costs most; the counters report it apart.
+// the paper's limits, T = 1 ms), and denser versions of it: the whole plan, and the cost of one
+// interpolation period (filling the window, then next_sample()) as a real-time caller sees it,
+// with its worst case. The first period, from rest, fills the window and costs most; the counters
+// report it apart.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -30,13 +31,12 @@ Waypoints dense_curve(int points) {
   return w;
 }
 
-// state.range(0): the fixed k, or 0 for the adaptive window; state.range(1): 1 for the paper's
-// blend, 0 for the geometric one (the default).
-void BM_DenseCurve6000Periods(benchmark::State& state) {
-  static const Waypoints curve = dense_curve(6000);
+// The periods of a whole plan of the dense curve of `points` points.
+void run_periods(benchmark::State& state, int points, int lookahead, Blend blend) {
+  const Waypoints curve = dense_curve(points);
   PlannerOptions options;
-  options.lookahead = static_cast<int>(state.range(0));
-  options.blend = state.range(1) == 1 ? Blend::Paper : Blend::Geometric;
+  options.lookahead = lookahead;
+  options.blend = blend;
   Eigen::VectorXd out(6);
   double first_us = 0, worst_us = 0, total_us = 0;
   std::int64_t samples = 0;
@@ -72,9 +72,30 @@ void BM_DenseCurve6000Periods(benchmark::State& state) {
   state.counters["worst_later_period_us"] = worst_us;
   state.counters["mean_period_us"] = total_us / static_cast<double>(samples);
 }
+
+Blend blend_of(const benchmark::State& state) {
+  return state.range(1) == 1 ? Blend::Paper : Blend::Geometric;
+}
+
+// state.range(0): the fixed k, or 0 for the adaptive window; state.range(1): 1 for the paper's
+// blend, 0 for the geometric one (the default).
+void BM_DenseCurve6000Periods(benchmark::State& state) {
+  run_periods(state, 6000, static_cast<int>(state.range(0)), blend_of(state));
+}
 BENCHMARK(BM_DenseCurve6000Periods)
     ->ArgNames({"lookahead", "paper_blend"})
     ->ArgsProduct({{kAdaptiveLookahead, 100, 2000}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
+
+// Denser versions of the same curve, adaptive: tens of segments per period at speed, and a window
+// up to its memory cap (8192 segments) at 200 000 points. state.range(0): the points.
+void BM_DenserCurvePeriods(benchmark::State& state) {
+  run_periods(state, static_cast<int>(state.range(0)), kAdaptiveLookahead, blend_of(state));
+}
+BENCHMARK(BM_DenserCurvePeriods)
+    ->ArgNames({"points", "paper_blend"})
+    ->ArgsProduct({{20000, 60000, 200000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
