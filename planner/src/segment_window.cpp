@@ -141,9 +141,13 @@ double SegmentWindow::propagate(int k, const SpeedCaps& caps) {
   previous_window_end_ = segments_completed_ + k - 1;
   bool seek_final = adaptive_;  // the first final corner met from the end is the last one
   double bound = 0;             // at rest at the window's end
-  WindowSegment after = window_segment(k - 1, k, caps);
+  // The scalars of the paper's steps; the geometric blend's steps read the slots instead.
+  auto paper_segment = [&](int j) {
+    return blend_ == Blend::Paper ? window_segment(j, k, caps) : WindowSegment{};
+  };
+  WindowSegment after = paper_segment(k - 1);
   for (int j = k - 1; j >= 1; --j) {
-    const WindowSegment before = window_segment(j - 1, k, caps);
+    const WindowSegment before = paper_segment(j - 1);
     bound = bound_before(j, k, caps, before, after, bound);
     const std::int64_t corner = segments_completed_ + j - 1;
     if (seek_final && corner <= final_corner_) seek_final = false;  // known already
